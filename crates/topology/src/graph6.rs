@@ -1,0 +1,1 @@
+//! graph6 exchange format (being written).
