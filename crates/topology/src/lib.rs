@@ -13,6 +13,7 @@ pub mod graph;
 pub mod graph6;
 pub mod planarity;
 pub mod properties;
+pub mod subgraph;
 
 pub use atlas::{Chain, ChainSpec, JointTyping, Mechanism, chains, mechanisms};
 pub use canon::{CanonicalCode, CanonicalForm, ColouredGraph};

@@ -1,0 +1,138 @@
+//! `linksyn atlas`: the chains and mechanisms of an atlas, as a table, JSON, graph6 or SVG.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use anyhow::bail;
+use clap::Args;
+use linksyn_topology::atlas::AtlasSummary;
+use linksyn_topology::{ChainSpec, JointTyping, chains, graph6, mechanisms};
+
+use crate::output::write_atomic;
+
+/// Largest sheet `--svg` draws; beyond it the picture is no longer readable.
+const MAX_SVG_ITEMS: usize = 5000;
+
+#[derive(Args, Debug)]
+pub struct AtlasArgs {
+    /// Degrees of freedom F of the chains.
+    #[arg(long, default_value_t = 1)]
+    dof: u32,
+    /// Number of links N (the joints follow: J = (3(N-1) - F)/2).
+    #[arg(long)]
+    links: usize,
+    /// Keep planar graphs only (by default non-planar chains, buildable with stacked
+    /// links, are kept).
+    #[arg(long)]
+    planar: bool,
+    /// Keep fractionated chains (with a cut link; only possible for F >= 2).
+    #[arg(long)]
+    fractionated: bool,
+    /// Also assign prismatic joints, at most this many per mechanism (0: revolute only).
+    #[arg(long, default_value_t = 0, value_name = "MAX")]
+    prismatic: usize,
+    /// Print one JSON object instead of the table.
+    #[arg(long)]
+    json: bool,
+    /// Write the chains in graph6, one per line.
+    #[arg(long, value_name = "FILE")]
+    graph6: Option<PathBuf>,
+    /// Write the mechanisms in graph6, one per line, the ground relabelled as vertex 0.
+    #[arg(long, value_name = "FILE")]
+    mechanisms_graph6: Option<PathBuf>,
+    /// Draw the mechanisms as a sheet of small graphs, the ground marked.
+    #[arg(long, value_name = "FILE")]
+    svg: Option<PathBuf>,
+}
+
+pub fn run(args: &AtlasArgs) -> anyhow::Result<()> {
+    let spec = ChainSpec { dof: args.dof, links: args.links, fractionated: args.fractionated, planar_only: args.planar };
+    let joints = spec.joints()?;
+    let typing = match args.prismatic {
+        0 => JointTyping::RevoluteOnly,
+        k => JointTyping::RevolutePrismatic { max_prismatic: k },
+    };
+    if args.prismatic > 0 && joints > 20 {
+        bail!("--prismatic tries every typing of {joints} joints (2^{joints}); at most 20 joints are supported");
+    }
+    let start = Instant::now();
+    let chain_list = chains(spec)?;
+    let mechanism_list = mechanisms(&chain_list, typing);
+    let elapsed = start.elapsed();
+    let summary = AtlasSummary::new(&chain_list, &mechanism_list);
+
+    if let Some(path) = &args.graph6 {
+        let text: String = chain_list.iter().map(|c| graph6::encode(&c.rows) + "\n").collect();
+        write_atomic(path, text.as_bytes())?;
+    }
+    if let Some(path) = &args.mechanisms_graph6 {
+        if args.prismatic > 0 {
+            bail!("graph6 cannot carry joint types: --mechanisms-graph6 needs a revolute-only atlas (no --prismatic)");
+        }
+        let text: String = mechanism_list.iter().map(|m| graph6::encode(m.matrix.rows()) + "\n").collect();
+        write_atomic(path, text.as_bytes())?;
+    }
+    if let Some(path) = &args.svg {
+        if mechanism_list.len() > MAX_SVG_ITEMS {
+            bail!(
+                "the atlas has {} mechanisms; --svg draws at most {MAX_SVG_ITEMS} (choose fewer links)",
+                mechanism_list.len()
+            );
+        }
+        let items: Vec<(String, _)> = mechanism_list
+            .iter()
+            .enumerate()
+            .map(|(i, m)| (format!("M{} (chain {})", i + 1, m.chain + 1), m.matrix.clone()))
+            .collect();
+        let title = format!("Atlas: {} DOF, {} links, {} joints, {} mechanisms", spec.dof, spec.links, joints, items.len());
+        write_atomic(path, linksyn_report::atlas_sheet::atlas_sheet(&title, &items).as_bytes())?;
+    }
+
+    let width = summary.by_assortment.keys().map(Vec::len).max().unwrap_or(1);
+    let pad = |a: &Vec<usize>| {
+        let mut a = a.clone();
+        a.resize(width, 0);
+        a
+    };
+    if args.json {
+        let rows: Vec<serde_json::Value> = summary
+            .by_assortment
+            .iter()
+            .rev()
+            .map(|(a, (c, m))| serde_json::json!({"assortment": pad(a), "chains": c, "mechanisms": m}))
+            .collect();
+        let out = serde_json::json!({
+            "dof": spec.dof,
+            "links": spec.links,
+            "joints": joints,
+            "chains": chain_list.len(),
+            "mechanisms": mechanism_list.len(),
+            "planar_only": spec.planar_only,
+            "fractionated": spec.fractionated,
+            "max_prismatic": args.prismatic,
+            "assortment_from": "binary",
+            "by_assortment": rows,
+        });
+        println!("{out}");
+    } else {
+        println!(
+            "Atlas: {} DOF, {} links, {} joints ({}; {}{})",
+            spec.dof,
+            spec.links,
+            joints,
+            if args.prismatic > 0 { format!("revolute and up to {} prismatic joints", args.prismatic) } else { "revolute joints".into() },
+            if spec.planar_only { "planar graphs only" } else { "planarity not required" },
+            if spec.dof >= 2 { if spec.fractionated { ", fractionated kept" } else { ", fractionated left out" } } else { "" }
+        );
+        let names = ["binary", "ternary", "quaternary", "pentagonal", "hexagonal", "heptagonal", "octagonal"];
+        let header: Vec<String> = (0..width).map(|d| names.get(d).map_or(format!("deg{}", d + 2), |s| s.to_string())).collect();
+        println!("{}  {:>8}  {:>10}", header.iter().map(|h| format!("{h:>10}")).collect::<String>(), "chains", "mechanisms");
+        for (a, (c, m)) in summary.by_assortment.iter().rev() {
+            let cols: String = pad(a).iter().map(|x| format!("{x:>10}")).collect();
+            println!("{cols}  {c:>8}  {m:>10}");
+        }
+        println!("{:>w$}  {:>8}  {:>10}", "total", chain_list.len(), mechanism_list.len(), w = 10 * width);
+        eprintln!("enumerated in {:.1} ms", elapsed.as_secs_f64() * 1e3);
+    }
+    Ok(())
+}

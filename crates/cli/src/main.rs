@@ -1,0 +1,45 @@
+//! `linksyn`: topological and dimensional synthesis of planar linkages.
+//!
+//! A thin binary over the library crates: parse the command line, call the pipeline,
+//! print. Errors are printed once, with their chain, and exit with code 2.
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+mod atlas_cmd;
+mod output;
+
+/// Designs planar linkage mechanisms: enumerates every non-isomorphic topology, sizes and
+/// checks each one.
+#[derive(Parser, Debug)]
+#[command(name = "linksyn", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Enumerate every non-isomorphic kinematic chain and mechanism of given mobility and
+    /// link count.
+    Atlas(atlas_cmd::AtlasArgs),
+}
+
+fn run() -> anyhow::Result<ExitCode> {
+    let cli = Cli::parse();
+    match cli.command {
+        Command::Atlas(args) => atlas_cmd::run(&args)?,
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn main() -> ExitCode {
+    match run() {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("linksyn: error: {e:#}");
+            ExitCode::from(2)
+        }
+    }
+}
