@@ -46,14 +46,21 @@ pub struct AtlasArgs {
 }
 
 pub fn run(args: &AtlasArgs) -> anyhow::Result<()> {
-    let spec = ChainSpec { dof: args.dof, links: args.links, fractionated: args.fractionated, planar_only: args.planar };
+    let spec = ChainSpec {
+        dof: args.dof,
+        links: args.links,
+        fractionated: args.fractionated,
+        planar_only: args.planar,
+    };
     let joints = spec.joints()?;
     let typing = match args.prismatic {
         0 => JointTyping::RevoluteOnly,
         k => JointTyping::RevolutePrismatic { max_prismatic: k },
     };
     if args.prismatic > 0 && joints > 20 {
-        bail!("--prismatic tries every typing of {joints} joints (2^{joints}); at most 20 joints are supported");
+        bail!(
+            "--prismatic tries every typing of {joints} joints (2^{joints}); at most 20 joints are supported"
+        );
     }
     let start = Instant::now();
     let chain_list = chains(spec)?;
@@ -62,14 +69,22 @@ pub fn run(args: &AtlasArgs) -> anyhow::Result<()> {
     let summary = AtlasSummary::new(&chain_list, &mechanism_list);
 
     if let Some(path) = &args.graph6 {
-        let text: String = chain_list.iter().map(|c| graph6::encode(&c.rows) + "\n").collect();
+        let text: String = chain_list
+            .iter()
+            .map(|c| graph6::encode(&c.rows) + "\n")
+            .collect();
         write_atomic(path, text.as_bytes())?;
     }
     if let Some(path) = &args.mechanisms_graph6 {
         if args.prismatic > 0 {
-            bail!("graph6 cannot carry joint types: --mechanisms-graph6 needs a revolute-only atlas (no --prismatic)");
+            bail!(
+                "graph6 cannot carry joint types: --mechanisms-graph6 needs a revolute-only atlas (no --prismatic)"
+            );
         }
-        let text: String = mechanism_list.iter().map(|m| graph6::encode(m.matrix.rows()) + "\n").collect();
+        let text: String = mechanism_list
+            .iter()
+            .map(|m| graph6::encode(m.matrix.rows()) + "\n")
+            .collect();
         write_atomic(path, text.as_bytes())?;
     }
     if let Some(path) = &args.svg {
@@ -82,13 +97,32 @@ pub fn run(args: &AtlasArgs) -> anyhow::Result<()> {
         let items: Vec<(String, _)> = mechanism_list
             .iter()
             .enumerate()
-            .map(|(i, m)| (format!("M{} (chain {})", i + 1, m.chain + 1), m.matrix.clone()))
+            .map(|(i, m)| {
+                (
+                    format!("M{} (chain {})", i + 1, m.chain + 1),
+                    m.matrix.clone(),
+                )
+            })
             .collect();
-        let title = format!("Atlas: {} DOF, {} links, {} joints, {} mechanisms", spec.dof, spec.links, joints, items.len());
-        write_atomic(path, linksyn_report::atlas_sheet::atlas_sheet(&title, &items).as_bytes())?;
+        let title = format!(
+            "Atlas: {} DOF, {} links, {} joints, {} mechanisms",
+            spec.dof,
+            spec.links,
+            joints,
+            items.len()
+        );
+        write_atomic(
+            path,
+            linksyn_report::atlas_sheet::atlas_sheet(&title, &items).as_bytes(),
+        )?;
     }
 
-    let width = summary.by_assortment.keys().map(Vec::len).max().unwrap_or(1);
+    let width = summary
+        .by_assortment
+        .keys()
+        .map(Vec::len)
+        .max()
+        .unwrap_or(1);
     let pad = |a: &Vec<usize>| {
         let mut a = a.clone();
         a.resize(width, 0);
@@ -120,18 +154,62 @@ pub fn run(args: &AtlasArgs) -> anyhow::Result<()> {
             spec.dof,
             spec.links,
             joints,
-            if args.prismatic > 0 { format!("revolute and up to {} prismatic joints", args.prismatic) } else { "revolute joints".into() },
-            if spec.planar_only { "planar graphs only" } else { "planarity not required" },
-            if spec.dof >= 2 { if spec.fractionated { ", fractionated kept" } else { ", fractionated left out" } } else { "" }
+            if args.prismatic > 0 {
+                format!("revolute and up to {} prismatic joints", args.prismatic)
+            } else {
+                "revolute joints".into()
+            },
+            if spec.planar_only {
+                "planar graphs only"
+            } else {
+                "planarity not required"
+            },
+            if spec.dof >= 2 {
+                if spec.fractionated {
+                    ", fractionated kept"
+                } else {
+                    ", fractionated left out"
+                }
+            } else {
+                ""
+            }
         );
-        let names = ["binary", "ternary", "quaternary", "pentagonal", "hexagonal", "heptagonal", "octagonal"];
-        let header: Vec<String> = (0..width).map(|d| names.get(d).map_or(format!("deg{}", d + 2), |s| s.to_string())).collect();
-        println!("{}  {:>8}  {:>10}", header.iter().map(|h| format!("{h:>10}")).collect::<String>(), "chains", "mechanisms");
+        let names = [
+            "binary",
+            "ternary",
+            "quaternary",
+            "pentagonal",
+            "hexagonal",
+            "heptagonal",
+            "octagonal",
+        ];
+        let header: Vec<String> = (0..width)
+            .map(|d| {
+                names
+                    .get(d)
+                    .map_or(format!("deg{}", d + 2), |s| s.to_string())
+            })
+            .collect();
+        println!(
+            "{}  {:>8}  {:>10}",
+            header
+                .iter()
+                .map(|h| format!("{h:>11}"))
+                .collect::<String>(),
+            "chains",
+            "mechanisms"
+        );
         for (a, (c, m)) in summary.by_assortment.iter().rev() {
-            let cols: String = pad(a).iter().map(|x| format!("{x:>10}")).collect();
+            let cols: String = pad(a).iter().map(|x| format!("{x:>11}")).collect();
             println!("{cols}  {c:>8}  {m:>10}");
         }
-        println!("{:>w$}  {:>8}  {:>10}", "total", chain_list.len(), mechanism_list.len(), w = 10 * width);
+        println!(
+            "{:>w$}  {:>8}  {:>10}",
+            "total",
+            chain_list.len(),
+            mechanism_list.len(),
+            w = 11 * width
+        );
         eprintln!("enumerated in {:.1} ms", elapsed.as_secs_f64() * 1e3);
     }
     Ok(())

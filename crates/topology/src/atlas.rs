@@ -57,8 +57,9 @@ pub const MAX_ATLAS_LINKS: usize = 16;
 pub enum AtlasError {
     /// 3(N − 1) − F is odd or negative.
     #[error(
-        "no chain has {links} links and {dof} degrees of freedom: the joint count (3(N-1)-F)/2 = (3*{n1}-{dof})/2 is not a whole non-negative number"
-    , n1 = links.saturating_sub(1))]
+        "no chain has N = {links} links and F = {dof} degrees of freedom: the joint count (3(N-1)-F)/2 = (3*{n1}-{dof})/2 is not a whole non-negative number",
+        n1 = links.saturating_sub(1)
+    )]
     NoJointCount {
         /// Links asked for.
         links: usize,
@@ -72,7 +73,9 @@ pub enum AtlasError {
         links: usize,
     },
     /// Beyond the supported size.
-    #[error("{links} links is more than the atlas supports ({max}); the enumeration would not finish in useful time")]
+    #[error(
+        "{links} links is more than the atlas supports ({max}); the enumeration would not finish in useful time"
+    )]
     TooManyLinks {
         /// Links asked for.
         links: usize,
@@ -84,7 +87,12 @@ pub enum AtlasError {
 impl ChainSpec {
     /// A spec with the defaults: non-fractionated, planarity not required.
     pub fn new(dof: u32, links: usize) -> Self {
-        ChainSpec { dof, links, fractionated: false, planar_only: false }
+        ChainSpec {
+            dof,
+            links,
+            fractionated: false,
+            planar_only: false,
+        }
     }
 
     /// Number of joints J = (3(N − 1) − F)/2, or why there is none.
@@ -93,11 +101,17 @@ impl ChainSpec {
             return Err(AtlasError::TooFewLinks { links: self.links });
         }
         if self.links > MAX_ATLAS_LINKS {
-            return Err(AtlasError::TooManyLinks { links: self.links, max: MAX_ATLAS_LINKS });
+            return Err(AtlasError::TooManyLinks {
+                links: self.links,
+                max: MAX_ATLAS_LINKS,
+            });
         }
         let twice = 3 * (self.links as i64 - 1) - self.dof as i64;
         if twice < 0 || twice % 2 != 0 {
-            return Err(AtlasError::NoJointCount { links: self.links, dof: self.dof });
+            return Err(AtlasError::NoJointCount {
+                links: self.links,
+                dof: self.dof,
+            });
         }
         Ok((twice / 2) as usize)
     }
@@ -154,7 +168,11 @@ impl Assortment {
     /// runs from degree 2 to the largest degree present (degree 0 and 1 links are counted
     /// at their index too, so nothing is hidden).
     pub fn of(rows: &[u64]) -> Self {
-        let max = rows.iter().map(|r| r.count_ones() as usize).max().unwrap_or(0);
+        let max = rows
+            .iter()
+            .map(|r| r.count_ones() as usize)
+            .max()
+            .unwrap_or(0);
         let mut a = vec![0; max.max(2) + 1];
         for r in rows {
             a[r.count_ones() as usize] += 1;
@@ -187,16 +205,22 @@ impl Generator {
     /// The canonical-deletion invariant of a link: the sum over its neighbours of 16^deg,
     /// which encodes the multiset of neighbour degrees. Larger is preferred.
     fn key(rows: &[u64], v: usize) -> u64 {
-        bits(rows[v]).map(|u| 1u64 << (4 * rows[u].count_ones().min(15))).sum()
+        bits(rows[v])
+            .map(|u| 1u64 << (4 * rows[u].count_ones().min(15)))
+            .sum()
     }
 
     /// Invariant colouring for the canonical labelling: (degree, key) ranked.
     fn invariant_colours(rows: &[u64]) -> Vec<u32> {
-        let keys: Vec<(u32, u64)> = (0..rows.len()).map(|v| (rows[v].count_ones(), Self::key(rows, v))).collect();
+        let keys: Vec<(u32, u64)> = (0..rows.len())
+            .map(|v| (rows[v].count_ones(), Self::key(rows, v)))
+            .collect();
         let mut sorted = keys.clone();
         sorted.sort_unstable();
         sorted.dedup();
-        keys.iter().map(|k| sorted.binary_search(k).expect("key present") as u32).collect()
+        keys.iter()
+            .map(|k| sorted.binary_search(k).expect("key present") as u32)
+            .collect()
     }
 
     fn canonical(rows: &[u64]) -> CanonicalForm {
@@ -212,7 +236,11 @@ impl Generator {
     fn is_canonical_augmentation(rows: &[u64]) -> (bool, Option<CanonicalForm>) {
         let n = rows.len();
         let last = n - 1;
-        let min_deg = rows.iter().map(|r| r.count_ones()).min().expect("non-empty");
+        let min_deg = rows
+            .iter()
+            .map(|r| r.count_ones())
+            .min()
+            .expect("non-empty");
         if rows[last].count_ones() != min_deg {
             return (false, None);
         }
@@ -241,7 +269,9 @@ impl Generator {
         }
         let form = Self::canonical(rows);
         let pos = form.positions();
-        let m = bits(candidates).min_by_key(|&v| pos[v]).expect("candidates non-empty");
+        let m = bits(candidates)
+            .min_by_key(|&v| pos[v])
+            .expect("candidates non-empty");
         (form.orbit[m] == form.orbit[last], Some(form))
     }
 
@@ -263,7 +293,10 @@ impl Generator {
         for g in &form.generators {
             for a in 0..n {
                 for b in a + 1..n {
-                    let (x, y) = (find(&mut parent, idx(a, b)), find(&mut parent, idx(g[a], g[b])));
+                    let (x, y) = (
+                        find(&mut parent, idx(a, b)),
+                        find(&mut parent, idx(g[a], g[b])),
+                    );
                     if x != y {
                         let (lo, hi) = (x.min(y), x.max(y));
                         parent[hi] = lo;
@@ -303,13 +336,20 @@ impl Generator {
             rows.push(s);
             // Deficiency: links still short of two joints need future joints.
             if !last_level {
-                let deficit: usize = rows.iter().map(|r| 2usize.saturating_sub(r.count_ones() as usize)).sum();
+                let deficit: usize = rows
+                    .iter()
+                    .map(|r| 2usize.saturating_sub(r.count_ones() as usize))
+                    .sum();
                 if deficit > self.j - edges {
                     continue;
                 }
             }
             // The new link must be of minimum degree (cheap part of the canonical test).
-            let min_deg = rows.iter().map(|r| r.count_ones()).min().expect("non-empty");
+            let min_deg = rows
+                .iter()
+                .map(|r| r.count_ones())
+                .min()
+                .expect("non-empty");
             if d as u32 != min_deg {
                 continue;
             }
@@ -358,13 +398,24 @@ impl Generator {
 /// `BENCHMARKS.md`). Runs in parallel over the subtrees of the generation tree.
 pub fn chains(spec: ChainSpec) -> Result<Vec<Chain>, AtlasError> {
     let j = spec.joints()?;
-    let generator = Generator { spec, n: spec.links, j };
-    let root = Node { rows: vec![0], edges: 0, game: PebbleGame::new(1) };
+    let generator = Generator {
+        spec,
+        n: spec.links,
+        j,
+    };
+    let root = Node {
+        rows: vec![0],
+        edges: 0,
+        game: PebbleGame::new(1),
+    };
     // Breadth-first to a level with enough subtrees for the threads, then depth-first.
     let mut frontier = vec![root];
     let split_level = (spec.links / 2).max(1);
     while frontier.first().is_some_and(|f| f.rows.len() < split_level) {
-        frontier = frontier.iter().flat_map(|f| generator.children(f)).collect();
+        frontier = frontier
+            .iter()
+            .flat_map(|f| generator.children(f))
+            .collect();
     }
     let found: Vec<Vec<u64>> = frontier
         .into_par_iter()
@@ -376,7 +427,11 @@ pub fn chains(spec: ChainSpec) -> Result<Vec<Chain>, AtlasError> {
         .flatten()
         .collect();
     let mut chains: Vec<Chain> = found.par_iter().map(|rows| canonical_chain(rows)).collect();
-    chains.sort_by(|a, b| b.assortment().0[2].cmp(&a.assortment().0[2]).then_with(|| a.code.cmp(&b.code)));
+    chains.sort_by(|a, b| {
+        b.assortment().0[2]
+            .cmp(&a.assortment().0[2])
+            .then_with(|| a.code.cmp(&b.code))
+    });
     Ok(chains)
 }
 
@@ -402,8 +457,16 @@ fn canonical_chain(rows: &[u64]) -> Chain {
         *e = (*e).min(v);
     }
     let orbit = orbit.iter().map(|o| min_of[o]).collect();
-    debug_assert_eq!(canon.iter().map(|r| r.count_ones()).sum::<u32>(), rows.iter().map(|r| r.count_ones()).sum());
-    Chain { rows: canon, code: form.code, orbit, group_order: form.group_order }
+    debug_assert_eq!(
+        canon.iter().map(|r| r.count_ones()).sum::<u32>(),
+        rows.iter().map(|r| r.count_ones()).sum()
+    );
+    Chain {
+        rows: canon,
+        code: form.code,
+        orbit,
+        group_order: form.group_order,
+    }
 }
 
 /// A mechanism of the atlas: a chain with a ground link (and joint types).
@@ -449,10 +512,16 @@ pub fn mechanisms(chains: &[Chain], typing: JointTyping) -> Vec<Mechanism> {
                 for typed in joint_typings(&base, typing) {
                     let form = typed.canonical_form();
                     let positions = form.positions();
-                    found.entry(form.code).or_insert_with(|| typed.permuted(&positions));
+                    found
+                        .entry(form.code)
+                        .or_insert_with(|| typed.permuted(&positions));
                 }
             }
-            found.into_iter().map(move |(code, matrix)| Mechanism { chain: ci, matrix, code })
+            found.into_iter().map(move |(code, matrix)| Mechanism {
+                chain: ci,
+                matrix,
+                code,
+            })
         })
         .collect()
 }
@@ -505,7 +574,9 @@ pub fn joint_types_admissible(t: &TypeMatrix) -> bool {
         }
     }
     // A revolute joint inside one prismatic tree closes a loop with one revolute joint.
-    t.edges().into_iter().all(|(u, v, j)| j == JointType::Prismatic || find(&mut parent, u) != find(&mut parent, v))
+    t.edges()
+        .into_iter()
+        .all(|(u, v, j)| j == JointType::Prismatic || find(&mut parent, u) != find(&mut parent, v))
 }
 
 /// Summary counts of an atlas, by link assortment.
@@ -520,7 +591,10 @@ impl AtlasSummary {
     pub fn new(chains: &[Chain], mechanisms: &[Mechanism]) -> Self {
         let mut s = AtlasSummary::default();
         for c in chains {
-            s.by_assortment.entry(c.assortment().from_binary().to_vec()).or_default().0 += 1;
+            s.by_assortment
+                .entry(c.assortment().from_binary().to_vec())
+                .or_default()
+                .0 += 1;
         }
         for m in mechanisms {
             let a = chains[m.chain].assortment().from_binary().to_vec();
@@ -560,8 +634,14 @@ mod tests {
         assert!(joint_types_admissible(&t));
         t.add_joint(0, 1, JointType::Prismatic);
         t.add_joint(1, 2, JointType::Prismatic);
-        assert!(joint_types_admissible(&t), "RPPR-like: two revolute joints left");
+        assert!(
+            joint_types_admissible(&t),
+            "RPPR-like: two revolute joints left"
+        );
         t.add_joint(2, 3, JointType::Prismatic);
-        assert!(!joint_types_admissible(&t), "one revolute joint in the loop");
+        assert!(
+            !joint_types_admissible(&t),
+            "one revolute joint in the loop"
+        );
     }
 }

@@ -1,0 +1,100 @@
+//! End-to-end tests of the `linksyn` binary: its JSON contracts, files and errors.
+
+use std::collections::HashSet;
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+use linksyn_topology::{ChainSpec, JointTyping, LinkType, TypeMatrix, chains, graph6, mechanisms};
+
+fn linksyn(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_linksyn")).args(args).output().expect("run linksyn")
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("linksyn-cli-test-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// The atlas JSON contract: one object with dof, links, joints, chains, mechanisms.
+#[test]
+fn atlas_json_contract() {
+    for (links, chains_n, mechs) in [(4, 1, 1), (6, 2, 5), (8, 16, 71)] {
+        let out = linksyn(&["atlas", "--dof", "1", "--links", &links.to_string(), "--json"]);
+        assert!(out.status.success());
+        let stdout = String::from_utf8(out.stdout).unwrap();
+        assert_eq!(stdout.trim().lines().count(), 1, "exactly one JSON object");
+        let v: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+        assert_eq!(v["dof"], 1);
+        assert_eq!(v["links"], links);
+        assert_eq!(v["joints"], (3 * (links - 1) - 1) / 2);
+        assert_eq!(v["chains"], chains_n);
+        assert_eq!(v["mechanisms"], mechs);
+    }
+}
+
+#[test]
+fn atlas_table_lists_assortments_and_totals() {
+    let out = linksyn(&["atlas", "--links", "8"]);
+    let s = String::from_utf8(out.stdout).unwrap();
+    assert!(s.contains("quaternary"));
+    let total = s.lines().find(|l| l.trim_start().starts_with("total")).unwrap();
+    assert_eq!(total.split_whitespace().collect::<Vec<_>>(), vec!["total", "16", "71"]);
+}
+
+/// graph6 files decode to the atlas, and mechanisms carry the ground as vertex 0.
+#[test]
+fn atlas_graph6_files() {
+    let dir = scratch("g6");
+    let (c, m) = (dir.join("chains.g6"), dir.join("mechs.g6"));
+    let out = linksyn(&[
+        "atlas",
+        "--links",
+        "8",
+        "--graph6",
+        c.to_str().unwrap(),
+        "--mechanisms-graph6",
+        m.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let chain_list = chains(ChainSpec::new(1, 8)).unwrap();
+    let expected: HashSet<_> = mechanisms(&chain_list, JointTyping::RevoluteOnly).into_iter().map(|m| m.code).collect();
+    let text = std::fs::read_to_string(&m).unwrap();
+    let mut got = HashSet::new();
+    for line in text.lines() {
+        let mut t = TypeMatrix::from_rows(&graph6::decode(line).unwrap());
+        t.set_link(0, LinkType::Ground);
+        got.insert(t.canonical_code());
+    }
+    assert_eq!(text.lines().count(), 71);
+    assert_eq!(got, expected);
+    let chains_text = std::fs::read_to_string(&c).unwrap();
+    let codes: HashSet<_> = chains_text
+        .lines()
+        .map(|l| TypeMatrix::from_rows(&graph6::decode(l).unwrap()).canonical_code())
+        .collect();
+    assert_eq!(codes.len(), 16);
+}
+
+#[test]
+fn atlas_svg_draws_every_mechanism() {
+    let dir = scratch("svg");
+    let f = dir.join("atlas.svg");
+    assert!(linksyn(&["atlas", "--links", "6", "--svg", f.to_str().unwrap()]).status.success());
+    let svg = std::fs::read_to_string(&f).unwrap();
+    assert!(svg.starts_with("<svg"));
+    for i in 1..=5 {
+        assert!(svg.contains(&format!(">M{i} (chain")), "caption of M{i}");
+    }
+}
+
+#[test]
+fn atlas_refuses_impossible_requests_with_exit_code_2() {
+    let out = linksyn(&["atlas", "--links", "7", "--dof", "1"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(err.contains("no chain has N = 7 links"), "{err}");
+    let out = linksyn(&["atlas", "--links", "30"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8(out.stderr).unwrap().contains("more than the atlas supports"));
+}
