@@ -17,7 +17,10 @@ pub fn atlas_sheet(title: &str, items: &[(String, TypeMatrix)]) -> String {
     let mut svg = Svg::new(width.max(360.0), 40.0 + CELL * rows_of_cells as f64);
     svg.text(width.max(360.0) / 2.0, 24.0, 16.0, title);
     for (i, (caption, t)) in items.iter().enumerate() {
-        let (cx, cy) = ((i % COLUMNS) as f64 * CELL, 40.0 + (i / COLUMNS) as f64 * CELL);
+        let (cx, cy) = (
+            (i % COLUMNS) as f64 * CELL,
+            40.0 + (i / COLUMNS) as f64 * CELL,
+        );
         draw_graph(&mut svg, t, cx + 15.0, cy + 8.0, CELL - 30.0, CELL - 38.0);
         svg.text(cx + CELL / 2.0, cy + CELL - 10.0, 10.0, caption);
     }
@@ -27,7 +30,10 @@ pub fn atlas_sheet(title: &str, items: &[(String, TypeMatrix)]) -> String {
 /// Draws a typed graph in the box (x, y, w, h): links as dots, the ground as a black
 /// square, joints as lines (prismatic joints dashed).
 pub fn draw_graph(svg: &mut Svg, t: &TypeMatrix, x: f64, y: f64, w: f64, h: f64) {
-    let p: Vec<(f64, f64)> = spring_layout(t.rows()).into_iter().map(|(u, v)| (x + u * w, y + v * h)).collect();
+    let p: Vec<(f64, f64)> = spring_layout(t.rows())
+        .into_iter()
+        .map(|(u, v)| (x + u * w, y + v * h))
+        .collect();
     for (u, v, j) in t.edges() {
         let style = match j {
             linksyn_topology::JointType::Revolute => r#"stroke="black" stroke-width="1.5""#,
@@ -39,7 +45,12 @@ pub fn draw_graph(svg: &mut Svg, t: &TypeMatrix, x: f64, y: f64, w: f64, h: f64)
         if t.link(v) == LinkType::Ground {
             svg.rect(p[v].0 - 5.0, p[v].1 - 5.0, 10.0, 10.0, r#"fill="black""#);
         } else {
-            svg.circle(p[v].0, p[v].1, 4.0, r#"fill="white" stroke="black" stroke-width="1.5""#);
+            svg.circle(
+                p[v].0,
+                p[v].1,
+                4.0,
+                r#"fill="white" stroke="black" stroke-width="1.5""#,
+            );
         }
     }
 }
@@ -53,7 +64,11 @@ mod tests {
         let mut t = TypeMatrix::from_rows(&[0b0110, 0b1001, 0b1001, 0b0110]);
         t.set_link(0, LinkType::Ground);
         let s = atlas_sheet("four-bar", &[("M1".into(), t.clone()), ("M2".into(), t)]);
-        assert_eq!(s.matches("<rect x=").count(), 2, "one ground square per drawing");
+        assert_eq!(
+            s.matches("<rect x=").count(),
+            2,
+            "one ground square per drawing"
+        );
         assert_eq!(s.matches("<line").count(), 8);
         assert_eq!(s.matches("<circle").count(), 6);
         assert!(s.contains(">M2</text>"));

@@ -66,7 +66,14 @@ pub fn normalise(p: &[(f64, f64)]) -> Vec<(f64, f64)> {
     }
     let s = (x1 - x0).max(y1 - y0).max(1e-9);
     let (cx, cy) = ((x1 - x0) / s, (y1 - y0) / s);
-    p.iter().map(|&(x, y)| ((x - x0) / s + (1.0 - cx) / 2.0, (y - y0) / s + (1.0 - cy) / 2.0)).collect()
+    p.iter()
+        .map(|&(x, y)| {
+            (
+                (x - x0) / s + (1.0 - cx) / 2.0,
+                (y - y0) / s + (1.0 - cy) / 2.0,
+            )
+        })
+        .collect()
 }
 
 #[cfg(test)]
@@ -78,7 +85,10 @@ mod tests {
         let rows = [0b0110, 0b1001, 0b1001, 0b0110];
         let a = spring_layout(&rows);
         assert_eq!(a, spring_layout(&rows));
-        assert!(a.iter().all(|&(x, y)| (0.0..=1.0).contains(&x) && (0.0..=1.0).contains(&y)));
+        assert!(
+            a.iter()
+                .all(|&(x, y)| (0.0..=1.0).contains(&x) && (0.0..=1.0).contains(&y))
+        );
         // Distinct vertices get distinct places.
         for i in 0..4 {
             for j in i + 1..4 {

@@ -18,18 +18,29 @@ pub fn num(x: f64) -> String {
     let r = (x * 100.0).round() / 100.0;
     let s = format!("{r:.2}");
     let s = s.trim_end_matches('0').trim_end_matches('.');
-    if s == "-0" { "0".to_string() } else { s.to_string() }
+    if s == "-0" {
+        "0".to_string()
+    } else {
+        s.to_string()
+    }
 }
 
 /// Escapes text for XML content and attributes.
 pub fn escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
 }
 
 impl Svg {
     /// An empty document of the given size.
     pub fn new(width: f64, height: f64) -> Self {
-        Svg { width, height, body: String::new() }
+        Svg {
+            width,
+            height,
+            body: String::new(),
+        }
     }
 
     /// A line segment.
@@ -46,7 +57,13 @@ impl Svg {
 
     /// A circle.
     pub fn circle(&mut self, cx: f64, cy: f64, r: f64, style: &str) {
-        let _ = writeln!(self.body, r#"<circle cx="{}" cy="{}" r="{}" {style}/>"#, num(cx), num(cy), num(r));
+        let _ = writeln!(
+            self.body,
+            r#"<circle cx="{}" cy="{}" r="{}" {style}/>"#,
+            num(cx),
+            num(cy),
+            num(r)
+        );
     }
 
     /// An axis-aligned rectangle.
@@ -63,8 +80,15 @@ impl Svg {
 
     /// A closed polygon.
     pub fn polygon(&mut self, points: &[(f64, f64)], style: &str) {
-        let pts: Vec<String> = points.iter().map(|(x, y)| format!("{},{}", num(*x), num(*y))).collect();
-        let _ = writeln!(self.body, r#"<polygon points="{}" {style}/>"#, pts.join(" "));
+        let pts: Vec<String> = points
+            .iter()
+            .map(|(x, y)| format!("{},{}", num(*x), num(*y)))
+            .collect();
+        let _ = writeln!(
+            self.body,
+            r#"<polygon points="{}" {style}/>"#,
+            pts.join(" ")
+        );
     }
 
     /// Text anchored at its middle.
