@@ -61,7 +61,10 @@ use crate::bits::{MAX_VERTICES, bit, bits, low_mask};
 /// O(n³) word operations in the worst case; see the [module documentation](self).
 pub fn is_planar(rows: &[u64]) -> bool {
     let n = rows.len();
-    assert!(n <= MAX_VERTICES, "planarity test supports at most {MAX_VERTICES} vertices");
+    assert!(
+        n <= MAX_VERTICES,
+        "planarity test supports at most {MAX_VERTICES} vertices"
+    );
     let all = low_mask(n);
     let mut g = [0u64; MAX_VERTICES];
     for (v, &r) in rows.iter().enumerate() {
@@ -84,7 +87,10 @@ pub fn is_planar(rows: &[u64]) -> bool {
             blocks.visit(v, usize::MAX);
         }
     }
-    blocks.found.iter().all(|&block| passes_counts(&g, block) && block_is_planar(&g, block))
+    blocks
+        .found
+        .iter()
+        .all(|&block| passes_counts(&g, block) && block_is_planar(&g, block))
 }
 
 /// Deletes vertices of degree ≤ 1 and suppresses vertices of degree 2 until none is left;
@@ -116,7 +122,10 @@ fn reduce(g: &mut [u64; MAX_VERTICES], mut alive: u64) -> u64 {
 
 /// Number of edges with both ends in `verts`.
 fn edges_within(g: &[u64; MAX_VERTICES], verts: u64) -> u32 {
-    bits(verts).map(|v| (g[v] & verts).count_ones()).sum::<u32>() / 2
+    bits(verts)
+        .map(|v| (g[v] & verts).count_ones())
+        .sum::<u32>()
+        / 2
 }
 
 /// The Euler bound e ≤ 3v − 6 on the subgraph induced by `verts` (vacuous below 3 vertices).
@@ -333,7 +342,13 @@ fn component(g: &[u64; MAX_VERTICES], start: usize, allowed: u64) -> u64 {
 /// attachment a, into the component, and by breadth-first search to the first vertex that
 /// sees another attachment b. The block is biconnected, so the component has at least two
 /// attachments and such a path exists.
-fn fragment_path(g: &[u64; MAX_VERTICES], verts: u64, comp: u64, att: u64, h_verts: u64) -> Vec<u8> {
+fn fragment_path(
+    g: &[u64; MAX_VERTICES],
+    verts: u64,
+    comp: u64,
+    att: u64,
+    h_verts: u64,
+) -> Vec<u8> {
     let a = att.trailing_zeros() as usize;
     let start = (g[a] & comp).trailing_zeros() as usize;
     let others = h_verts & verts & !bit(a);
@@ -371,14 +386,24 @@ fn fragment_path(g: &[u64; MAX_VERTICES], verts: u64, comp: u64, att: u64, h_ver
 fn split_face(face: &[u8], p: &[u8]) -> (Vec<u8>, Vec<u8>) {
     let (a, b) = (p[0], p[p.len() - 1]);
     let len = face.len();
-    let ia = face.iter().position(|&x| x == a).expect("path start on the face");
-    let ib = face.iter().position(|&x| x == b).expect("path end on the face");
+    let ia = face
+        .iter()
+        .position(|&x| x == a)
+        .expect("path start on the face");
+    let ib = face
+        .iter()
+        .position(|&x| x == b)
+        .expect("path end on the face");
     let interior = &p[1..p.len() - 1];
     // a … b along the face, then back to a through the path reversed.
-    let mut f1: Vec<u8> = (0..=(ib + len - ia) % len).map(|k| face[(ia + k) % len]).collect();
+    let mut f1: Vec<u8> = (0..=(ib + len - ia) % len)
+        .map(|k| face[(ia + k) % len])
+        .collect();
     f1.extend(interior.iter().rev());
     // b … a along the face, then back to b through the path.
-    let mut f2: Vec<u8> = (0..=(ia + len - ib) % len).map(|k| face[(ib + k) % len]).collect();
+    let mut f2: Vec<u8> = (0..=(ia + len - ib) % len)
+        .map(|k| face[(ib + k) % len])
+        .collect();
     f2.extend(interior.iter());
     (f1, f2)
 }
@@ -430,7 +455,9 @@ mod tests {
         let mut g = [0u64; MAX_VERTICES];
         g[..6].copy_from_slice(&rows);
         assert!(!block_is_planar(&g, low_mask(6)));
-        let k5: Vec<(usize, usize)> = (0..5).flat_map(|a| (a + 1..5).map(move |b| (a, b))).collect();
+        let k5: Vec<(usize, usize)> = (0..5)
+            .flat_map(|a| (a + 1..5).map(move |b| (a, b)))
+            .collect();
         let rows = rows_of(5, &k5);
         g[..5].copy_from_slice(&rows);
         g[5] = 0;
