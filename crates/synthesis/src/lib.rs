@@ -1,1 +1,15 @@
-//! placeholder
+//! # linksyn-synthesis
+//!
+//! The designer's side of the synthesis: the problem file and its validated model
+//! ([`problem`]), and the initial graph G_ini built from it ([`initial_graph`], the paper's
+//! step T3, eqs. 1, 2 and 6). Number synthesis over the atlas, decomposition into single
+//! open chains and sizing build on these.
+//!
+//! Pipeline position: atlas → **problem → initial graph** → number synthesis → decomposition
+//! → sizing → motion → report.
+
+pub mod initial_graph;
+pub mod problem;
+
+pub use initial_graph::InitialGraph;
+pub use problem::{Problem, ProblemError, Warning, load, parse};

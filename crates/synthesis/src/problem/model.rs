@@ -1,0 +1,309 @@
+//! The validated problem: plain structs with named fields, angles in radians.
+//!
+//! A [`Problem`] is only ever built by [`super::parse`] / [`super::load`], which check every
+//! invariant documented here; code downstream may rely on them without re-checking.
+
+use linksyn_topology::{JointType, LinkType};
+
+use super::geometry::{self, Point};
+
+/// A designer's synthesis problem (the paper's steps T1 and T2): prescribed parts, their
+/// kinematic tasks, the allowed space, the atlas and the topological constraints, and the
+/// sizing settings.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Problem {
+    /// Short name of the problem (used in reports and file names).
+    pub name: String,
+    /// Length unit of every coordinate (informative only, e.g. `"m"`).
+    pub units: String,
+    /// Number of precision positions n_pp, in 2..=5.
+    pub precision_positions: usize,
+    /// Prescribed bodies, in file order. Exactly one has [`BodyRole::Ground`]; ids are unique
+    /// among bodies and joints.
+    pub bodies: Vec<Body>,
+    /// Prescribed joints, in file order. Each joins two distinct known bodies; no two join the
+    /// same pair.
+    pub joints: Vec<Joint>,
+    /// The allowed space A: a simple polygon (at least three distinct vertices, no crossing
+    /// edges), in file order (either orientation). `None` when the file has no
+    /// `[allowed_space]`: then there is no space constraint.
+    pub allowed_space: Option<Vec<Point>>,
+    /// The topological design space.
+    pub atlas: AtlasSettings,
+    /// Constraints of the number synthesis (section 3.2).
+    pub constraints: Constraints,
+    /// Genetic-algorithm settings of the initial sizing (section 4.2, defaults of 6.2).
+    pub sizing: SizingSettings,
+}
+
+/// A prescribed part: a vertex of the initial graph G_ini.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Body {
+    /// The paper's element id, also the vertex label in G_ini.
+    pub id: u32,
+    /// Human name ("flap").
+    pub name: String,
+    /// What the body is for.
+    pub role: BodyRole,
+    /// Lower bound on the body's degree (number of joints) in a solution, eq. (9). `None`:
+    /// only the degree it already has in G_ini. Never above `deg_max`.
+    pub deg_min: Option<usize>,
+    /// Upper bound on the degree, eq. (9). `None`: no bound beyond the atlas. Never below the
+    /// degree in G_ini or `deg_min`.
+    pub deg_max: Option<usize>,
+}
+
+/// The role of a prescribed body.
+#[derive(Clone, Debug, PartialEq)]
+pub enum BodyRole {
+    /// The frame (link type 0).
+    Ground,
+    /// A body with a path-following or rigid-body-guidance task.
+    Guided(GuidedTask),
+    /// A one-node body carrying an input joint (section 3.1.1), e.g. the actuator's crank.
+    Actuator {
+        /// Prescribed timing: rotations of the actuator (radians, relative to the reference
+        /// position), one per precision position; `None` when the timing is free.
+        rotations: Option<Vec<f64>>,
+    },
+    /// A prescribed rigid body without a task of its own.
+    Part,
+}
+
+/// The kinematic task of a guided body: its guided node passes through the prescribed
+/// positions (path following) and, for rigid-body guidance, the body has the prescribed
+/// rotations.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GuidedTask {
+    /// Name of the guided node ("N1").
+    pub node: String,
+    /// Absolute coordinates of the guided node in the reference position.
+    pub reference: Point,
+    /// Displacements of the guided node from the reference, one per precision position
+    /// (exactly `precision_positions` of them; the first is normally zero).
+    pub displacements: Vec<Point>,
+    /// Rotations of the body relative to the reference position, radians, one per precision
+    /// position: rigid-body guidance. `None`: path following.
+    pub rotations: Option<Vec<f64>>,
+    /// Lower bound of the graph distance from the ground, eq. (10); default 2.
+    pub d_min: usize,
+    /// Upper bound of the graph distance from the ground, eq. (10); default
+    /// max(d_min, n_pp − 1).
+    pub d_max: usize,
+}
+
+impl GuidedTask {
+    /// Whether the task prescribes rotations (rigid-body guidance) or not (path following).
+    pub fn is_rigid_body_guidance(&self) -> bool {
+        self.rotations.is_some()
+    }
+
+    /// Absolute positions of the guided node: reference + displacement, per position.
+    pub fn positions(&self) -> Vec<Point> {
+        self.displacements
+            .iter()
+            .map(|d| [self.reference[0] + d[0], self.reference[1] + d[1]])
+            .collect()
+    }
+}
+
+impl Body {
+    /// The link type of the body's vertex in T_ini.
+    pub fn link_type(&self) -> LinkType {
+        match self.role {
+            BodyRole::Ground => LinkType::Ground,
+            _ => LinkType::Rigid,
+        }
+    }
+
+    /// The task, for a guided body.
+    pub fn task(&self) -> Option<&GuidedTask> {
+        match &self.role {
+            BodyRole::Guided(t) => Some(t),
+            _ => None,
+        }
+    }
+
+    /// Whether this is the ground.
+    pub fn is_ground(&self) -> bool {
+        matches!(self.role, BodyRole::Ground)
+    }
+}
+
+/// A prescribed joint: an edge of G_ini.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Joint {
+    /// The paper's element id (shares the id space of the bodies).
+    pub id: u32,
+    /// Human name ("E4").
+    pub name: String,
+    /// Joint type.
+    pub kind: JointType,
+    /// The ids of the two bodies it joins (distinct, both prescribed bodies).
+    pub bodies: [u32; 2],
+    /// Absolute coordinates of the joint in the reference position.
+    pub location: Point,
+    /// Whether the joint is an input (motorised).
+    pub is_input: bool,
+}
+
+/// The atlas of mechanisms to search (step T2).
+#[derive(Clone, Debug, PartialEq)]
+pub struct AtlasSettings {
+    /// The named atlas, if the file used one (`"RigidOneDofR"`).
+    pub name: Option<String>,
+    /// Degrees of freedom F of the mechanisms.
+    pub dof: u32,
+    /// Largest number of links N (3(N − 1) − F even and non-negative, N ≤ 12).
+    pub max_links: usize,
+    /// The admitted joint types (revolute always among them).
+    pub joint_types: Vec<JointType>,
+}
+
+/// The named atlases the file may ask for: name, DOF, joint types. All have rigid links.
+pub const NAMED_ATLASES: &[(&str, u32, &[JointType])] = &[
+    ("RigidOneDofR", 1, &[JointType::Revolute]),
+    ("RigidTwoDofR", 2, &[JointType::Revolute]),
+    ("RigidThreeDofR", 3, &[JointType::Revolute]),
+    (
+        "RigidOneDofRP",
+        1,
+        &[JointType::Revolute, JointType::Prismatic],
+    ),
+    (
+        "RigidTwoDofRP",
+        2,
+        &[JointType::Revolute, JointType::Prismatic],
+    ),
+];
+
+/// Constraints of the number synthesis beyond the degree and distance bounds.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Constraints {
+    /// Pairs of body ids that may not be joined directly (e.g. flap and tab, section 2.2).
+    /// Each pair has two distinct known bodies, sorted (`[low, high]`), not already joined.
+    pub forbidden_joints: Vec<[u32; 2]>,
+    /// Drop an occurrence that contains an earlier kept one (section 3.2, constraint 5).
+    pub pseudo_isomorphism: bool,
+    /// Stop after this many feasible occurrences; `None`: no limit.
+    pub max_occurrences: Option<usize>,
+}
+
+impl Default for Constraints {
+    fn default() -> Self {
+        Constraints {
+            forbidden_joints: Vec::new(),
+            pseudo_isomorphism: true,
+            max_occurrences: None,
+        }
+    }
+}
+
+/// Genetic-algorithm settings of the initial sizing; defaults are those of section 6.2.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SizingSettings {
+    /// Seed of the random generator (runs are reproducible).
+    pub seed: u64,
+    /// Individuals per design variable (population = this × number of variables); 10.
+    pub individuals_per_variable: usize,
+    /// Generations; 120.
+    pub generations: usize,
+    /// Crossover probability, in [0, 1]; 0.5.
+    pub crossover: f64,
+    /// Mutation probability, in [0, 1]; 0.01.
+    pub mutation: f64,
+    /// Penalty λ_max for an individual without a solution (section 4.2); 1000.
+    pub lambda_max: f64,
+}
+
+impl Default for SizingSettings {
+    fn default() -> Self {
+        SizingSettings {
+            seed: 1,
+            individuals_per_variable: 10,
+            generations: 120,
+            crossover: 0.5,
+            mutation: 0.01,
+            lambda_max: 1000.0,
+        }
+    }
+}
+
+impl Problem {
+    /// The body with the given id.
+    pub fn body(&self, id: u32) -> Option<&Body> {
+        self.bodies.iter().find(|b| b.id == id)
+    }
+
+    /// The joint with the given id.
+    pub fn joint(&self, id: u32) -> Option<&Joint> {
+        self.joints.iter().find(|j| j.id == id)
+    }
+
+    /// The ground body (there is exactly one).
+    pub fn ground(&self) -> &Body {
+        self.bodies
+            .iter()
+            .find(|b| b.is_ground())
+            .expect("a validated problem has a ground")
+    }
+
+    /// The guided bodies, in order of their ids.
+    pub fn guided_bodies(&self) -> Vec<&Body> {
+        let mut g: Vec<&Body> = self.bodies.iter().filter(|b| b.task().is_some()).collect();
+        g.sort_by_key(|b| b.id);
+        g
+    }
+
+    /// Absolute coordinates of the guided node of `body` at every precision position
+    /// (reference + displacement); empty if the body has no task.
+    pub fn guided_positions(&self, body: &Body) -> Vec<Point> {
+        body.task().map(GuidedTask::positions).unwrap_or_default()
+    }
+
+    /// Every node the problem defines: the guided nodes at every precision position, the
+    /// prescribed joints' locations and the vertices of the allowed-space polygon.
+    pub fn defined_nodes(&self) -> Vec<Point> {
+        let mut nodes: Vec<Point> = Vec::new();
+        for b in &self.bodies {
+            nodes.extend(self.guided_positions(b));
+        }
+        nodes.extend(self.joints.iter().map(|j| j.location));
+        if let Some(poly) = &self.allowed_space {
+            nodes.extend(poly.iter().copied());
+        }
+        nodes
+    }
+
+    /// The characteristic length C_H of section 4.2: the diagonal of the bounding box of "all
+    /// nodes defined in the initial problem". We read those as [`Problem::defined_nodes`]:
+    /// the guided nodes at **every** precision position (not only the reference one, since the
+    /// mechanism has to reach them all), the prescribed joints' locations, and the vertices of
+    /// the allowed-space polygon (the region the mechanism may use). Never zero for a valid
+    /// problem with an allowed space; 0 only if all nodes coincide.
+    pub fn characteristic_length(&self) -> f64 {
+        geometry::bounding_box_diagonal(&self.defined_nodes())
+    }
+
+    /// The minimal length of link dimensions L_min = C_H / 10 (section 4.2).
+    pub fn l_min(&self) -> f64 {
+        self.characteristic_length() / 10.0
+    }
+
+    /// The largest id in use by a body or a joint; new vertices of a synthesised mechanism
+    /// are labelled from `max_id() + 1` on (the paper labels them 5, 6, 7, 8 because 4 is the
+    /// joint E4).
+    pub fn max_id(&self) -> u32 {
+        self.bodies
+            .iter()
+            .map(|b| b.id)
+            .chain(self.joints.iter().map(|j| j.id))
+            .max()
+            .unwrap_or(0)
+    }
+
+    /// The input joints.
+    pub fn input_joints(&self) -> Vec<&Joint> {
+        self.joints.iter().filter(|j| j.is_input).collect()
+    }
+}

@@ -1,0 +1,475 @@
+//! Checks across fields: unique ids, exactly one ground, joints and constraints naming known
+//! bodies, contradictory bounds, the allowed-space polygon; and the warnings.
+
+use std::collections::{HashMap, VecDeque};
+
+use super::error::{ErrorKind, ProblemError, Warning, WithHelp};
+use super::geometry::{self, PolygonDefect};
+use super::model::{BodyRole, Problem};
+use super::reader::Ctx;
+
+/// Checks `p` as read from the document of `ctx`; returns the warnings.
+pub(crate) fn validate(ctx: &Ctx<'_>, p: &mut Problem) -> Result<Vec<Warning>, ProblemError> {
+    ids(ctx, p)?;
+    ground(ctx, p)?;
+    joints(ctx, p)?;
+    bodies(ctx, p)?;
+    forbidden(ctx, p)?;
+    if let Some(poly) = &p.allowed_space {
+        polygon(ctx, poly)?;
+    }
+    Ok(warnings(ctx, p))
+}
+
+fn line_of(ctx: &Ctx<'_>, path: &str) -> usize {
+    ctx.src.location(ctx.spans.get(path).start).line
+}
+
+fn ids(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
+    let mut seen: HashMap<u32, (String, String)> = HashMap::new();
+    let elements = p
+        .bodies
+        .iter()
+        .enumerate()
+        .map(|(i, b)| (b.id, format!("bodies[{i}]"), format!("body {:?}", b.name)))
+        .chain(
+            p.joints
+                .iter()
+                .enumerate()
+                .map(|(i, j)| (j.id, format!("joints[{i}]"), format!("joint {:?}", j.name))),
+        );
+    for (id, path, what) in elements {
+        if let Some((first_path, first_what)) = seen.get(&id) {
+            return Err(ctx
+                .err_at(
+                    &format!("{path}.id"),
+                    ErrorKind::DuplicateId,
+                    format!(
+                        "duplicate id {id}: already used by {first_what} ({first_path}, line {}); \
+                         bodies and joints share one id space",
+                        line_of(ctx, &format!("{first_path}.id"))
+                    ),
+                )
+                .with_help(format!(
+                    "give {what} an id not in use, e.g. {}",
+                    p.max_id() + 1
+                )));
+        }
+        seen.insert(id, (path, what));
+    }
+    Ok(())
+}
+
+fn ground(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
+    let grounds: Vec<usize> = (0..p.bodies.len())
+        .filter(|&i| p.bodies[i].is_ground())
+        .collect();
+    match grounds.as_slice() {
+        [] => Err(ctx.err_at(
+            "bodies",
+            ErrorKind::Ground,
+            "no body has role \"ground\": exactly one ground (the frame) is required",
+        )),
+        [_] => Ok(()),
+        [first, second, ..] => Err(ctx.err_at(
+            &format!("bodies[{second}].role"),
+            ErrorKind::Ground,
+            format!(
+                "a second ground: body {:?} (bodies[{first}], line {}) is already the ground; \
+                 exactly one is allowed",
+                p.bodies[*first].name,
+                line_of(ctx, &format!("bodies[{first}]"))
+            ),
+        )),
+    }
+}
+
+fn body_list(p: &Problem) -> String {
+    let mut ids: Vec<u32> = p.bodies.iter().map(|b| b.id).collect();
+    ids.sort();
+    ids.iter()
+        .map(u32::to_string)
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+fn joints(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
+    let mut pairs: HashMap<[u32; 2], usize> = HashMap::new();
+    for (i, j) in p.joints.iter().enumerate() {
+        for (k, b) in j.bodies.iter().enumerate() {
+            if p.body(*b).is_none() {
+                return Err(ctx.err_at(
+                    &format!("joints[{i}].bodies[{k}]"),
+                    ErrorKind::UnknownBody,
+                    format!(
+                        "joint {:?} names body {b}, but no body has that id (bodies: {})",
+                        j.name,
+                        body_list(p)
+                    ),
+                ));
+            }
+        }
+        if j.bodies[0] == j.bodies[1] {
+            return Err(ctx.err_at(
+                &format!("joints[{i}].bodies"),
+                ErrorKind::InvalidValue,
+                format!(
+                    "expected two different bodies, found body {} twice",
+                    j.bodies[0]
+                ),
+            ));
+        }
+        let key = [j.bodies[0].min(j.bodies[1]), j.bodies[0].max(j.bodies[1])];
+        if let Some(first) = pairs.insert(key, i) {
+            return Err(ctx.err_at(
+                &format!("joints[{i}].bodies"),
+                ErrorKind::Contradiction,
+                format!(
+                    "bodies {} and {} are already joined by joint {:?} (line {}); two joints \
+                     between the same bodies make them one rigid body",
+                    key[0],
+                    key[1],
+                    p.joints[first].name,
+                    line_of(ctx, &format!("joints[{first}]"))
+                ),
+            ));
+        }
+        if !p.atlas.joint_types.contains(&j.kind) {
+            return Err(ctx.err_at(
+                &format!("joints[{i}].kind"),
+                ErrorKind::Contradiction,
+                format!(
+                    "a {} joint cannot occur in the atlas, whose joint types are [{}]",
+                    j.kind.name(),
+                    p.atlas
+                        .joint_types
+                        .iter()
+                        .map(|t| t.name())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            ));
+        }
+    }
+    let inputs: Vec<usize> = (0..p.joints.len())
+        .filter(|&i| p.joints[i].is_input)
+        .collect();
+    if inputs.len() > p.atlas.dof as usize {
+        return Err(ctx.err_at(
+            &format!("joints[{}].input", inputs[p.atlas.dof as usize]),
+            ErrorKind::Contradiction,
+            format!(
+                "{} input joints, but the atlas has {} DOF: a mechanism has at most as many \
+                 inputs as degrees of freedom",
+                inputs.len(),
+                p.atlas.dof
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// Degrees in G_ini, by body id.
+fn degrees(p: &Problem) -> HashMap<u32, usize> {
+    let mut d: HashMap<u32, usize> = p.bodies.iter().map(|b| (b.id, 0)).collect();
+    for j in &p.joints {
+        for b in j.bodies {
+            *d.entry(b).or_default() += 1;
+        }
+    }
+    d
+}
+
+/// Graph distances in G_ini from the ground, by body id (absent: not connected).
+fn distances_from_ground(p: &Problem) -> HashMap<u32, usize> {
+    let mut dist = HashMap::new();
+    let g = p.ground().id;
+    dist.insert(g, 0);
+    let mut queue = VecDeque::from([g]);
+    while let Some(u) = queue.pop_front() {
+        let du = dist[&u];
+        for j in &p.joints {
+            let v = if j.bodies[0] == u {
+                j.bodies[1]
+            } else if j.bodies[1] == u {
+                j.bodies[0]
+            } else {
+                continue;
+            };
+            if let std::collections::hash_map::Entry::Vacant(e) = dist.entry(v) {
+                e.insert(du + 1);
+                queue.push_back(v);
+            }
+        }
+    }
+    dist
+}
+
+fn bodies(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
+    let deg = degrees(p);
+    let dist = distances_from_ground(p);
+    let n_max = p.atlas.max_links;
+    if p.bodies.len() > n_max {
+        return Err(ctx.err_at(
+            "atlas.max_links",
+            ErrorKind::Contradiction,
+            format!(
+                "max_links = {n_max}, but the problem prescribes {} bodies, each of which is a \
+                 link of the mechanism",
+                p.bodies.len()
+            ),
+        ));
+    }
+    for (i, b) in p.bodies.iter().enumerate() {
+        let at = |f: &str| format!("bodies[{i}].{f}");
+        let d_ini = deg[&b.id];
+        if let (Some(lo), Some(hi)) = (b.deg_min, b.deg_max)
+            && lo > hi
+        {
+            return Err(ctx.err_at(
+                &at("deg_min"),
+                ErrorKind::Contradiction,
+                format!("deg_min = {lo} is greater than deg_max = {hi}"),
+            ));
+        }
+        if let Some(hi) = b.deg_max
+            && hi < d_ini
+        {
+            return Err(ctx.err_at(
+                &at("deg_max"),
+                ErrorKind::Contradiction,
+                format!(
+                    "deg_max = {hi}, but body {:?} already has {d_ini} prescribed joints",
+                    b.name
+                ),
+            ));
+        }
+        if let Some(lo) = b.deg_min
+            && lo > n_max - 1
+        {
+            return Err(ctx.err_at(
+                &at("deg_min"),
+                ErrorKind::Contradiction,
+                format!(
+                    "deg_min = {lo}, but with at most {n_max} links a link has at most {} joints",
+                    n_max - 1
+                ),
+            ));
+        }
+        match &b.role {
+            BodyRole::Guided(task) => {
+                if task.d_min > task.d_max {
+                    return Err(ctx.err_at(
+                        &at("d_min"),
+                        ErrorKind::Contradiction,
+                        format!(
+                            "d_min = {} is greater than d_max = {}{}",
+                            task.d_min,
+                            task.d_max,
+                            if !ctx.spans.contains(&at("d_max")) {
+                                " (the default, max(d_min, precision_positions - 1))"
+                            } else {
+                                ""
+                            }
+                        ),
+                    ));
+                }
+                if let Some(&d) = dist.get(&b.id)
+                    && d < task.d_min
+                {
+                    return Err(ctx.err_at(
+                        &at("d_min"),
+                        ErrorKind::Contradiction,
+                        format!(
+                            "d_min = {}, but the prescribed joints already put body {:?} at \
+                             distance {d} from the ground",
+                            task.d_min, b.name
+                        ),
+                    ));
+                }
+            }
+            BodyRole::Actuator { .. } if d_ini == 0 => {
+                return Err(ctx.err_at(
+                    &at("role"),
+                    ErrorKind::InvalidValue,
+                    format!(
+                        "actuator {:?} carries no joint: an actuator is a one-node body that \
+                         carries an input joint (add a [[joints]] entry with input = true)",
+                        b.name
+                    ),
+                ));
+            }
+            _ => {}
+        }
+    }
+    Ok(())
+}
+
+fn forbidden(ctx: &Ctx<'_>, p: &mut Problem) -> Result<(), ProblemError> {
+    let mut out: Vec<[u32; 2]> = Vec::new();
+    for (i, pair) in p.constraints.forbidden_joints.iter().enumerate() {
+        let at = format!("constraints.forbidden_joints[{i}]");
+        for (k, b) in pair.iter().enumerate() {
+            if p.body(*b).is_none() {
+                return Err(ctx.err_at(
+                    &format!("{at}[{k}]"),
+                    ErrorKind::UnknownBody,
+                    format!("no body has id {b} (bodies: {})", body_list(p)),
+                ));
+            }
+        }
+        if pair[0] == pair[1] {
+            return Err(ctx.err_at(
+                &at,
+                ErrorKind::InvalidValue,
+                format!(
+                    "expected two different bodies, found body {} twice",
+                    pair[0]
+                ),
+            ));
+        }
+        let key = [pair[0].min(pair[1]), pair[0].max(pair[1])];
+        if let Some(j) = p
+            .joints
+            .iter()
+            .find(|j| [j.bodies[0].min(j.bodies[1]), j.bodies[0].max(j.bodies[1])] == key)
+        {
+            return Err(ctx.err_at(
+                &at,
+                ErrorKind::Contradiction,
+                format!(
+                    "bodies {} and {} may not be joined, but joint {:?} joins them",
+                    key[0], key[1], j.name
+                ),
+            ));
+        }
+        if !out.contains(&key) {
+            out.push(key);
+        }
+    }
+    p.constraints.forbidden_joints = out;
+    Ok(())
+}
+
+fn polygon(ctx: &Ctx<'_>, poly: &[[f64; 2]]) -> Result<(), ProblemError> {
+    let at = "allowed_space.polygon";
+    match geometry::check_simple_polygon(poly) {
+        Ok(()) => Ok(()),
+        Err(PolygonDefect::TooFewVertices(n)) => Err(ctx.err_at(
+            at,
+            ErrorKind::BadPolygon,
+            format!("expected a polygon with at least 3 vertices, found {n}"),
+        )),
+        Err(PolygonDefect::RepeatedVertex(i, j)) => Err(ctx
+            .err_at(
+                &format!("{at}[{j}]"),
+                ErrorKind::BadPolygon,
+                format!(
+                    "vertex {j} {:?} repeats vertex {i}; the vertices of a polygon must be distinct",
+                    poly[j]
+                ),
+            )
+            .with_help(if i == 0 && j == poly.len() - 1 {
+                "the polygon is closed implicitly: do not repeat the first vertex at the end"
+            } else {
+                "remove the repeated vertex"
+            })),
+        Err(PolygonDefect::Crossing(i, j)) => {
+            let n = poly.len();
+            Err(ctx.err_at(
+                &format!("{at}[{i}]"),
+                ErrorKind::BadPolygon,
+                format!(
+                    "the polygon intersects itself: edge {i}-{} ({:?} to {:?}) meets edge {j}-{} \
+                     ({:?} to {:?}); expected a simple polygon",
+                    (i + 1) % n,
+                    poly[i],
+                    poly[(i + 1) % n],
+                    (j + 1) % n,
+                    poly[j],
+                    poly[(j + 1) % n]
+                ),
+            ))
+        }
+    }
+}
+
+fn warnings(ctx: &Ctx<'_>, p: &Problem) -> Vec<Warning> {
+    let mut w = Vec::new();
+    let warn = |path: &str, msg: String| ctx.src.warning(ctx.spans.get(path), path, msg);
+    let tol = 1e-9 * p.characteristic_length().max(1.0);
+    if p.guided_bodies().is_empty() {
+        w.push(warn(
+            "bodies",
+            "no body has role \"guided\": the problem has no kinematic task".into(),
+        ));
+    }
+    if p.input_joints().is_empty() {
+        w.push(warn(
+            "joints",
+            "no joint has input = true: the input joint will have to be chosen later".into(),
+        ));
+    }
+    for (i, b) in p.bodies.iter().enumerate() {
+        let Some(task) = b.task() else { continue };
+        if task.displacements[0] != [0.0, 0.0] {
+            w.push(warn(
+                &format!("bodies[{i}].displacements[0]"),
+                format!(
+                    "the first displacement is {:?}, not [0, 0]: displacements are measured from \
+                     the reference position",
+                    task.displacements[0]
+                ),
+            ));
+        }
+        if let Some(r) = &task.rotations
+            && r[0] != 0.0
+        {
+            w.push(warn(
+                &format!("bodies[{i}].rotations_deg[0]"),
+                format!(
+                    "the first rotation is {}°, not 0: rotations are measured from the reference \
+                     position",
+                    r[0].to_degrees()
+                ),
+            ));
+        }
+        if let Some(poly) = &p.allowed_space {
+            for (k, q) in task.positions().iter().enumerate() {
+                if !geometry::contains(poly, *q, tol) {
+                    w.push(warn(
+                        &format!("bodies[{i}].displacements[{k}]"),
+                        format!(
+                            "guided node {} of {:?} is outside the allowed space at precision \
+                             position {k}: ({:.4}, {:.4}) is {:.4} {} from it",
+                            task.node,
+                            b.name,
+                            q[0],
+                            q[1],
+                            geometry::distance_to_boundary(*q, poly),
+                            p.units
+                        ),
+                    ));
+                }
+            }
+        }
+    }
+    if let Some(poly) = &p.allowed_space {
+        for (i, j) in p.joints.iter().enumerate() {
+            if !geometry::contains(poly, j.location, tol) {
+                w.push(warn(
+                    &format!("joints[{i}].location"),
+                    format!(
+                        "joint {:?} is outside the allowed space: ({:.4}, {:.4}) is {:.4} {} from it",
+                        j.name,
+                        j.location[0],
+                        j.location[1],
+                        geometry::distance_to_boundary(j.location, poly),
+                        p.units
+                    ),
+                ));
+            }
+        }
+    }
+    w
+}
