@@ -181,6 +181,10 @@ fn kuratowski_graphs_and_relatives_are_not_planar() {
     assert!(!planar(5, &complete(5)));
     assert!(!planar(6, &complete_bipartite(3, 3)));
     assert!(!planar(10, &PETERSEN));
+    assert!(
+        !planar(10, &PETERSEN[1..]),
+        "Petersen minus an edge still has a K3,3 subdivision"
+    );
     assert!(!planar(14, &heawood()));
     assert!(!planar(8, &moebius_ladder(4)));
     assert!(!planar(10, &moebius_ladder(5)));
@@ -246,10 +250,6 @@ fn planar_families() {
     assert!(
         planar(6, &complete_bipartite(3, 3)[1..]),
         "K3,3 minus an edge"
-    );
-    assert!(
-        planar(10, &PETERSEN[1..]) == false,
-        "Petersen minus an edge still has a K3,3"
     );
     for k in 3..=63 {
         assert!(planar(k + 1, &wheel(k)), "wheel W{k}");
@@ -476,14 +476,14 @@ fn rows_given_one_sided_or_with_loops_are_read_as_the_graph() {
 fn timing() {
     use std::time::Instant;
     let cases = fixture();
-    let groups: [(&str, Box<dyn Fn(&Case) -> bool>); 4] = [
-        ("all fixture graphs", Box::new(|_| true)),
-        ("12 vertices", Box::new(|c| c.rows.len() == 12)),
-        (
-            "12 vertices, 24..=30 edges",
-            Box::new(|c| c.rows.len() == 12 && (24..=30).contains(&edges_of(&c.rows).len())),
-        ),
-        ("62..64 vertices", Box::new(|c| c.rows.len() >= 62)),
+    type Filter = fn(&Case) -> bool;
+    let groups: [(&str, Filter); 4] = [
+        ("all fixture graphs", |_| true),
+        ("12 vertices", |c| c.rows.len() == 12),
+        ("12 vertices, 24..=30 edges", |c| {
+            c.rows.len() == 12 && (24..=30).contains(&edges_of(&c.rows).len())
+        }),
+        ("62..64 vertices", |c| c.rows.len() >= 62),
     ];
     for (name, keep) in groups {
         let graphs: Vec<&Case> = cases.iter().filter(|c| keep(c)).collect();
