@@ -20,14 +20,20 @@ pub(crate) fn branches(
     let (ra, rb, d) = (a.norm(), b.norm(), c.norm());
     let scale = ra + rb + d;
     if !scale.is_finite() {
-        return Err(ModuleError::InvalidInput("non-finite compatibility coefficient".into()));
+        return Err(ModuleError::InvalidInput(
+            "non-finite compatibility coefficient".into(),
+        ));
     }
     if ra <= tol.geometric * scale || rb <= tol.geometric * scale {
-        return Err(ModuleError::Singular("compatibility equation has a vanishing coefficient"));
+        return Err(ModuleError::Singular(
+            "compatibility equation has a vanishing coefficient",
+        ));
     }
     if d <= tol.geometric * scale {
         return if (ra - rb).abs() <= tol.geometric * scale {
-            Err(ModuleError::Singular("compatibility equation has a continuum of roots"))
+            Err(ModuleError::Singular(
+                "compatibility equation has a continuum of roots",
+            ))
         } else {
             Ok(None)
         };
@@ -61,7 +67,6 @@ pub(crate) fn roots(
     }
 }
 
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -77,8 +82,14 @@ mod tests {
         for (x, y) in &r {
             assert!((a * cis(*x) + b * cis(*y) - c).norm() < 1e-13);
         }
-        assert!(r.iter().any(|(x, y)| (x - 0.7).abs() < 1e-12 && (y + 1.2).abs() < 1e-12));
-        assert_eq!(roots(a, b, c * 100.0, &tol), Err(ModuleError::NoRealSolution));
+        assert!(
+            r.iter()
+                .any(|(x, y)| (x - 0.7).abs() < 1e-12 && (y + 1.2).abs() < 1e-12)
+        );
+        assert_eq!(
+            roots(a, b, c * 100.0, &tol),
+            Err(ModuleError::NoRealSolution)
+        );
         assert!(matches!(
             roots(Complex::new(0.0, 0.0), b, c, &tol),
             Err(ModuleError::Singular(_))

@@ -69,7 +69,11 @@ impl<T> Outcome<T> {
         if !self.solutions.is_empty() {
             return Ok(self);
         }
-        if self.rejected.iter().any(|r| r.reason != Rejection::Singular) {
+        if self
+            .rejected
+            .iter()
+            .any(|r| r.reason != Rejection::Singular)
+        {
             Err(ModuleError::TrivialRoot)
         } else if !self.rejected.is_empty() {
             Err(ModuleError::Singular("link system singular at every root"))

@@ -42,15 +42,21 @@ pub(crate) fn solve(
     }
     let m = rows.len();
     if m < k {
-        return Err(ModuleError::Singular("fewer independent equations than links"));
+        return Err(ModuleError::Singular(
+            "fewer independent equations than links",
+        ));
     }
     // Columns.
-    let mut q: Vec<Vec<Complex>> = (0..k).map(|c| rows.iter().map(|r| r[c]).collect()).collect();
+    let mut q: Vec<Vec<Complex>> = (0..k)
+        .map(|c| rows.iter().map(|r| r[c]).collect())
+        .collect();
     let mut r = vec![vec![Complex::new(0.0, 0.0); k]; k];
     for c in 0..k {
         let norm0 = norm(&q[c]);
         if norm0 == 0.0 {
-            return Err(ModuleError::Singular("a link has zero coefficient in every equation"));
+            return Err(ModuleError::Singular(
+                "a link has zero coefficient in every equation",
+            ));
         }
         for _pass in 0..2 {
             for p in 0..c {
@@ -110,7 +116,10 @@ mod tests {
 
     #[test]
     fn square_and_overdetermined() {
-        let a = vec![vec![c(1.0, 1.0), c(2.0, 0.0)], vec![c(0.0, 1.0), c(-1.0, 3.0)]];
+        let a = vec![
+            vec![c(1.0, 1.0), c(2.0, 0.0)],
+            vec![c(0.0, 1.0), c(-1.0, 3.0)],
+        ];
         let x = [c(0.5, -2.0), c(1.5, 0.25)];
         let b: Vec<Complex> = a.iter().map(|r| r[0] * x[0] + r[1] * x[1]).collect();
         let tol = Tolerance::default();
@@ -126,8 +135,14 @@ mod tests {
 
     #[test]
     fn singular_detected() {
-        let a = vec![vec![c(1.0, 1.0), c(2.0, 2.0)], vec![c(0.0, 1.0), c(0.0, 2.0)]];
+        let a = vec![
+            vec![c(1.0, 1.0), c(2.0, 2.0)],
+            vec![c(0.0, 1.0), c(0.0, 2.0)],
+        ];
         let b = vec![c(1.0, 0.0), c(0.0, 1.0)];
-        assert!(matches!(solve(&a, &b, &Tolerance::default()), Err(ModuleError::Singular(_))));
+        assert!(matches!(
+            solve(&a, &b, &Tolerance::default()),
+            Err(ModuleError::Singular(_))
+        ));
     }
 }

@@ -24,7 +24,9 @@ pub(crate) fn system<R: AsRef<[f64]>>(
     closure: Option<Complex>,
 ) -> Result<(Vec<Vec<Complex>>, Vec<Complex>), ModuleError> {
     if rotations.is_empty() {
-        return Err(ModuleError::InvalidInput("a SOC needs at least one link".into()));
+        return Err(ModuleError::InvalidInput(
+            "a SOC needs at least one link".into(),
+        ));
     }
     for (k, r) in rotations.iter().enumerate() {
         let r = r.as_ref();
@@ -36,11 +38,15 @@ pub(crate) fn system<R: AsRef<[f64]>>(
             )));
         }
         if r.iter().any(|t| !t.is_finite()) {
-            return Err(ModuleError::InvalidInput(format!("link {k} has a non-finite rotation")));
+            return Err(ModuleError::InvalidInput(format!(
+                "link {k} has a non-finite rotation"
+            )));
         }
     }
     if rhs.iter().chain(closure.iter()).any(|z| !is_finite(*z)) {
-        return Err(ModuleError::InvalidInput("non-finite displacement or closure".into()));
+        return Err(ModuleError::InvalidInput(
+            "non-finite displacement or closure".into(),
+        ));
     }
     let mut a: Vec<Vec<Complex>> = (0..rhs.len())
         .map(|j| rotations.iter().map(|r| cis_m1(r.as_ref()[j])).collect())
@@ -124,7 +130,11 @@ pub fn soc_residual<R: AsRef<[f64]>>(
         .zip(&b)
         .map(|(row, d)| {
             let s: Complex = row.iter().zip(z).map(|(c, x)| c * x).sum();
-            let scale: f64 = row.iter().zip(z).map(|(c, x)| c.norm() * x.norm()).sum::<f64>()
+            let scale: f64 = row
+                .iter()
+                .zip(z)
+                .map(|(c, x)| c.norm() * x.norm())
+                .sum::<f64>()
                 + d.norm();
             (s - d).norm() / if scale > 0.0 { scale } else { 1.0 }
         })
@@ -142,7 +152,9 @@ pub(crate) fn check_residual<R: AsRef<[f64]>>(
     if r <= tol.residual {
         Ok(())
     } else {
-        Err(ModuleError::Singular("ill-conditioned: solution fails the loop equations"))
+        Err(ModuleError::Singular(
+            "ill-conditioned: solution fails the loop equations",
+        ))
     }
 }
 
@@ -153,7 +165,11 @@ mod tests {
 
     #[test]
     fn triad_with_closure() {
-        let z = [Complex::new(1.0, 0.2), Complex::new(0.5, 1.5), Complex::new(-0.7, 0.4)];
+        let z = [
+            Complex::new(1.0, 0.2),
+            Complex::new(0.5, 1.5),
+            Complex::new(-0.7, 0.4),
+        ];
         let rot = [[0.3, 0.7], [-0.2, 0.1], [0.9, 1.4]];
         let rhs: Vec<Complex> = (0..2)
             .map(|j| (0..3).map(|k| z[k] * (cis(rot[k][j]) - 1.0)).sum())

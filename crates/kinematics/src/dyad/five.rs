@@ -1,20 +1,32 @@
 //! Five-position dyad: the Burmester point pairs.
 //!
-//! Five positions fix `W`, `Z` up to a finite set. The four-position compatibility equations
-//! of positions (0,1,2,3) and (0,1,2,4) (paper numbering 1..5: (1,2,3,4) and (1,2,3,5)) each
-//! define, for a chosen `β_1`, two branches predicting `β_2`; a Burmester pair is a `β_1`
-//! where a branch of one curve and a branch of the other agree. We scan `β_1` over
-//! `[0, 2π)`, detect sign changes of `wrap(β_2^A − β_2^B)` for the four branch pairings
-//! (ignoring the ±π wrap jumps), polish each bracket by bisection, solve the four loop
-//! equations for `W`, `Z` and de-duplicate. The curves always cross at the spurious roots
-//! `β_1 = α_1` (`β = α`) and `β_1 = 0` (`β = 0`); those are rejected.
+//! Five positions fix `W`, `Z` up to a finite set. We follow the four-position compatibility
+//! curve of positions (0,1,2,k) (paper numbering 1..5: (1,2,3,4) or (1,2,3,5)): for a chosen
+//! `β_1` it gives two branches `(β_2, β_k)`. On a branch, positions 1, 2 fix the links by
+//! Cramer's rule, `W = N_W / Δ`, `Z = N_Z / Δ` with
+//! `Δ = b_1 a_2 − b_2 a_1`, `N_W = δ_1 a_2 − δ_2 a_1`, `N_Z = b_1 δ_2 − b_2 δ_1`
+//! (`a_j = e^{iα_j} − 1`, `b_j = e^{iβ_j} − 1`), and the remaining position `m` is reached iff
+//! its circle point stays on the circle, `|W + δ_m − Z a_m| = |W|`. Multiplying by `|Δ|`
+//! gives the pole-free residual
 //!
-//! Limitation: a double root (tangency of the two curves) without a sign change, or two
-//! roots closer than one scan step, may be missed; refine `Tolerance::scan_samples`.
+//! ```text
+//! r(β_1) = |N_W + Δ δ_m − N_Z a_m| − |N_W|
+//! ```
+//!
+//! whose zeros on either branch are the Burmester roots, plus the spurious roots
+//! `β_1 = α_1` (trivial branch, `Δ = 0`, `N_Z = −N_W`) and `β_1 = 0` (`b = 0`), which are
+//! rejected. We scan `β_1` over `[0, 2π)`, bracket sign changes (also between a fold of the
+//! curve, located by bisection, and its neighbouring sample), polish by bisection, solve all
+//! four loop equations for `W`, `Z` and de-duplicate. Both curves, (0,1,2,3) checked at 4 and
+//! (0,1,2,4) checked at 3, are scanned so a root sitting at a fold of one is still found on
+//! the other.
+//!
+//! Limitation: a double root (tangency) without a sign change, or two roots closer than one
+//! scan step on both curves, may be missed; raise `Tolerance::scan_samples`.
 
 use super::four::{branches, deltas};
 use super::{Dyad, Motion, resolve_root};
-use crate::complex::{Complex, angle_dist, wrap};
+use crate::complex::{Complex, angle_dist, cis_m1, wrap};
 use crate::error::{ModuleError, Outcome, RejectedRoot, Tolerance};
 use std::f64::consts::TAU;
 
@@ -27,8 +39,8 @@ type Pair = [(f64, f64); 2];
 ///
 /// # Returns
 /// All real Burmester dyads (at most four) in `solutions`; the spurious roots `β = α` and
-/// `β = 0` in `rejected`. `Err(NoRealSolution)` when there is none, `Err(Singular)` when the
-/// compatibility equations degenerate (e.g. repeated positions).
+/// `β = 0` met by the scan in `rejected`. `Err(NoRealSolution)` when there is none,
+/// `Err(Singular)` when the compatibility equations degenerate (e.g. repeated positions).
 ///
 /// # Examples
 /// ```
@@ -45,67 +57,31 @@ type Pair = [(f64, f64); 2];
 /// ```
 pub fn dyad5(motion: &Motion, tol: &Tolerance) -> Result<Outcome<Dyad>, ModuleError> {
     motion.check(5)?;
-    let (al, de) = (&motion.alpha, &motion.delta);
-    let da = deltas([al[0], al[1], al[2]], [de[0], de[1], de[2]]);
-    let db = deltas([al[0], al[1], al[3]], [de[0], de[1], de[3]]);
-    for d in [&da, &db] {
-        let scale: f64 = d.iter().map(|z| z.norm()).sum();
-        if !(scale > 0.0) || d[1].norm().min(d[2].norm()) <= tol.geometric * scale {
-            return Err(ModuleError::Singular(
-                "five-position compatibility equations degenerate (repeated positions?)",
-            ));
-        }
-    }
-    let eval = |x: f64| -> Option<(Pair, Pair)> {
-        let a = branches(&da, x, tol).ok()??;
-        let b = branches(&db, x, tol).ok()??;
-        Some((a, b))
-    };
-    let res = |v: &(Pair, Pair), p: usize, q: usize| wrap(v.0[p].0 - v.1[q].0);
-
-    let n = tol.scan_samples.max(64);
-    let step = TAU / n as f64;
-    let xs: Vec<f64> = (0..=n).map(|i| (i as f64 + 0.5) * step).collect();
-    let vals: Vec<Option<(Pair, Pair)>> = xs.iter().map(|x| eval(*x)).collect();
-
     let mut solutions: Vec<Dyad> = Vec::new();
     let mut rejected: Vec<RejectedRoot> = Vec::new();
-    for i in 0..n {
-        let (Some(v0), Some(v1)) = (&vals[i], &vals[i + 1]) else {
-            continue;
-        };
-        for p in 0..2 {
-            for q in 0..2 {
-                let (r0, r1) = (res(v0, p, q), res(v1, p, q));
-                let crosses = (r0 <= 0.0 && r1 > 0.0) || (r0 >= 0.0 && r1 < 0.0);
-                if !crosses || r0.abs() > 1.0 || r1.abs() > 1.0 {
-                    continue;
+    for (k, m) in [(2, 3), (3, 2)] {
+        let curve = Curve::new(motion, k, m, tol)?;
+        for (x, branch) in curve.roots() {
+            let Some(beta) = curve.rotations(x, branch) else {
+                continue;
+            };
+            let (mut s, mut r) = (Vec::new(), Vec::new());
+            resolve_root(motion, beta, None, tol, &mut s, &mut r);
+            for d in s {
+                if !solutions.iter().any(|e| same_dyad(e, &d)) {
+                    solutions.push(d);
                 }
-                let Some((x, v)) = bisect(&eval, &res, p, q, xs[i], xs[i + 1], r0) else {
-                    continue;
-                };
-                let (b2a, b3) = v.0[p];
-                let (b2b, b4) = v.1[q];
-                let b2 = b2a + 0.5 * wrap(b2b - b2a);
-                let beta = vec![wrap(x), wrap(b2), b3, b4];
-                let (mut s, mut r) = (Vec::new(), Vec::new());
-                resolve_root(motion, beta, None, tol, &mut s, &mut r);
-                for d in s {
-                    if !solutions.iter().any(|e| same_dyad(e, &d)) {
-                        solutions.push(d);
-                    }
-                }
-                for rr in r {
-                    let dup = rejected.iter().any(|e| {
-                        e.reason == rr.reason
-                            && e.rotations
-                                .iter()
-                                .zip(&rr.rotations)
-                                .all(|(a, b)| angle_dist(*a, *b) <= 1e3 * tol.angle)
-                    });
-                    if !dup {
-                        rejected.push(rr);
-                    }
+            }
+            for rr in r {
+                let dup = rejected.iter().any(|e| {
+                    e.reason == rr.reason
+                        && e.rotations
+                            .iter()
+                            .zip(&rr.rotations)
+                            .all(|(a, b)| angle_dist(*a, *b) <= 1e3 * tol.angle)
+                });
+                if !dup {
+                    rejected.push(rr);
                 }
             }
         }
@@ -113,38 +89,152 @@ pub fn dyad5(motion: &Motion, tol: &Tolerance) -> Result<Outcome<Dyad>, ModuleEr
     if solutions.is_empty() {
         return Err(ModuleError::NoRealSolution);
     }
-    Ok(Outcome { solutions, rejected })
+    Ok(Outcome {
+        solutions,
+        rejected,
+    })
 }
 
-/// Bisection of the branch-pairing residual on a bracket `[lo, hi]`.
-fn bisect(
-    eval: &impl Fn(f64) -> Option<(Pair, Pair)>,
-    res: &impl Fn(&(Pair, Pair), usize, usize) -> f64,
-    p: usize,
-    q: usize,
-    mut lo: f64,
-    mut hi: f64,
-    mut rlo: f64,
-) -> Option<(f64, (Pair, Pair))> {
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if mid <= lo || mid >= hi {
-            break;
+/// The compatibility curve of positions (0, 1, 2, k), checked at position m.
+struct Curve<'a> {
+    tol: &'a Tolerance,
+    dl: [Complex; 3],
+    k: usize,
+    m: usize,
+    a: [Complex; 4],
+    d: [Complex; 4],
+    n_w: Complex,
+    scale: f64,
+}
+
+impl<'a> Curve<'a> {
+    fn new(motion: &Motion, k: usize, m: usize, tol: &'a Tolerance) -> Result<Self, ModuleError> {
+        let (al, de) = (&motion.alpha, &motion.delta);
+        let dl = deltas([al[0], al[1], al[k]], [de[0], de[1], de[k]]);
+        let s: f64 = dl.iter().map(|z| z.norm()).sum();
+        if s.is_nan() || s <= 0.0 || dl[1].norm().min(dl[2].norm()) <= tol.geometric * s {
+            return Err(ModuleError::Singular(
+                "five-position compatibility equations degenerate (repeated positions?)",
+            ));
         }
-        let v = eval(mid)?;
-        let r = res(&v, p, q);
-        if r == 0.0 {
-            return Some((mid, v));
-        }
-        if (r < 0.0) == (rlo < 0.0) {
-            lo = mid;
-            rlo = r;
-        } else {
-            hi = mid;
-        }
+        let a = [0, 1, 2, 3].map(|j| cis_m1(al[j]));
+        let d = [0, 1, 2, 3].map(|j| de[j]);
+        let n_w = d[0] * a[1] - d[1] * a[0];
+        let dn: f64 = d.iter().map(|z| z.norm()).sum();
+        let scale = n_w.norm() + 4.0 * dn * (1.0 + dn);
+        Ok(Self {
+            tol,
+            dl,
+            k,
+            m,
+            a,
+            d,
+            n_w,
+            scale,
+        })
     }
-    let x = 0.5 * (lo + hi);
-    eval(x).map(|v| (x, v))
+
+    fn eval(&self, x: f64) -> Option<Pair> {
+        branches(&self.dl, x, self.tol).ok()?
+    }
+
+    /// Pole-free residual of position m on a branch (see the module docs).
+    fn residual(&self, x: f64, b2: f64) -> f64 {
+        let (b1, b2) = (cis_m1(x), cis_m1(b2));
+        let (a, d) = (&self.a, &self.d);
+        let det = b1 * a[1] - b2 * a[0];
+        let n_z = b1 * d[1] - b2 * d[0];
+        ((self.n_w + det * d[self.m] - n_z * a[self.m]).norm() - self.n_w.norm()) / self.scale
+    }
+
+    fn f(&self, x: f64, branch: usize) -> Option<f64> {
+        self.eval(x).map(|p| self.residual(x, p[branch].0))
+    }
+
+    /// All bracketed, polished roots `(β_1, branch)`.
+    fn roots(&self) -> Vec<(f64, usize)> {
+        let n = self.tol.scan_samples.max(64);
+        let step = TAU / n as f64;
+        let xs: Vec<f64> = (0..=n).map(|i| (i as f64 + 0.5) * step).collect();
+        let vals: Vec<Option<Pair>> = xs.iter().map(|x| self.eval(*x)).collect();
+        let mut out = Vec::new();
+        for i in 0..n {
+            let (lo, hi) = match (&vals[i], &vals[i + 1]) {
+                (Some(_), Some(_)) => (xs[i], xs[i + 1]),
+                (Some(_), None) => (xs[i], self.fold(xs[i], xs[i + 1])),
+                (None, Some(_)) => (self.fold(xs[i + 1], xs[i]), xs[i + 1]),
+                (None, None) => continue,
+            };
+            for branch in 0..2 {
+                if let Some(x) = self.bracket(lo, hi, branch) {
+                    out.push((x, branch));
+                }
+            }
+        }
+        out
+    }
+
+    /// Last point on the defined side of the fold between `inside` and `outside`.
+    fn fold(&self, mut inside: f64, mut outside: f64) -> f64 {
+        for _ in 0..60 {
+            let mid = 0.5 * (inside + outside);
+            if self.eval(mid).is_some() {
+                inside = mid;
+            } else {
+                outside = mid;
+            }
+        }
+        inside
+    }
+
+    /// Bisection of a sign change of the branch residual on `[lo, hi]`.
+    fn bracket(&self, mut lo: f64, mut hi: f64, branch: usize) -> Option<f64> {
+        let mut flo = self.f(lo, branch)?;
+        let fhi = self.f(hi, branch)?;
+        if flo == 0.0 {
+            return Some(lo);
+        }
+        if (flo < 0.0) == (fhi < 0.0) || fhi == 0.0 && hi != lo {
+            return if fhi == 0.0 { Some(hi) } else { None };
+        }
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if mid <= lo || mid >= hi {
+                break;
+            }
+            let fm = self.f(mid, branch)?;
+            if fm == 0.0 {
+                return Some(mid);
+            }
+            if (fm < 0.0) == (flo < 0.0) {
+                lo = mid;
+                flo = fm;
+            } else {
+                hi = mid;
+            }
+        }
+        Some(0.5 * (lo + hi))
+    }
+
+    /// Full rotation set `β_1..β_4` at a root.
+    fn rotations(&self, x: f64, branch: usize) -> Option<Vec<f64>> {
+        let (b2, bk) = self.eval(x)?[branch];
+        let (b1c, b2c) = (cis_m1(x), cis_m1(b2));
+        let (a, d) = (&self.a, &self.d);
+        let det = b1c * a[1] - b2c * a[0];
+        let n_z = b1c * d[1] - b2c * d[0];
+        // e^{iβ_m} = (W + δ_m − Z a_m) / W, scaled by Δ (undefined at spurious roots: use 0).
+        let num = self.n_w + det * d[self.m] - n_z * a[self.m];
+        let bm = if self.n_w.norm() > 0.0 && num.norm() > 0.0 {
+            (num / self.n_w).arg()
+        } else {
+            0.0
+        };
+        let mut beta = vec![wrap(x), wrap(b2), 0.0, 0.0];
+        beta[self.k] = bk;
+        beta[self.m] = bm;
+        Some(beta)
+    }
 }
 
 fn same_dyad(a: &Dyad, b: &Dyad) -> bool {

@@ -71,7 +71,18 @@ pub fn dyad4(motion: &Motion, beta1: f64, tol: &Tolerance) -> Result<Outcome<Dya
     let mut solutions = Vec::new();
     let mut rejected = Vec::new();
     for (b2, b3) in roots {
-        resolve_root(motion, vec![beta1, b2, b3], None, tol, &mut solutions, &mut rejected);
+        resolve_root(
+            motion,
+            vec![beta1, b2, b3],
+            None,
+            tol,
+            &mut solutions,
+            &mut rejected,
+        );
     }
-    Outcome { solutions, rejected }.into_result()
+    Outcome {
+        solutions,
+        rejected,
+    }
+    .into_result()
 }

@@ -109,7 +109,11 @@ pub struct Dyad {
 /// Classifies a root `β` of a compatibility equation as trivial (`β = α`), zero (`β = 0`)
 /// or regular.
 pub(crate) fn classify(beta: &[f64], alpha: &[f64], tol: &Tolerance) -> Option<Rejection> {
-    if beta.iter().zip(alpha).all(|(b, a)| angle_dist(*b, *a) <= tol.angle) {
+    if beta
+        .iter()
+        .zip(alpha)
+        .all(|(b, a)| angle_dist(*b, *a) <= tol.angle)
+    {
         Some(Rejection::Trivial)
     } else if beta.iter().all(|b| angle_dist(*b, 0.0) <= tol.angle) {
         Some(Rejection::ZeroRotation)

@@ -95,9 +95,20 @@ pub fn dyad3_pivot(
     let mut solutions = Vec::new();
     let mut rejected = Vec::new();
     for (b1, b2) in roots {
-        resolve_root(motion, vec![b1, b2], Some(a0), tol, &mut solutions, &mut rejected);
+        resolve_root(
+            motion,
+            vec![b1, b2],
+            Some(a0),
+            tol,
+            &mut solutions,
+            &mut rejected,
+        );
     }
-    Outcome { solutions, rejected }.into_result()
+    Outcome {
+        solutions,
+        rejected,
+    }
+    .into_result()
 }
 
 /// Dyad, three positions, circle point chosen: the centre is the circumcentre of the three
@@ -140,11 +151,15 @@ pub fn dyad3_circle_point(
     let (nu, nv, nw) = (u.norm(), v.norm(), (v - u).norm());
     let scale = nu.max(nv).max(nw).max(z.norm()).max(c0.norm());
     if nu.min(nv).min(nw) <= tol.geometric * scale {
-        return Err(ModuleError::Degenerate("two positions of the circle point coincide"));
+        return Err(ModuleError::Degenerate(
+            "two positions of the circle point coincide",
+        ));
     }
     let k = cross(u, v);
     if k.abs() <= tol.geometric * nu * nv {
-        return Err(ModuleError::Degenerate("the three positions of the circle point are collinear"));
+        return Err(ModuleError::Degenerate(
+            "the three positions of the circle point are collinear",
+        ));
     }
     // Centre offset o from C_0: 2 Re(conj(o) u) = |u|², 2 Re(conj(o) v) = |v|².
     let o = Complex::new(0.0, 1.0) * (u * v.norm_sqr() - v * u.norm_sqr()) / (2.0 * k);
