@@ -41,13 +41,13 @@ pub fn draw_graph(svg: &mut Svg, t: &TypeMatrix, x: f64, y: f64, w: f64, h: f64)
         };
         svg.line(p[u].0, p[u].1, p[v].0, p[v].1, style);
     }
-    for v in 0..t.order() {
+    for (v, &(px, py)) in p.iter().enumerate() {
         if t.link(v) == LinkType::Ground {
-            svg.rect(p[v].0 - 5.0, p[v].1 - 5.0, 10.0, 10.0, r#"fill="black""#);
+            svg.rect(px - 5.0, py - 5.0, 10.0, 10.0, r#"fill="black""#);
         } else {
             svg.circle(
-                p[v].0,
-                p[v].1,
+                px,
+                py,
                 4.0,
                 r#"fill="white" stroke="black" stroke-width="1.5""#,
             );

@@ -452,8 +452,8 @@ fn canonical_chain(rows: &[u64]) -> Chain {
     }
     // Orbit labels must be the smallest member in the new labelling.
     let mut min_of = BTreeMap::new();
-    for v in 0..n {
-        let e = min_of.entry(orbit[v]).or_insert(v);
+    for (v, &o) in orbit.iter().enumerate() {
+        let e = min_of.entry(o).or_insert(v);
         *e = (*e).min(v);
     }
     let orbit = orbit.iter().map(|o| min_of[o]).collect();

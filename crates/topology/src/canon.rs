@@ -51,7 +51,10 @@ impl ColouredGraph {
     /// If `n` exceeds [`MAX_VERTICES`].
     pub fn new(n: usize) -> Self {
         assert!(n <= MAX_VERTICES, "at most {MAX_VERTICES} vertices");
-        ColouredGraph { vertex_colour: vec![0; n], layers: Vec::new() }
+        ColouredGraph {
+            vertex_colour: vec![0; n],
+            layers: Vec::new(),
+        }
     }
 
     /// A graph from plain bitset adjacency rows, all vertices and edges of colour 0.
@@ -90,7 +93,10 @@ impl ColouredGraph {
     /// On a loop (`u == v`) or a vertex out of range.
     pub fn add_edge(&mut self, u: usize, v: usize, colour: u32) {
         let n = self.order();
-        assert!(u < n && v < n && u != v, "edge {u}-{v} invalid for {n} vertices");
+        assert!(
+            u < n && v < n && u != v,
+            "edge {u}-{v} invalid for {n} vertices"
+        );
         let idx = match self.layers.binary_search_by_key(&colour, |(c, _)| *c) {
             Ok(i) => i,
             Err(i) => {
@@ -105,7 +111,10 @@ impl ColouredGraph {
 
     /// The colour of the edge `uv`, if there is one (the lowest colour where several).
     pub fn edge_colour(&self, u: usize, v: usize) -> Option<u32> {
-        self.layers.iter().find(|(_, rows)| rows[u] & bit(v) != 0).map(|(c, _)| *c)
+        self.layers
+            .iter()
+            .find(|(_, rows)| rows[u] & bit(v) != 0)
+            .map(|(c, _)| *c)
     }
 
     /// Union of all layers: the plain adjacency rows.
@@ -123,8 +132,8 @@ impl ColouredGraph {
     pub fn permuted(&self, perm: &[usize]) -> ColouredGraph {
         let n = self.order();
         let mut g = ColouredGraph::new(n);
-        for v in 0..n {
-            g.vertex_colour[perm[v]] = self.vertex_colour[v];
+        for (v, &c) in self.vertex_colour.iter().enumerate() {
+            g.vertex_colour[perm[v]] = c;
         }
         for (c, rows) in &self.layers {
             for u in 0..n {
@@ -193,7 +202,9 @@ impl CanonicalForm {
 
     /// One representative (the smallest vertex) per orbit, ascending.
     pub fn orbit_representatives(&self) -> Vec<usize> {
-        (0..self.orbit.len()).filter(|&v| self.orbit[v] == v).collect()
+        (0..self.orbit.len())
+            .filter(|&v| self.orbit[v] == v)
+            .collect()
     }
 }
 
@@ -291,7 +302,10 @@ impl<'g> Search<'g> {
         self.refine(&mut p, queue);
         self.search(&p, true);
 
-        let (rows, lab) = self.best_leaf.take().unwrap_or((Vec::new(), [0; MAX_VERTICES]));
+        let (rows, lab) = self
+            .best_leaf
+            .take()
+            .unwrap_or((Vec::new(), [0; MAX_VERTICES]));
         let order: Vec<usize> = lab[..n].iter().map(|&v| v as usize).collect();
         let mut code = Vec::with_capacity(2 + n + rows.len() + self.g.layers.len());
         code.push(n as u64);
@@ -303,8 +317,18 @@ impl<'g> Search<'g> {
         }
         let mut orbits = Orbits::from_generators(n, self.generators.iter());
         let orbit = (0..n).map(|v| orbits.find(v)).collect();
-        let group_order = self.first_path_orbit_sizes.iter().map(|&s| s as f64).product();
-        CanonicalForm { code: CanonicalCode(code), order, orbit, generators: self.generators, group_order }
+        let group_order = self
+            .first_path_orbit_sizes
+            .iter()
+            .map(|&s| s as f64)
+            .product();
+        CanonicalForm {
+            code: CanonicalCode(code),
+            order,
+            orbit,
+            generators: self.generators,
+            group_order,
+        }
     }
 
     fn initial_partition(&self) -> Partition {
@@ -346,7 +370,9 @@ impl<'g> Search<'g> {
     fn signature(&self, v: usize, w: u64) -> u64 {
         let mut key = 0u64;
         for (_, rows) in &self.g.layers {
-            key = key.wrapping_mul(128).wrapping_add((rows[v] & w).count_ones() as u64);
+            key = key
+                .wrapping_mul(128)
+                .wrapping_add((rows[v] & w).count_ones() as u64);
         }
         key
     }
@@ -481,7 +507,11 @@ impl<'g> Search<'g> {
 
     /// Depth of the common prefix of the current path and `other`.
     fn common_depth(&self, other: &[usize]) -> usize {
-        self.path.iter().zip(other).take_while(|(a, b)| a == b).count()
+        self.path
+            .iter()
+            .zip(other)
+            .take_while(|(a, b)| a == b)
+            .count()
     }
 
     /// Processes a leaf. Returns the depth to which the search may jump back: the level of
@@ -545,7 +575,10 @@ impl<'g> Search<'g> {
         for &v in &cell {
             // Orbits of the found automorphisms that fix the current path pointwise.
             let path = &self.path;
-            let stabiliser = self.generators.iter().filter(|g| path.iter().all(|&u| g[u] == u));
+            let stabiliser = self
+                .generators
+                .iter()
+                .filter(|g| path.iter().all(|&u| g[u] == u));
             let mut orbits = Orbits::from_generators(n, stabiliser);
             let rv = orbits.find(v);
             if tried.iter().any(|&u| orbits.find(u) == rv) {
@@ -558,16 +591,19 @@ impl<'g> Search<'g> {
             self.path.pop();
             tried.push(v);
             first_child.get_or_insert(v);
-            if let Some(d) = jump {
-                if d < depth {
-                    return Some(d);
-                }
+            if let Some(d) = jump
+                && d < depth
+            {
+                return Some(d);
             }
         }
         if on_first_path {
             // All children explored: the stabiliser found is complete at this level.
             let path = &self.path;
-            let stabiliser = self.generators.iter().filter(|g| path.iter().all(|&u| g[u] == u));
+            let stabiliser = self
+                .generators
+                .iter()
+                .filter(|g| path.iter().all(|&u| g[u] == u));
             let mut orbits = Orbits::from_generators(n, stabiliser);
             let f = orbits.find(first_child.expect("a non-singleton cell has a vertex"));
             let size = cell.iter().filter(|&&v| orbits.find(v) == f).count();

@@ -94,7 +94,11 @@ impl TypeMatrix {
     /// If `n` exceeds [`MAX_VERTICES`].
     pub fn new(n: usize) -> Self {
         assert!(n <= MAX_VERTICES, "at most {MAX_VERTICES} links");
-        TypeMatrix { links: vec![LinkType::Rigid; n], joints: vec![0; n * n], adj: vec![0; n] }
+        TypeMatrix {
+            links: vec![LinkType::Rigid; n],
+            joints: vec![0; n * n],
+            adj: vec![0; n],
+        }
     }
 
     /// A chain: rigid links, revolute joints, from bitset rows.
@@ -117,7 +121,11 @@ impl TypeMatrix {
 
     /// Number of joints.
     pub fn size(&self) -> usize {
-        self.adj.iter().map(|r| r.count_ones() as usize).sum::<usize>() / 2
+        self.adj
+            .iter()
+            .map(|r| r.count_ones() as usize)
+            .sum::<usize>()
+            / 2
     }
 
     /// Type of link `v`.
@@ -136,7 +144,10 @@ impl TypeMatrix {
     /// On `u == v` or a link out of range.
     pub fn add_joint(&mut self, u: usize, v: usize, t: JointType) {
         let n = self.order();
-        assert!(u < n && v < n && u != v, "joint {u}-{v} invalid for {n} links");
+        assert!(
+            u < n && v < n && u != v,
+            "joint {u}-{v} invalid for {n} links"
+        );
         self.joints[u * n + v] = t.code();
         self.joints[v * n + u] = t.code();
         self.adj[u] |= bit(v);
@@ -178,7 +189,11 @@ impl TypeMatrix {
         let mut e = Vec::new();
         for u in 0..n {
             for v in bits(self.adj[u] & !crate::bits::low_mask(u + 1)) {
-                e.push((u, v, self.joint(u, v).expect("adjacent links have a joint type")));
+                e.push((
+                    u,
+                    v,
+                    self.joint(u, v).expect("adjacent links have a joint type"),
+                ));
             }
         }
         e
@@ -186,14 +201,18 @@ impl TypeMatrix {
 
     /// The entry T[i][j]: link code on the diagonal, joint code (0 for none) off it.
     pub fn entry(&self, i: usize, j: usize) -> u8 {
-        if i == j { self.links[i].code() } else { self.joints[i * self.order() + j] }
+        if i == j {
+            self.links[i].code()
+        } else {
+            self.joints[i * self.order() + j]
+        }
     }
 
     /// The matrix relabelled so that link `v` becomes `perm[v]`.
     pub fn permuted(&self, perm: &[usize]) -> TypeMatrix {
         let mut t = TypeMatrix::new(self.order());
-        for v in 0..self.order() {
-            t.links[perm[v]] = self.links[v];
+        for (v, &l) in self.links.iter().enumerate() {
+            t.links[perm[v]] = l;
         }
         for (u, v, j) in self.edges() {
             t.add_joint(perm[u], perm[v], j);
@@ -233,7 +252,12 @@ impl TypeMatrix {
 
 impl fmt::Debug for TypeMatrix {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "TypeMatrix {{ links: {}, edges: {:?} }}", self.order(), self.edges())
+        write!(
+            f,
+            "TypeMatrix {{ links: {}, edges: {:?} }}",
+            self.order(),
+            self.edges()
+        )
     }
 }
 

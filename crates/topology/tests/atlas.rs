@@ -41,7 +41,8 @@ fn eight_link_assortments() {
     let c = chains(ChainSpec::new(1, 8)).unwrap();
     let mut by: BTreeMap<Vec<usize>, usize> = BTreeMap::new();
     for ch in &c {
-        *by.entry(ch.assortment().from_binary().to_vec()).or_default() += 1;
+        *by.entry(ch.assortment().from_binary().to_vec())
+            .or_default() += 1;
     }
     assert_eq!(by.get(&vec![4, 4]).copied(), Some(9));
     assert_eq!(by.get(&vec![5, 2, 1]).copied(), Some(5));
@@ -68,7 +69,11 @@ fn small_counts_match_networkx_graph_atlas() {
     ];
     for ((n, f), (plain, frac)) in expected {
         assert_eq!(counts(f, n, false).0, plain, "N={n} F={f}");
-        assert_eq!(counts(f, n, true).0, plain + frac, "N={n} F={f} with fractionated");
+        assert_eq!(
+            counts(f, n, true).0,
+            plain + frac,
+            "N={n} F={f} with fractionated"
+        );
     }
 }
 
@@ -110,7 +115,8 @@ fn naive_chain_codes(dof: u32, n: usize, fractionated: bool) -> HashSet<Vec<u64>
                     if e + 2 * (n - k - 1) < j || (last && e != j) {
                         continue;
                     }
-                    if !(last && dof == 0) && !is_doubled_sparse(&r) {
+                    let structure_final = last && dof == 0;
+                    if !structure_final && !is_doubled_sparse(&r) {
                         continue;
                     }
                     if seen.insert(ColouredGraph::from_rows(&r).canonical_code()) {
@@ -135,14 +141,31 @@ fn naive_chain_codes(dof: u32, n: usize, fractionated: bool) -> HashSet<Vec<u64>
 
 #[test]
 fn canonical_augmentation_agrees_with_naive_enumeration() {
-    for (dof, n) in [(1, 8), (0, 7), (0, 9), (2, 7), (2, 9), (3, 8), (4, 9), (1, 10)] {
+    for (dof, n) in [
+        (1, 8),
+        (0, 7),
+        (0, 9),
+        (2, 7),
+        (2, 9),
+        (3, 8),
+        (4, 9),
+        (1, 10),
+    ] {
         for frac in [false, true] {
             let mut spec = ChainSpec::new(dof, n);
             spec.fractionated = frac;
             let fast = chains(spec).unwrap();
             let fast_codes: HashSet<Vec<u64>> = fast.iter().map(|c| c.code.0.clone()).collect();
-            assert_eq!(fast_codes.len(), fast.len(), "duplicate chains for F={dof} N={n}");
-            assert_eq!(fast_codes, naive_chain_codes(dof, n, frac), "F={dof} N={n} fractionated={frac}");
+            assert_eq!(
+                fast_codes.len(),
+                fast.len(),
+                "duplicate chains for F={dof} N={n}"
+            );
+            assert_eq!(
+                fast_codes,
+                naive_chain_codes(dof, n, frac),
+                "F={dof} N={n} fractionated={frac}"
+            );
         }
     }
 }
@@ -167,7 +190,10 @@ fn every_chain_is_valid_and_mechanisms_are_distinct() {
         let orbits: usize = c.iter().map(|ch| ch.ground_choices().len()).sum();
         assert_eq!(orbits, m.len());
         // The ground is link 0 after canonical relabelling.
-        assert!(m.iter().all(|m| m.matrix.link(0) == linksyn_topology::LinkType::Ground));
+        assert!(
+            m.iter()
+                .all(|m| m.matrix.link(0) == linksyn_topology::LinkType::Ground)
+        );
     }
 }
 
@@ -178,7 +204,8 @@ fn every_chain_is_valid_and_mechanisms_are_distinct() {
 #[test]
 fn four_bar_typed_atlas() {
     let c = chains(ChainSpec::new(1, 4)).unwrap();
-    let count = |max_prismatic| mechanisms(&c, JointTyping::RevolutePrismatic { max_prismatic }).len();
+    let count =
+        |max_prismatic| mechanisms(&c, JointTyping::RevolutePrismatic { max_prismatic }).len();
     assert_eq!(count(0), 1);
     assert_eq!(count(1) - count(0), 2);
     assert_eq!(count(2) - count(1), 4);
