@@ -202,7 +202,7 @@ impl InitialGraph {
         let labels: Vec<String> = self.labels.iter().map(u32::to_string).collect();
         let _ = writeln!(
             s,
-            "Initial graph G_ini: {} vertices, {} edges",
+            "Initial graph G_ini: {} vertices, {} edge(s)",
             self.order(),
             self.edges.len()
         );

@@ -65,8 +65,15 @@ pub struct Location {
 }
 
 /// A mistake in a problem file. See the [module documentation](self).
+///
+/// The details are boxed (the error travels through every `Result` of the reader) and
+/// reached through `Deref`: `e.kind`, `e.field`, `e.message`, ….
 #[derive(Clone, Debug, PartialEq)]
-pub struct ProblemError {
+pub struct ProblemError(Box<ErrorDetails>);
+
+/// The contents of a [`ProblemError`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct ErrorDetails {
     /// The file name as given to [`super::parse`] or [`super::load`].
     pub file: String,
     /// Where the offending text starts; `None` only for I/O errors.
@@ -81,6 +88,25 @@ pub struct ProblemError {
     pub message: String,
     /// A suggestion ("did you mean …") or a hint, if there is one.
     pub help: Option<String>,
+}
+
+impl From<ErrorDetails> for ProblemError {
+    fn from(d: ErrorDetails) -> Self {
+        ProblemError(Box::new(d))
+    }
+}
+
+impl std::ops::Deref for ProblemError {
+    type Target = ErrorDetails;
+    fn deref(&self) -> &ErrorDetails {
+        &self.0
+    }
+}
+
+impl std::ops::DerefMut for ProblemError {
+    fn deref_mut(&mut self) -> &mut ErrorDetails {
+        &mut self.0
+    }
 }
 
 impl ProblemError {
@@ -184,7 +210,7 @@ impl<'a> Source<'a> {
         kind: ErrorKind,
         message: impl Into<String>,
     ) -> ProblemError {
-        ProblemError {
+        ErrorDetails {
             file: self.file.to_string(),
             location: Some(self.location(span.start)),
             span,
@@ -193,6 +219,7 @@ impl<'a> Source<'a> {
             message: message.into(),
             help: None,
         }
+        .into()
     }
 
     /// A warning at `span`.

@@ -113,7 +113,7 @@ mod validate;
 
 use std::path::Path;
 
-pub use error::{ErrorKind, Location, ProblemError, Warning};
+pub use error::{ErrorDetails, ErrorKind, Location, ProblemError, Warning};
 pub use geometry::{
     Point, PolygonDefect, bounding_box_diagonal, check_simple_polygon, contains, outer_distance,
 };
@@ -149,14 +149,17 @@ pub fn parse(source: &str, file_name: &str) -> Result<(Problem, Vec<Warning>), P
 /// messages.
 pub fn load(path: &Path) -> Result<(Problem, Vec<Warning>), ProblemError> {
     let name = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| ProblemError {
-        file: name.clone(),
-        location: None,
-        span: 0..0,
-        field: String::new(),
-        kind: ErrorKind::Io,
-        message: format!("cannot read the problem file: {e}"),
-        help: None,
+    let text = std::fs::read_to_string(path).map_err(|e| -> ProblemError {
+        ErrorDetails {
+            file: name.clone(),
+            location: None,
+            span: 0..0,
+            field: String::new(),
+            kind: ErrorKind::Io,
+            message: format!("cannot read the problem file: {e}"),
+            help: None,
+        }
+        .into()
     })?;
     parse(&text, &name)
 }

@@ -421,29 +421,34 @@ fn read_atlas(t: &TableView<'_, '_>) -> Result<AtlasSettings, ProblemError> {
             ),
         ));
     }
+    // A closed chain has at least as many joints as links: (3(N-1)-F)/2 >= N, N >= F + 3.
+    let smallest = dof as usize + 3;
     let twice = 3 * (max_links as i64 - 1) - dof as i64;
-    if twice < 0 || twice % 2 != 0 {
-        let fits: Vec<String> = (2..=MAX_LINKS)
+    if twice < 0 || twice % 2 != 0 || max_links < smallest {
+        let fits: Vec<String> = (smallest..=MAX_LINKS)
             .filter(|n| {
                 let t = 3 * (*n as i64 - 1) - dof as i64;
                 t >= 0 && t % 2 == 0
             })
             .map(|n| n.to_string())
             .collect();
-        let why = if twice < 0 { "is negative" } else { "is odd" };
-        return Err(mf
-            .error(
-                ErrorKind::LinkCount,
-                format!(
-                    "no {dof}-DOF chain has {max_links} links: the joint count J = (3(N-1)-F)/2 \
-                     needs 3(N-1)-F even and non-negative, and 3*{}-{dof} = {twice} {why}",
-                    max_links - 1
-                ),
+        let msg = if twice >= 0 && twice % 2 == 0 {
+            format!(
+                "no closed {dof}-DOF chain has {max_links} links: a closed chain has at least as \
+                 many joints as links, J = (3(N-1)-F)/2 >= N, so N >= F + 3 = {smallest}"
             )
-            .with_help(format!(
-                "with {dof} DOF, max_links must be one of {}",
-                fits.join(", ")
-            )));
+        } else {
+            let why = if twice < 0 { "is negative" } else { "is odd" };
+            format!(
+                "no {dof}-DOF chain has {max_links} links: the joint count J = (3(N-1)-F)/2 needs \
+                 3(N-1)-F even and non-negative, and 3*{}-{dof} = {twice} {why}",
+                max_links - 1
+            )
+        };
+        return Err(mf.error(ErrorKind::LinkCount, msg).with_help(format!(
+            "with {dof} DOF, max_links must be one of {}",
+            fits.join(", ")
+        )));
     }
     Ok(AtlasSettings {
         name: named.map(|a| a.0.to_string()),
