@@ -7,7 +7,10 @@ use std::process::{Command, Output};
 use linksyn_topology::{ChainSpec, JointTyping, LinkType, TypeMatrix, chains, graph6, mechanisms};
 
 fn linksyn(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_linksyn")).args(args).output().expect("run linksyn")
+    Command::new(env!("CARGO_BIN_EXE_linksyn"))
+        .args(args)
+        .output()
+        .expect("run linksyn")
 }
 
 fn scratch(name: &str) -> PathBuf {
@@ -20,7 +23,14 @@ fn scratch(name: &str) -> PathBuf {
 #[test]
 fn atlas_json_contract() {
     for (links, chains_n, mechs) in [(4, 1, 1), (6, 2, 5), (8, 16, 71)] {
-        let out = linksyn(&["atlas", "--dof", "1", "--links", &links.to_string(), "--json"]);
+        let out = linksyn(&[
+            "atlas",
+            "--dof",
+            "1",
+            "--links",
+            &links.to_string(),
+            "--json",
+        ]);
         assert!(out.status.success());
         let stdout = String::from_utf8(out.stdout).unwrap();
         assert_eq!(stdout.trim().lines().count(), 1, "exactly one JSON object");
@@ -38,8 +48,14 @@ fn atlas_table_lists_assortments_and_totals() {
     let out = linksyn(&["atlas", "--links", "8"]);
     let s = String::from_utf8(out.stdout).unwrap();
     assert!(s.contains("quaternary"));
-    let total = s.lines().find(|l| l.trim_start().starts_with("total")).unwrap();
-    assert_eq!(total.split_whitespace().collect::<Vec<_>>(), vec!["total", "16", "71"]);
+    let total = s
+        .lines()
+        .find(|l| l.trim_start().starts_with("total"))
+        .unwrap();
+    assert_eq!(
+        total.split_whitespace().collect::<Vec<_>>(),
+        vec!["total", "16", "71"]
+    );
 }
 
 /// graph6 files decode to the atlas, and mechanisms carry the ground as vertex 0.
@@ -56,9 +72,16 @@ fn atlas_graph6_files() {
         "--mechanisms-graph6",
         m.to_str().unwrap(),
     ]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let chain_list = chains(ChainSpec::new(1, 8)).unwrap();
-    let expected: HashSet<_> = mechanisms(&chain_list, JointTyping::RevoluteOnly).into_iter().map(|m| m.code).collect();
+    let expected: HashSet<_> = mechanisms(&chain_list, JointTyping::RevoluteOnly)
+        .into_iter()
+        .map(|m| m.code)
+        .collect();
     let text = std::fs::read_to_string(&m).unwrap();
     let mut got = HashSet::new();
     for line in text.lines() {
@@ -80,7 +103,11 @@ fn atlas_graph6_files() {
 fn atlas_svg_draws_every_mechanism() {
     let dir = scratch("svg");
     let f = dir.join("atlas.svg");
-    assert!(linksyn(&["atlas", "--links", "6", "--svg", f.to_str().unwrap()]).status.success());
+    assert!(
+        linksyn(&["atlas", "--links", "6", "--svg", f.to_str().unwrap()])
+            .status
+            .success()
+    );
     let svg = std::fs::read_to_string(&f).unwrap();
     assert!(svg.starts_with("<svg"));
     for i in 1..=5 {
@@ -96,5 +123,9 @@ fn atlas_refuses_impossible_requests_with_exit_code_2() {
     assert!(err.contains("no chain has N = 7 links"), "{err}");
     let out = linksyn(&["atlas", "--links", "30"]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8(out.stderr).unwrap().contains("more than the atlas supports"));
+    assert!(
+        String::from_utf8(out.stderr)
+            .unwrap()
+            .contains("more than the atlas supports")
+    );
 }

@@ -30,5 +30,10 @@ fn canonical_form_of_230_ten_link_chains(bencher: divan::Bencher) {
             ColouredGraph::from_rows(&c.rows).permuted(&perm)
         })
         .collect();
-    bencher.bench(|| graphs.iter().map(|g| g.canonical_form().group_order).sum::<f64>());
+    bencher.bench(|| {
+        graphs
+            .iter()
+            .map(|g| g.canonical_form().group_order)
+            .sum::<f64>()
+    });
 }

@@ -73,7 +73,11 @@ const L: u8 = 4;
 impl PebbleGame {
     /// A game on `n` vertices and no edges.
     pub fn new(n: usize) -> Self {
-        PebbleGame { n, free: vec![K; n], out: vec![0; n * n] }
+        PebbleGame {
+            n,
+            free: vec![K; n],
+            out: vec![0; n * n],
+        }
     }
 
     /// A game extended by one vertex (numbered `n`), keeping the played edges.
@@ -175,7 +179,10 @@ pub fn has_no_rigid_proper_subchain(rows: &[u64]) -> bool {
         return is_doubled_sparse(rows);
     }
     (0..n).all(|v| {
-        let sub: Vec<u64> = (0..n).filter(|&u| u != v).map(|u| compress(rows[u], v)).collect();
+        let sub: Vec<u64> = (0..n)
+            .filter(|&u| u != v)
+            .map(|u| compress(rows[u], v))
+            .collect();
         is_doubled_sparse(&sub)
     })
 }
@@ -183,7 +190,11 @@ pub fn has_no_rigid_proper_subchain(rows: &[u64]) -> bool {
 /// Removes bit `v` from a row, shifting the higher bits down.
 fn compress(row: u64, v: usize) -> u64 {
     let low = row & low_mask(v);
-    let high = if v + 1 >= 64 { 0 } else { (row >> (v + 1)) << v };
+    let high = if v + 1 >= 64 {
+        0
+    } else {
+        (row >> (v + 1)) << v
+    };
     low | high
 }
 
@@ -213,7 +224,10 @@ mod tests {
             if k < 2 {
                 continue;
             }
-            let e: i64 = bits(s).map(|v| (rows[v] & s).count_ones() as i64).sum::<i64>() / 2;
+            let e: i64 = bits(s)
+                .map(|v| (rows[v] & s).count_ones() as i64)
+                .sum::<i64>()
+                / 2;
             if 3 * (k - 1) - 2 * e <= 0 {
                 return false;
             }
@@ -228,7 +242,10 @@ mod tests {
         let triangle_in_five = rows_of(5, &[(0, 1), (1, 2), (2, 0), (2, 3), (3, 4), (4, 0)]);
         assert!(!has_no_rigid_proper_subchain(&triangle_in_five));
         // A triangle alone is a structure with no rigid proper part.
-        assert!(has_no_rigid_proper_subchain(&rows_of(3, &[(0, 1), (1, 2), (2, 0)])));
+        assert!(has_no_rigid_proper_subchain(&rows_of(
+            3,
+            &[(0, 1), (1, 2), (2, 0)]
+        )));
     }
 
     #[test]
@@ -252,7 +269,11 @@ mod tests {
                     }
                 }
             }
-            assert_eq!(has_no_rigid_proper_subchain(&rows), brute_no_rigid_proper(&rows), "{rows:?}");
+            assert_eq!(
+                has_no_rigid_proper_subchain(&rows),
+                brute_no_rigid_proper(&rows),
+                "{rows:?}"
+            );
         }
     }
 

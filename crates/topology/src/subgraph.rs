@@ -76,7 +76,13 @@ pub fn for_each_embedding(pattern: &Pattern, host: &TypeMatrix, mut found: impl 
     }
     let mut map = vec![usize::MAX; k];
     let mut dist: Vec<usize> = Vec::new();
-    let mut state = SearchState { pattern, host, order: &order, forbidden: &forbidden, n };
+    let mut state = SearchState {
+        pattern,
+        host,
+        order: &order,
+        forbidden: &forbidden,
+        n,
+    };
     state.extend(0, &mut map, 0, &mut dist, &mut found);
 }
 
@@ -118,7 +124,14 @@ impl SearchState<'_> {
         true
     }
 
-    fn extend(&mut self, depth: usize, map: &mut [usize], used: u64, dist: &mut Vec<usize>, found: &mut impl FnMut(&[usize])) {
+    fn extend(
+        &mut self,
+        depth: usize,
+        map: &mut [usize],
+        used: u64,
+        dist: &mut Vec<usize>,
+        found: &mut impl FnMut(&[usize]),
+    ) {
         if depth == self.order.len() {
             found(map);
             return;
@@ -141,7 +154,12 @@ impl SearchState<'_> {
 /// Whether `small` is an induced, colour- and type-preserving subgraph of `big`: some
 /// injective map keeps vertex colours, link types, joint types and non-joints. Used for
 /// "obtained by deleting links together with their joints".
-pub fn has_induced_embedding(small: &TypeMatrix, small_colour: &[u32], big: &TypeMatrix, big_colour: &[u32]) -> bool {
+pub fn has_induced_embedding(
+    small: &TypeMatrix,
+    small_colour: &[u32],
+    big: &TypeMatrix,
+    big_colour: &[u32],
+) -> bool {
     let (k, n) = (small.order(), big.order());
     if k > n {
         return false;
@@ -165,7 +183,9 @@ pub fn has_induced_embedding(small: &TypeMatrix, small_colour: &[u32], big: &Typ
     let mut order = Vec::with_capacity(k);
     let mut placed = 0u64;
     while order.len() < k {
-        let start = (0..k).find(|&v| placed & bit(v) == 0).expect("unplaced vertex");
+        let start = (0..k)
+            .find(|&v| placed & bit(v) == 0)
+            .expect("unplaced vertex");
         let mut queue = vec![start];
         placed |= bit(start);
         let mut head = 0;
@@ -254,10 +274,16 @@ mod tests {
         let mut maps = Vec::new();
         for_each_embedding(&pattern, &host, |m| maps.push(m.to_vec()));
         // Ground 2's neighbours are 0 and 3; distance-2 links are 1 and 4.
-        assert_eq!(maps, vec![vec![2, 0, 1], vec![2, 0, 4], vec![2, 3, 1], vec![2, 3, 4]]);
+        assert_eq!(
+            maps,
+            vec![vec![2, 0, 1], vec![2, 0, 4], vec![2, 3, 1], vec![2, 3, 4]]
+        );
         // Forbidding the actuator–guided joint removes the maps where they are adjacent
         // (0–1, 0–4 and 3–1 are joints of the host).
-        let pattern = Pattern { forbidden: vec![(1, 2)], ..pattern };
+        let pattern = Pattern {
+            forbidden: vec![(1, 2)],
+            ..pattern
+        };
         let mut maps = Vec::new();
         for_each_embedding(&pattern, &host, |m| maps.push(m.to_vec()));
         assert_eq!(maps, vec![vec![2, 3, 4]]);

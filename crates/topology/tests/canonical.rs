@@ -9,22 +9,26 @@ use proptest::prelude::*;
 fn coloured_graph(max_n: usize, vc: u32, ec: u32) -> impl Strategy<Value = ColouredGraph> {
     (1..=max_n).prop_flat_map(move |n| {
         let pairs = n * (n - 1) / 2;
-        (prop::collection::vec(0..vc, n), prop::collection::vec(0..=ec, pairs)).prop_map(move |(vcol, ecol)| {
-            let mut g = ColouredGraph::new(n);
-            for (v, c) in vcol.into_iter().enumerate() {
-                g.set_vertex_colour(v, c);
-            }
-            let mut k = 0;
-            for a in 0..n {
-                for b in a + 1..n {
-                    if ecol[k] > 0 {
-                        g.add_edge(a, b, ecol[k]);
-                    }
-                    k += 1;
+        (
+            prop::collection::vec(0..vc, n),
+            prop::collection::vec(0..=ec, pairs),
+        )
+            .prop_map(move |(vcol, ecol)| {
+                let mut g = ColouredGraph::new(n);
+                for (v, c) in vcol.into_iter().enumerate() {
+                    g.set_vertex_colour(v, c);
                 }
-            }
-            g
-        })
+                let mut k = 0;
+                for a in 0..n {
+                    for b in a + 1..n {
+                        if ecol[k] > 0 {
+                            g.add_edge(a, b, ecol[k]);
+                        }
+                        k += 1;
+                    }
+                }
+                g
+            })
     })
 }
 
@@ -41,15 +45,23 @@ fn brute_isomorphic(a: &ColouredGraph, b: &ColouredGraph) -> bool {
     let mut perm: Vec<usize> = (0..n).collect();
     loop {
         let ok = (0..n).all(|v| a.vertex_colour(v) == b.vertex_colour(perm[v]))
-            && (0..n).all(|u| (0..n).all(|v| u == v || a.edge_colour(u, v) == b.edge_colour(perm[u], perm[v])));
+            && (0..n).all(|u| {
+                (0..n).all(|v| u == v || a.edge_colour(u, v) == b.edge_colour(perm[u], perm[v]))
+            });
         if ok {
             return true;
         }
         // Next permutation in lexicographic order.
-        let Some(i) = (0..n.saturating_sub(1)).rev().find(|&i| perm[i] < perm[i + 1]) else {
+        let Some(i) = (0..n.saturating_sub(1))
+            .rev()
+            .find(|&i| perm[i] < perm[i + 1])
+        else {
             return false;
         };
-        let j = (i + 1..n).rev().find(|&j| perm[j] > perm[i]).expect("exists");
+        let j = (i + 1..n)
+            .rev()
+            .find(|&j| perm[j] > perm[i])
+            .expect("exists");
         perm.swap(i, j);
         perm[i + 1..].reverse();
     }
@@ -62,12 +74,20 @@ fn brute_group_order(a: &ColouredGraph) -> usize {
     let mut count = 0;
     loop {
         let ok = (0..n).all(|v| a.vertex_colour(v) == a.vertex_colour(perm[v]))
-            && (0..n).all(|u| (0..n).all(|v| u == v || a.edge_colour(u, v) == a.edge_colour(perm[u], perm[v])));
+            && (0..n).all(|u| {
+                (0..n).all(|v| u == v || a.edge_colour(u, v) == a.edge_colour(perm[u], perm[v]))
+            });
         count += ok as usize;
-        let Some(i) = (0..n.saturating_sub(1)).rev().find(|&i| perm[i] < perm[i + 1]) else {
+        let Some(i) = (0..n.saturating_sub(1))
+            .rev()
+            .find(|&i| perm[i] < perm[i + 1])
+        else {
             return count;
         };
-        let j = (i + 1..n).rev().find(|&j| perm[j] > perm[i]).expect("exists");
+        let j = (i + 1..n)
+            .rev()
+            .find(|&j| perm[j] > perm[i])
+            .expect("exists");
         perm.swap(i, j);
         perm[i + 1..].reverse();
     }
@@ -106,8 +126,34 @@ proptest! {
 #[test]
 fn regular_graphs_relabelled() {
     // The 3-regular graphs on 8 vertices: cube and the Möbius–Kantor-free twisted cube.
-    let cube = [(0, 1), (1, 2), (2, 3), (3, 0), (4, 5), (5, 6), (6, 7), (7, 4), (0, 4), (1, 5), (2, 6), (3, 7)];
-    let twisted = [(0, 1), (1, 2), (2, 3), (3, 0), (4, 5), (5, 6), (6, 7), (7, 4), (0, 4), (1, 5), (2, 7), (3, 6)];
+    let cube = [
+        (0, 1),
+        (1, 2),
+        (2, 3),
+        (3, 0),
+        (4, 5),
+        (5, 6),
+        (6, 7),
+        (7, 4),
+        (0, 4),
+        (1, 5),
+        (2, 6),
+        (3, 7),
+    ];
+    let twisted = [
+        (0, 1),
+        (1, 2),
+        (2, 3),
+        (3, 0),
+        (4, 5),
+        (5, 6),
+        (6, 7),
+        (7, 4),
+        (0, 4),
+        (1, 5),
+        (2, 7),
+        (3, 6),
+    ];
     let build = |edges: &[(usize, usize)]| {
         let mut g = ColouredGraph::new(8);
         for &(a, b) in edges {
@@ -116,9 +162,18 @@ fn regular_graphs_relabelled() {
         g
     };
     let (c, t) = (build(&cube), build(&twisted));
-    assert_eq!(brute_isomorphic(&c, &t), c.canonical_code() == t.canonical_code());
+    assert_eq!(
+        brute_isomorphic(&c, &t),
+        c.canonical_code() == t.canonical_code()
+    );
     let perm = [5, 2, 7, 0, 3, 6, 1, 4];
     assert_eq!(c.permuted(&perm).canonical_code(), c.canonical_code());
-    assert_eq!(c.canonical_form().group_order as usize, brute_group_order(&c));
-    assert_eq!(t.canonical_form().group_order as usize, brute_group_order(&t));
+    assert_eq!(
+        c.canonical_form().group_order as usize,
+        brute_group_order(&c)
+    );
+    assert_eq!(
+        t.canonical_form().group_order as usize,
+        brute_group_order(&t)
+    );
 }
