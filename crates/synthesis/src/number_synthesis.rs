@@ -107,7 +107,9 @@ impl Occurrence {
 
     /// Ids of the links joined to link `id`, increasing.
     pub fn neighbours(&self, id: u32) -> Vec<u32> {
-        let Some(v) = self.vertex(id) else { return Vec::new() };
+        let Some(v) = self.vertex(id) else {
+            return Vec::new();
+        };
         let mut n: Vec<u32> = linksyn_topology::bits::bits(self.matrix.neighbours(v))
             .map(|u| self.link_ids[u])
             .collect();
@@ -167,7 +169,11 @@ impl SearchSettings {
         SearchSettings {
             dof: problem.atlas.dof,
             max_links: problem.atlas.max_links,
-            max_prismatic: if prismatic { problem.atlas.max_links } else { 0 },
+            max_prismatic: if prismatic {
+                problem.atlas.max_links
+            } else {
+                0
+            },
             pseudo_isomorphism: problem.constraints.pseudo_isomorphism,
             max_occurrences: problem.constraints.max_occurrences,
         }
@@ -222,12 +228,17 @@ pub fn link_counts(dof: u32, max_links: usize, min_links: usize) -> Vec<usize> {
 ///
 /// # Errors
 /// When the atlas cannot be built (a link count the atlas does not support).
-pub fn search(ini: &InitialGraph, settings: &SearchSettings) -> Result<NumberSynthesis, AtlasError> {
+pub fn search(
+    ini: &InitialGraph,
+    settings: &SearchSettings,
+) -> Result<NumberSynthesis, AtlasError> {
     let pattern = pattern(ini);
     let colours_ini = prescribed_colours(ini);
     let k = ini.order();
     let typing = if settings.max_prismatic > 0 {
-        JointTyping::RevolutePrismatic { max_prismatic: settings.max_prismatic }
+        JointTyping::RevolutePrismatic {
+            max_prismatic: settings.max_prismatic,
+        }
     } else {
         JointTyping::RevoluteOnly
     };
@@ -251,12 +262,17 @@ pub fn search(ini: &InitialGraph, settings: &SearchSettings) -> Result<NumberSyn
             });
             for mut occurrence in candidates {
                 if settings.pseudo_isomorphism
-                    && occurrences.iter().any(|kept| is_submechanism(kept, &occurrence))
+                    && occurrences
+                        .iter()
+                        .any(|kept| is_submechanism(kept, &occurrence))
                 {
                     stats.pseudo_isomorphic += 1;
                     continue;
                 }
-                if settings.max_occurrences.is_some_and(|m| occurrences.len() >= m) {
+                if settings
+                    .max_occurrences
+                    .is_some_and(|m| occurrences.len() >= m)
+                {
                     stats.truncated = true;
                     break 'links;
                 }
@@ -328,7 +344,13 @@ pub fn synthesis_matrix(o: &Occurrence) -> Vec<Vec<u32>> {
     (0..n)
         .map(|i| {
             (0..n)
-                .map(|j| if i == j { o.colours[i] } else { o.matrix.entry(i, j) as u32 })
+                .map(|j| {
+                    if i == j {
+                        o.colours[i]
+                    } else {
+                        o.matrix.entry(i, j) as u32
+                    }
+                })
                 .collect()
         })
         .collect()

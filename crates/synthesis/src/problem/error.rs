@@ -64,7 +64,7 @@ pub struct Location {
     pub column: usize,
 }
 
-/// A mistake in a problem file. See the [module documentation](self).
+/// A mistake in a problem file; see the [`problem`](super) module for the format.
 ///
 /// The details are boxed (the error travels through every `Result` of the reader) and
 /// reached through `Deref`: `e.kind`, `e.field`, `e.message`, ….
