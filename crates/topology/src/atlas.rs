@@ -389,8 +389,10 @@ impl Generator {
     }
 }
 
-/// All non-isomorphic chains of the spec, sorted by link assortment (most binary links
-/// first) and then by canonical code, so the order is deterministic.
+/// All non-isomorphic chains of the spec, in the order of the published atlas tables
+/// (e.g. Tsai 2001): fewest binary links first, then lowest largest link degree, then by
+/// canonical code, so the order is deterministic. For eight links: the nine (4, 4, 0)
+/// chains, then the five (5, 2, 1), then the two (6, 0, 2).
 ///
 /// # Complexity
 /// Proportional to the number of partial graphs that survive pruning, each costing one
@@ -427,10 +429,9 @@ pub fn chains(spec: ChainSpec) -> Result<Vec<Chain>, AtlasError> {
         .flatten()
         .collect();
     let mut chains: Vec<Chain> = found.par_iter().map(|rows| canonical_chain(rows)).collect();
-    chains.sort_by(|a, b| {
-        b.assortment().0[2]
-            .cmp(&a.assortment().0[2])
-            .then_with(|| a.code.cmp(&b.code))
+    chains.sort_by_cached_key(|c| {
+        let a = c.assortment();
+        (a.0[2], a.0.len(), c.code.clone())
     });
     Ok(chains)
 }
