@@ -9,6 +9,9 @@ use clap::{Parser, Subcommand};
 
 mod atlas_cmd;
 mod output;
+mod problem_input;
+mod sketch_files;
+mod topologies_cmd;
 
 /// Designs planar linkage mechanisms: enumerates every non-isomorphic topology, sizes and
 /// checks each one.
@@ -24,12 +27,16 @@ enum Command {
     /// Enumerate every non-isomorphic kinematic chain and mechanism of given mobility and
     /// link count.
     Atlas(atlas_cmd::AtlasArgs),
+    /// Number synthesis: every functionally different topology for the problem's
+    /// prescribed parts.
+    Topologies(topologies_cmd::TopologiesArgs),
 }
 
 fn run() -> anyhow::Result<ExitCode> {
     let cli = Cli::parse();
     match cli.command {
         Command::Atlas(args) => atlas_cmd::run(&args)?,
+        Command::Topologies(args) => topologies_cmd::run(&args)?,
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -129,3 +129,111 @@ fn atlas_refuses_impossible_requests_with_exit_code_2() {
             .contains("more than the atlas supports")
     );
 }
+
+fn example(name: &str) -> String {
+    format!("{}/../../examples/{name}", env!("CARGO_MANIFEST_DIR"))
+}
+
+/// The topologies JSON contract: `occurrences` with id, links, joints and edges as pairs of
+/// link ids, prescribed parts keeping the problem's ids.
+#[test]
+fn topologies_json_contract() {
+    let out = linksyn(&["topologies", &example("flap-tab.toml"), "--json"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let occ = v["occurrences"].as_array().unwrap();
+    assert_eq!(occ.len(), 100, "the paper's limit of 100 occurrences");
+    for (i, o) in occ.iter().enumerate() {
+        assert_eq!(o["id"], i);
+        let edges = o["edges"].as_array().unwrap();
+        assert_eq!(edges.len(), o["joints"].as_u64().unwrap() as usize);
+        assert!(
+            edges.iter().any(|e| e == &serde_json::json!([0, 3])),
+            "E4 joins 0 and 3"
+        );
+    }
+    // --limit 0 lifts the limit; --limit 5 lowers it.
+    let all = linksyn(&[
+        "topologies",
+        &example("flap-tab.toml"),
+        "--json",
+        "--limit",
+        "0",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&all.stdout).unwrap();
+    assert_eq!(v["truncated"], false);
+    assert!(v["occurrences"].as_array().unwrap().len() > 100);
+    let five = linksyn(&[
+        "topologies",
+        &example("flap-tab.toml"),
+        "--json",
+        "--limit",
+        "5",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&five.stdout).unwrap();
+    assert_eq!(v["occurrences"].as_array().unwrap().len(), 5);
+}
+
+#[test]
+fn topologies_explain_prints_the_initial_graph() {
+    let out = linksyn(&[
+        "topologies",
+        &example("flap-tab.toml"),
+        "--explain",
+        "--limit",
+        "1",
+    ]);
+    let s = String::from_utf8(out.stdout).unwrap();
+    assert!(s.contains("A_ini") && s.contains("T_ini") && s.contains("V_obj"));
+}
+
+#[test]
+fn topologies_out_writes_graphs_sketches_and_an_index() {
+    let dir = scratch("topologies");
+    let out = linksyn(&[
+        "topologies",
+        &example("flap-tab.toml"),
+        "--limit",
+        "3",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(out.status.success());
+    let index = std::fs::read_to_string(dir.join("index.html")).unwrap();
+    for i in 0..3 {
+        let g = format!("occurrence-{i:03}-graph.svg");
+        let s = format!("occurrence-{i:03}-sketch.svg");
+        assert!(index.contains(&g) && index.contains(&s));
+        assert!(
+            std::fs::read_to_string(dir.join(&s))
+                .unwrap()
+                .contains("E4")
+        );
+    }
+}
+
+/// A broken problem file: one line naming file, line, column and field; exit code 2.
+#[test]
+fn topologies_reports_problem_errors_with_exit_code_2() {
+    let dir = scratch("bad");
+    let f = dir.join("bad.toml");
+    let text = std::fs::read_to_string(example("flap-tab.toml"))
+        .unwrap()
+        .replace(
+            "rotations_deg = [0.00, -15.00, -35.00]",
+            "rotations_deg = [0.00, -15.00]",
+        );
+    std::fs::write(&f, text).unwrap();
+    let out = linksyn(&["topologies", f.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        err.contains("bad.toml:") && err.contains("rotations_deg"),
+        "{err}"
+    );
+    assert!(!err.contains("panicked"));
+}

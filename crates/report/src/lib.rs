@@ -6,4 +6,6 @@
 
 pub mod atlas_sheet;
 pub mod layout;
+pub mod sketch;
 pub mod svg;
+pub mod topology_graph;

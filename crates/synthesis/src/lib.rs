@@ -9,6 +9,7 @@
 //! → sizing → motion → report.
 
 pub mod initial_graph;
+pub mod nodes;
 pub mod number_synthesis;
 pub mod problem;
 

@@ -22,8 +22,9 @@
 //!
 //! Colours of S follow eq. (5): ground 0, synthesized links 1, the other prescribed bodies
 //! 2, 3, … in increasing order of their ids (flap 2, tab 3, actuator 4). Synthesized links
-//! get ids after the largest id in use (eqs. 4 and 5), in the canonical order of S, so two
-//! runs, or two functionally equal occurrences, always number them alike.
+//! get ids after the largest id in use (eqs. 4 and 5), nearest to the ground first and then
+//! in the canonical order of S, so two runs, or two functionally equal occurrences, always
+//! number them alike (for the paper's eq. (5) eight-bar this gives its very numbering).
 
 use std::collections::HashSet;
 
@@ -309,8 +310,12 @@ fn occurrence_of(
     let form = host.coloured(Some(&host_colour)).canonical_form();
     // New order: prescribed vertices in label order, then synthesized ones in canonical order.
     let positions = form.positions();
+    let ground = map[(0..k)
+        .find(|&i| ini.type_matrix.link(i) == linksyn_topology::LinkType::Ground)
+        .expect("ground")];
+    let dist = linksyn_topology::subgraph::distances(host.rows(), ground);
     let mut synthesized: Vec<usize> = (0..n).filter(|v| !map.contains(v)).collect();
-    synthesized.sort_by_key(|&v| positions[v]);
+    synthesized.sort_by_key(|&v| (dist[v], positions[v]));
     let mut perm = vec![0; n];
     let mut link_ids = Vec::with_capacity(n);
     for (i, &v) in map.iter().enumerate() {

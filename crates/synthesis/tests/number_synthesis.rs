@@ -84,6 +84,10 @@ fn the_paper_eq5_eight_bar_is_found() {
     assert_eq!(found[0].joints(), 10);
     // New links are numbered after the largest id in use (4, the joint E4).
     assert_eq!(found[0].link_ids[4..], [5, 6, 7, 8]);
+    // Nearest to the ground first: the numbering is the paper's own.
+    let mut e: Vec<(u32, u32)> = edges.to_vec();
+    e.sort_unstable();
+    assert_eq!(found[0].edges(), e);
     // Within the paper's limit of 100, near the paper's own numbering (its Fig. 11 shows
     // this pair as mechanisms 20 and 21).
     assert!(found[0].id < 30, "found as occurrence {}", found[0].id);
@@ -180,10 +184,8 @@ fn labelled_isomorphic(a: &Occurrence, b: &Occurrence) -> bool {
     if a.links() != b.links() || a.prescribed != b.prescribed {
         return false;
     }
-    let (ea, eb): (HashSet<(u32, u32)>, HashSet<(u32, u32)>) = (
-        a.edges().into_iter().collect(),
-        b.edges().into_iter().collect(),
-    );
+    let ea: HashSet<(u32, u32)> = a.edges().into_iter().collect();
+    let eb: HashSet<(u32, u32)> = b.edges().into_iter().collect();
     let new_a: Vec<u32> = a.link_ids[a.prescribed..].to_vec();
     let new_b: Vec<u32> = b.link_ids[b.prescribed..].to_vec();
     let mut perm: Vec<usize> = (0..new_a.len()).collect();
