@@ -26,6 +26,7 @@ pub mod dyad;
 pub mod error;
 mod linalg;
 pub mod linear;
+pub mod position;
 pub mod tasks;
 pub mod triad;
 

@@ -1,0 +1,27 @@
+//! Position analysis of planar linkages made of rigid bodies and revolute joints: the
+//! position solver (closed-form RRR dyads or Newton–Raphson, with continuation), motion
+//! through precision positions, defects (branch/circuit, order, dead points) and
+//! transmission angles.
+//!
+//! * [`model`]: [`Linkage`], [`BodyDef`], [`InputJoint`], [`Pose`], [`Configuration`]. A
+//!   linkage is generic: bodies are sets of nodes, a node on two or more bodies is a revolute
+//!   joint; no topology types are needed. Body-local coordinates are the reference node
+//!   positions, so a pose is the rigid displacement of a body from the reference.
+//! * [`solver`]: [`PositionSolver`] — `solve_at`, `drive` (continuation), dead points.
+//! * [`motion`]: [`simulate`] → [`MotionReport`] with [`Defect`]s and transmission angles.
+//!
+//! Angles are radians; the input angle is the rotation of the input joint from the reference.
+//! Nothing here returns NaN: failures are typed ([`StepFailure`], [`DriveStop`], [`Defect`])
+//! and invalid input is a [`crate::ModuleError`].
+
+mod dense;
+pub mod model;
+pub mod motion;
+pub mod solver;
+
+pub use model::{BodyDef, Configuration, InputJoint, Linkage, Pose};
+pub use motion::{
+    BranchReason, Defect, MotionReport, PositionReport, Sample, SimOptions, Target,
+    TransmissionJoint, TransmissionSummary, simulate, transmission_joints,
+};
+pub use solver::{DriveStop, Method, PositionSolver, SolverOptions, StepFailure, StopKind};

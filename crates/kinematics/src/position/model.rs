@@ -1,0 +1,224 @@
+//! The data model: bodies made of nodes, the ground, the driven joint, poses and
+//! configurations.
+
+use crate::complex::{Complex, cis, is_finite};
+use crate::error::ModuleError;
+
+/// A rigid body: the nodes it carries.
+///
+/// A node listed by two or more bodies is a revolute joint between them; a node listed by
+/// one body only is a point of that body (a coupler point, a guided point).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct BodyDef {
+    /// Node indices, each `< Linkage::nodes`, without repetition.
+    pub nodes: Vec<usize>,
+}
+
+impl BodyDef {
+    /// A body carrying `nodes`.
+    pub fn new(nodes: &[usize]) -> Self {
+        Self {
+            nodes: nodes.to_vec(),
+        }
+    }
+}
+
+/// The driven revolute joint: the rotation of `body_b` relative to `body_a` about `node`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct InputJoint {
+    /// The joint node, carried by both bodies.
+    pub node: usize,
+    /// The body the rotation is measured from (often the ground).
+    pub body_a: usize,
+    /// The driven body.
+    pub body_b: usize,
+}
+
+/// A planar linkage of rigid bodies joined by revolute joints (shared nodes).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Linkage {
+    /// The bodies; the ground is one of them.
+    pub bodies: Vec<BodyDef>,
+    /// Number of nodes; node indices are `0..nodes`.
+    pub nodes: usize,
+    /// Index of the ground body (fixed at its reference pose).
+    pub ground: usize,
+    /// The driven joint.
+    pub input: InputJoint,
+}
+
+/// The rigid displacement of a body from its reference pose: a node with reference position
+/// `r` is at `(x + iy) + e^{iφ} r`. The reference configuration is the identity for every
+/// body; `phi` is not wrapped (it follows the motion continuously).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Pose {
+    /// Translation, x.
+    pub x: f64,
+    /// Translation, y.
+    pub y: f64,
+    /// Rotation from the reference (radians).
+    pub phi: f64,
+}
+
+impl Pose {
+    /// The identity (reference) pose.
+    pub const IDENTITY: Pose = Pose {
+        x: 0.0,
+        y: 0.0,
+        phi: 0.0,
+    };
+
+    /// Where a point with reference position `r` of this body is.
+    #[inline]
+    pub fn apply(&self, r: Complex) -> Complex {
+        Complex::new(self.x, self.y) + cis(self.phi) * r
+    }
+
+    /// The translation as a complex number.
+    #[inline]
+    pub fn translation(&self) -> Complex {
+        Complex::new(self.x, self.y)
+    }
+}
+
+/// A configuration of the linkage: the input angle and one pose per body (indexed like
+/// [`Linkage::bodies`]; the ground's pose is the identity).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Configuration {
+    /// Relative rotation of the input joint from the reference (radians).
+    pub input: f64,
+    /// Pose of every body.
+    pub poses: Vec<Pose>,
+}
+
+impl Linkage {
+    /// For every node, the (sorted) bodies carrying it.
+    pub fn node_bodies(&self) -> Vec<Vec<usize>> {
+        let mut nb = vec![Vec::new(); self.nodes];
+        for (b, body) in self.bodies.iter().enumerate() {
+            for &n in &body.nodes {
+                if n < self.nodes && !nb[n].contains(&b) {
+                    nb[n].push(b);
+                }
+            }
+        }
+        nb
+    }
+
+    /// Number of degrees of freedom by the Grübler–Kutzbach count: `3(B − 1) − 2 Σ (k − 1)`
+    /// over the nodes, `k` the number of bodies carrying the node (a node on `k` bodies is
+    /// `k − 1` revolute joints).
+    pub fn mobility(&self) -> i64 {
+        let joints: usize = self
+            .node_bodies()
+            .iter()
+            .map(|b| b.len().saturating_sub(1))
+            .sum();
+        3 * (self.bodies.len() as i64 - 1) - 2 * joints as i64
+    }
+
+    /// Checks the structure: indices in range, no repeated node in a body, every node on some
+    /// body, the input node on both input bodies, one degree of freedom.
+    pub fn validate(&self) -> Result<(), ModuleError> {
+        let bad = |m: String| Err(ModuleError::InvalidInput(m));
+        if self.bodies.len() < 2 {
+            return bad("a linkage needs at least two bodies".into());
+        }
+        if self.ground >= self.bodies.len() {
+            return bad(format!("ground body {} out of range", self.ground));
+        }
+        for (b, body) in self.bodies.iter().enumerate() {
+            if body.nodes.is_empty() {
+                return bad(format!("body {b} has no node"));
+            }
+            for (i, &n) in body.nodes.iter().enumerate() {
+                if n >= self.nodes {
+                    return bad(format!("body {b}: node {n} out of range"));
+                }
+                if body.nodes[..i].contains(&n) {
+                    return bad(format!("body {b}: node {n} repeated"));
+                }
+            }
+        }
+        let nb = self.node_bodies();
+        if let Some(n) = nb.iter().position(Vec::is_empty) {
+            return bad(format!("node {n} belongs to no body"));
+        }
+        let InputJoint {
+            node,
+            body_a,
+            body_b,
+        } = self.input;
+        if body_a >= self.bodies.len() || body_b >= self.bodies.len() || body_a == body_b {
+            return bad("input bodies out of range or equal".into());
+        }
+        if node >= self.nodes || !nb[node].contains(&body_a) || !nb[node].contains(&body_b) {
+            return bad(format!(
+                "input node {node} is not a joint of bodies {body_a} and {body_b}"
+            ));
+        }
+        let m = self.mobility();
+        if m != 1 {
+            return bad(format!(
+                "not a 1-DOF linkage: mobility 3(B-1) - 2J = {m}"
+            ));
+        }
+        Ok(())
+    }
+
+    /// Checks a reference configuration: one finite position per node, and every moving
+    /// body with two nodes at distinct positions (otherwise its rotation is undetermined).
+    pub fn validate_reference(&self, reference: &[Complex]) -> Result<(), ModuleError> {
+        if reference.len() != self.nodes {
+            return Err(ModuleError::InvalidInput(format!(
+                "reference has {} positions for {} nodes",
+                reference.len(),
+                self.nodes
+            )));
+        }
+        if reference.iter().any(|z| !is_finite(*z)) {
+            return Err(ModuleError::InvalidInput(
+                "non-finite reference position".into(),
+            ));
+        }
+        let size = reference_size(reference);
+        for (b, body) in self.bodies.iter().enumerate() {
+            if b == self.ground {
+                continue;
+            }
+            let spread = body
+                .nodes
+                .iter()
+                .flat_map(|&i| body.nodes.iter().map(move |&j| (i, j)))
+                .map(|(i, j)| (reference[i] - reference[j]).norm())
+                .fold(0.0, f64::max);
+            if spread <= 1e-12 * size.max(f64::MIN_POSITIVE) {
+                return Err(ModuleError::Degenerate(
+                    "a moving body needs two nodes at distinct positions",
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// `true` when `node` is a joint (carried by two or more bodies).
+    pub fn is_joint(&self, node: usize) -> bool {
+        self.bodies
+            .iter()
+            .filter(|b| b.nodes.contains(&node))
+            .count()
+            >= 2
+    }
+}
+
+/// Largest distance of a reference position from their centroid (0 for one point).
+pub(crate) fn reference_size(reference: &[Complex]) -> f64 {
+    if reference.is_empty() {
+        return 0.0;
+    }
+    let c = reference.iter().sum::<Complex>() / reference.len() as f64;
+    reference
+        .iter()
+        .map(|z| (z - c).norm())
+        .fold(0.0, f64::max)
+}
