@@ -8,6 +8,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 mod atlas_cmd;
+mod decompose_cmd;
 mod output;
 mod problem_input;
 mod sketch_files;
@@ -30,6 +31,9 @@ enum Command {
     /// Number synthesis: every functionally different topology for the problem's
     /// prescribed parts.
     Topologies(topologies_cmd::TopologiesArgs),
+    /// Decompose every topology into single open chains solvable by the precision-position
+    /// modules (steps D1 and D2).
+    Decompose(decompose_cmd::DecomposeArgs),
 }
 
 fn run() -> anyhow::Result<ExitCode> {
@@ -37,6 +41,7 @@ fn run() -> anyhow::Result<ExitCode> {
     match cli.command {
         Command::Atlas(args) => atlas_cmd::run(&args)?,
         Command::Topologies(args) => topologies_cmd::run(&args)?,
+        Command::Decompose(args) => decompose_cmd::run(&args)?,
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -237,3 +237,31 @@ fn topologies_reports_problem_errors_with_exit_code_2() {
     );
     assert!(!err.contains("panicked"));
 }
+
+/// The decompose JSON contract: `occurrences` with id, decomposable, socs (type, links) and
+/// variables.
+#[test]
+fn decompose_json_contract() {
+    let out = linksyn(&["decompose", &example("flap-tab.toml"), "--json"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let occ = v["occurrences"].as_array().unwrap();
+    assert_eq!(occ.len(), 100);
+    let mut feasible = 0;
+    for o in occ {
+        assert!(o["id"].is_u64() && o["decomposable"].is_boolean());
+        assert!(o["socs"].is_array() && o["variables"].is_array());
+        if o["decomposable"] == true {
+            feasible += 1;
+            assert!(o["links"].as_u64().unwrap() >= 8, "feasible topologies start at 8 links");
+            for s in o["socs"].as_array().unwrap() {
+                assert!(["single", "dyad", "triad"].contains(&s["type"].as_str().unwrap()));
+                assert!(!s["links"].as_array().unwrap().is_empty());
+            }
+        } else {
+            assert!(o["reason"].as_str().is_some_and(|r| !r.is_empty()));
+        }
+    }
+    assert_eq!(v["decomposable"], feasible);
+    assert!(feasible > 0);
+}

@@ -8,6 +8,8 @@
 //! Pipeline position: atlas → **problem → initial graph** → number synthesis → decomposition
 //! → sizing → motion → report.
 
+pub mod chain_solver;
+pub mod decomposition;
 pub mod initial_graph;
 pub mod nodes;
 pub mod number_synthesis;

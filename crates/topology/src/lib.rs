@@ -9,6 +9,7 @@
 pub mod atlas;
 pub mod bits;
 pub mod canon;
+pub mod cycles;
 pub mod graph;
 pub mod graph6;
 pub mod planarity;

@@ -1,0 +1,385 @@
+//! Solving a decomposition (step D3, eq. 11): the SOCs in order, each by its
+//! precision-position module, for given values of the design variables and a given choice
+//! of solution branch per SOC. The result is every node's position at every precision
+//! position and every link's rotations: a sized mechanism passing through the task.
+//!
+//! The solver is built once per decomposition ([`ChainSolver::new`]) and then evaluated
+//! for many variable vectors (the genetic algorithm calls it for every individual), so the
+//! set-up (initial motions, variable slots) is done once.
+
+use linksyn_kinematics::{
+    Complex, ModuleError, Motion, Tolerance, cis, dyad3_circle_point, dyad3_pivot, dyad4, dyad5,
+    solve_soc,
+};
+
+use crate::decomposition::{Decomposition, Module, VariableKind, variables_of};
+use crate::nodes::{NodeKind, NodeModel};
+use crate::number_synthesis::Occurrence;
+use crate::problem::{BodyRole, Problem};
+
+/// A sized mechanism: positions of every node at every precision position, rotations of
+/// every link.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SizedMechanism {
+    /// `positions[node][j]`: absolute position of node `node` (index into the node model)
+    /// at precision position `j`.
+    pub positions: Vec<Vec<Complex>>,
+    /// `rotations[v][j]`: rotation of the link at vertex `v` of the occurrence from position
+    /// 0 to `j` (so `rotations[v][0] == 0`), radians.
+    pub rotations: Vec<Vec<f64>>,
+}
+
+/// Why an individual has no solution.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum SolveError {
+    /// A module reported no (usable) solution.
+    #[error("SOC {soc}: {error}")]
+    Module {
+        /// SOC index in solving order.
+        soc: usize,
+        /// The module's report.
+        error: ModuleError,
+    },
+    /// The chosen branch does not exist for these values (e.g. the second root of a dyad
+    /// whose other root is the trivial one).
+    #[error("SOC {soc}: branch {branch} asked for, {available} available")]
+    MissingBranch {
+        /// SOC index.
+        soc: usize,
+        /// Branch asked for.
+        branch: usize,
+        /// Branches found.
+        available: usize,
+    },
+    /// A computed coordinate is not finite.
+    #[error("SOC {soc}: non-finite result")]
+    NotFinite {
+        /// SOC index.
+        soc: usize,
+    },
+}
+
+/// Where each SOC finds its chosen values in the variable vector.
+#[derive(Clone, Debug, Default)]
+struct Slots {
+    /// Indices of the pivot's x and y.
+    pivot: Option<(usize, usize)>,
+    /// Per link of the SOC (by position in the SOC), indices of its chosen rotations,
+    /// one per precision position 1..n−1 (one only for the four-position dyad).
+    rotations: Vec<Option<Vec<usize>>>,
+}
+
+/// A decomposition ready to be solved many times.
+#[derive(Clone, Debug)]
+pub struct ChainSolver {
+    decomposition: Decomposition,
+    /// Vertex (in the occurrence) of each SOC link.
+    soc_vertices: Vec<Vec<usize>>,
+    slots: Vec<Slots>,
+    /// Known motion before any SOC: `Some(positions)` per node.
+    initial_positions: Vec<Option<Vec<Complex>>>,
+    /// Nodes whose displacements are known (zero) although their position is not: new
+    /// ground pivots.
+    fixed_unplaced: Vec<bool>,
+    initial_rotations: Vec<Option<Vec<f64>>>,
+    positions: usize,
+    tol: Tolerance,
+}
+
+impl ChainSolver {
+    /// Prepares the decomposition of `occurrence` for solving.
+    pub fn new(problem: &Problem, occurrence: &Occurrence, decomposition: &Decomposition) -> Self {
+        let model = NodeModel::new(problem, occurrence);
+        let n = problem.precision_positions;
+        let ground_id = problem.ground().id;
+        let nv = occurrence.links();
+        let mut initial_rotations: Vec<Option<Vec<f64>>> = vec![None; nv];
+        for (v, rot) in initial_rotations.iter_mut().enumerate() {
+            let id = occurrence.link_ids[v];
+            *rot = match problem.body(id).map(|b| &b.role) {
+                Some(BodyRole::Ground) => Some(vec![0.0; n]),
+                Some(BodyRole::Guided(t)) => t.rotations.clone(),
+                Some(BodyRole::Actuator { rotations }) => rotations.clone(),
+                _ => None,
+            };
+        }
+        let mut initial_positions = vec![None; model.nodes.len()];
+        let mut fixed_unplaced = vec![false; model.nodes.len()];
+        for (i, node) in model.nodes.iter().enumerate() {
+            match &node.kind {
+                NodeKind::GuidedPoint { body } => {
+                    let b = problem.body(*body).expect("guided body");
+                    initial_positions[i] = Some(
+                        problem
+                            .guided_positions(b)
+                            .iter()
+                            .map(|p| Complex::new(p[0], p[1]))
+                            .collect(),
+                    );
+                }
+                NodeKind::Joint { bodies, .. } => {
+                    let Some(r) = node.reference else {
+                        fixed_unplaced[i] = bodies.contains(&ground_id);
+                        continue;
+                    };
+                    let p0 = Complex::new(r[0], r[1]);
+                    if bodies.contains(&ground_id) {
+                        initial_positions[i] = Some(vec![p0; n]);
+                        continue;
+                    }
+                    // A prescribed joint on a body with prescribed motion follows the body.
+                    for &b in bodies {
+                        let body = problem.body(b).expect("body");
+                        if let (Some(task), Some(rot)) =
+                            (body.task(), body.task().and_then(|t| t.rotations.clone()))
+                        {
+                            let g: Vec<Complex> = task
+                                .positions()
+                                .iter()
+                                .map(|p| Complex::new(p[0], p[1]))
+                                .collect();
+                            initial_positions[i] =
+                                Some((0..n).map(|j| g[j] + (p0 - g[0]) * cis(rot[j])).collect());
+                            break;
+                        }
+                    }
+                }
+            }
+        }
+        let vars = variables_of(problem, decomposition);
+        let mut slots: Vec<Slots> = decomposition
+            .socs
+            .iter()
+            .map(|s| Slots {
+                pivot: None,
+                rotations: vec![None; s.links.len()],
+            })
+            .collect();
+        for (idx, var) in vars.iter().enumerate() {
+            let s = &decomposition.socs[var.soc];
+            match &var.kind {
+                VariableKind::PivotX(_) => slots[var.soc].pivot = Some((idx, idx + 1)),
+                VariableKind::PivotY(_) => {}
+                VariableKind::Rotation { link, .. } => {
+                    let k = s
+                        .links
+                        .iter()
+                        .position(|l| l == link)
+                        .expect("link of the SOC");
+                    slots[var.soc].rotations[k]
+                        .get_or_insert_with(Vec::new)
+                        .push(idx);
+                }
+            }
+        }
+        let soc_vertices = decomposition
+            .socs
+            .iter()
+            .map(|s| {
+                s.links
+                    .iter()
+                    .map(|&l| occurrence.vertex(l).expect("link"))
+                    .collect()
+            })
+            .collect();
+        ChainSolver {
+            decomposition: decomposition.clone(),
+            soc_vertices,
+            slots,
+            initial_positions,
+            fixed_unplaced,
+            initial_rotations,
+            positions: n,
+            tol: Tolerance::default(),
+        }
+    }
+
+    /// The decomposition being solved.
+    pub fn decomposition(&self) -> &Decomposition {
+        &self.decomposition
+    }
+
+    /// Solution branches per SOC (tabulated multiplicities), for enumerating combinations.
+    pub fn multiplicities(&self) -> Vec<usize> {
+        self.decomposition
+            .socs
+            .iter()
+            .map(|s| s.choice.multiplicity)
+            .collect()
+    }
+
+    /// Solves every SOC in order with the variable `values` (in the order of
+    /// [`variables_of`]) and the solution `branches` (one index per SOC).
+    pub fn solve(&self, values: &[f64], branches: &[usize]) -> Result<SizedMechanism, SolveError> {
+        let n = self.positions;
+        let mut pos: Vec<Option<Vec<Complex>>> = self.initial_positions.clone();
+        let mut rot: Vec<Option<Vec<f64>>> = self.initial_rotations.clone();
+        for (si, soc) in self.decomposition.socs.iter().enumerate() {
+            let slots = &self.slots[si];
+            let verts = &self.soc_vertices[si];
+            let m = soc.links.len();
+            let (a, b) = (soc.nodes[0], soc.nodes[m]);
+            let module_err = |error| SolveError::Module { soc: si, error };
+            // A new pivot at B: chosen or found by the module; displacements zero.
+            if let Some((ix, iy)) = slots.pivot {
+                pos[b] = Some(vec![Complex::new(values[ix], values[iy]); n]);
+            }
+            let pa = pos[a].clone().expect("a SOC starts at a known node");
+            let disp =
+                |p: &[Complex]| -> Vec<Complex> { p[1..].iter().map(|x| x - p[0]).collect() };
+            let delta_a = disp(&pa);
+            let delta_b: Vec<Complex> = match &pos[b] {
+                Some(pb) => disp(pb),
+                None => {
+                    debug_assert!(self.fixed_unplaced[b]);
+                    vec![Complex::new(0.0, 0.0); n - 1]
+                }
+            };
+            let rhs: Vec<Complex> = (0..n - 1).map(|j| delta_b[j] - delta_a[j]).collect();
+            // Rotations known or chosen, per SOC link (positions 1..n−1).
+            let mut link_rot: Vec<Option<Vec<f64>>> = verts
+                .iter()
+                .map(|&v| rot[v].as_ref().map(|r| r[1..].to_vec()))
+                .collect();
+            for (k, s) in slots.rotations.iter().enumerate() {
+                if let Some(idx) = s
+                    && soc.choice.module != Module::Dyad4ChosenRotation
+                {
+                    link_rot[k] = Some(idx.iter().map(|&i| values[i]).collect());
+                }
+            }
+            let branch = branches.get(si).copied().unwrap_or(0);
+            let pick = |found: Vec<linksyn_kinematics::Dyad>| {
+                let available = found.len();
+                found
+                    .into_iter()
+                    .nth(branch)
+                    .ok_or(SolveError::MissingBranch {
+                        soc: si,
+                        branch,
+                        available,
+                    })
+            };
+            // Link vectors Z_k (A → B) and the rotations of every SOC link.
+            let (z, rotations): (Vec<Complex>, Vec<Vec<f64>>) = match soc.choice.module {
+                Module::Linear | Module::TriadChosenPivot => {
+                    let r: Vec<Vec<f64>> = link_rot
+                        .iter()
+                        .map(|r| r.clone().expect("linear: rotations known or chosen"))
+                        .collect();
+                    let closure = pos[b].as_ref().map(|pb| pb[0] - pa[0]);
+                    let z = solve_soc(&r, &rhs, closure, &self.tol).map_err(module_err)?;
+                    if branch != 0 {
+                        return Err(SolveError::MissingBranch {
+                            soc: si,
+                            branch,
+                            available: 1,
+                        });
+                    }
+                    (z, r)
+                }
+                Module::DyadKnownEnds => {
+                    // A-side link unknown (decomposition orients it so), B-side known.
+                    let pb = pos[b].clone().expect("known ends");
+                    let motion = Motion {
+                        p0: pb[0],
+                        delta: rhs.clone(),
+                        alpha: link_rot[1].clone().expect("B side known"),
+                    };
+                    let out = dyad3_pivot(pa[0], &motion, &self.tol).map_err(module_err)?;
+                    let d = pick(out.solutions)?;
+                    (vec![d.w, d.z], vec![d.beta, d.alpha])
+                }
+                Module::DyadChosenPivot | Module::Dyad4ChosenRotation | Module::Burmester5 => {
+                    // Solve from the pivot B towards A: W on the pivot side, Z on A's link.
+                    let pivot = pos[b].as_ref().map(|p| p[0]);
+                    let alpha = link_rot[0].clone().expect("moving side rotation known");
+                    let motion = Motion {
+                        p0: pa[0],
+                        delta: delta_a.clone(),
+                        alpha,
+                    };
+                    let found = match soc.choice.module {
+                        Module::DyadChosenPivot => {
+                            dyad3_pivot(pivot.expect("chosen pivot"), &motion, &self.tol)
+                        }
+                        Module::Dyad4ChosenRotation => {
+                            let i = slots.rotations[1].as_ref().expect("chosen β1")[0];
+                            dyad4(&motion, values[i], &self.tol)
+                        }
+                        _ => dyad5(&motion, &self.tol),
+                    }
+                    .map_err(module_err)?;
+                    let d = pick(found.solutions)?;
+                    pos[b] = Some(vec![d.pivot; n]);
+                    // Reverse to A → B: Z_A = −Z (from A to the joint), Z_B = −W.
+                    (vec![-d.z, -d.w], vec![d.alpha, d.beta])
+                }
+                Module::Circumcentre => {
+                    let motion = Motion {
+                        p0: pa[0],
+                        delta: delta_a.clone(),
+                        alpha: vec![0.0; n - 1],
+                    };
+                    let d = dyad3_circle_point(pa[0], &motion, &self.tol).map_err(module_err)?;
+                    if branch != 0 {
+                        return Err(SolveError::MissingBranch {
+                            soc: si,
+                            branch,
+                            available: 1,
+                        });
+                    }
+                    pos[b] = Some(vec![d.pivot; n]);
+                    (vec![-d.w], vec![d.beta])
+                }
+            };
+            // Place the nodes: x_t^j = A^j + Σ_{s ≤ t} Z_s e^{iθ_s^j}.
+            for t in 1..=m {
+                let node = soc.nodes[t];
+                if t == m && pos[node].is_some() {
+                    continue;
+                }
+                let p: Vec<Complex> = (0..n)
+                    .map(|j| {
+                        pa[j]
+                            + (0..t)
+                                .map(|s| {
+                                    z[s] * if j == 0 {
+                                        Complex::new(1.0, 0.0)
+                                    } else {
+                                        cis(rotations[s][j - 1])
+                                    }
+                                })
+                                .sum::<Complex>()
+                    })
+                    .collect();
+                pos[node] = Some(p);
+            }
+            for (k, &v) in verts.iter().enumerate() {
+                if rot[v].is_none() {
+                    let mut r = vec![0.0];
+                    r.extend_from_slice(&rotations[k]);
+                    rot[v] = Some(r);
+                }
+            }
+            let finite = soc.nodes.iter().all(|&x| {
+                pos[x]
+                    .as_ref()
+                    .is_some_and(|p| p.iter().all(|c| c.re.is_finite() && c.im.is_finite()))
+            });
+            if !finite {
+                return Err(SolveError::NotFinite { soc: si });
+            }
+        }
+        Ok(SizedMechanism {
+            positions: pos
+                .into_iter()
+                .map(|p| p.expect("a feasible decomposition determines every node"))
+                .collect(),
+            rotations: rot
+                .into_iter()
+                .map(|r| r.expect("a feasible decomposition determines every rotation"))
+                .collect(),
+        })
+    }
+}

@@ -1,0 +1,108 @@
+//! The design variables of a decomposition (step D2): coordinates of new pivots and
+//! missing motion constraints (chosen rotations), with default bounds from the problem.
+//!
+//! Default bounds, where the paper leaves them to the user ("user intervention is required
+//! … to define the bounds of the coordinates for the location of new pivots"):
+//! * a new pivot's coordinates: the bounding box of the allowed space when there is one
+//!   (pivots outside it would violate the space constraint anyway), else the bounding box
+//!   of the problem's nodes grown by C_H/2 on every side;
+//! * a chosen rotation at a precision position: [−180°, 180°] relative to the reference
+//!   position, the whole circle once.
+
+use crate::decomposition::{Decomposition, Module};
+use crate::problem::Problem;
+
+/// What a variable stands for.
+#[derive(Clone, Debug, PartialEq)]
+pub enum VariableKind {
+    /// x coordinate of a new ground pivot (node name).
+    PivotX(String),
+    /// y coordinate of a new ground pivot (node name).
+    PivotY(String),
+    /// Rotation of a link (id) at a precision position (1-based), radians.
+    Rotation {
+        /// Link id.
+        link: u32,
+        /// Precision position (1 … n − 1).
+        position: usize,
+    },
+}
+
+/// A design variable with its bounds.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Variable {
+    /// Readable name: `P5.x`, `theta7@1`.
+    pub name: String,
+    /// Meaning.
+    pub kind: VariableKind,
+    /// Index of the SOC (in solving order) that uses it.
+    pub soc: usize,
+    /// Lower bound (problem units or radians).
+    pub lower: f64,
+    /// Upper bound.
+    pub upper: f64,
+}
+
+/// Default bounds of new pivots: `(xmin, ymin, xmax, ymax)`.
+pub fn pivot_box(problem: &Problem) -> (f64, f64, f64, f64) {
+    let pts: Vec<[f64; 2]> = match &problem.allowed_space {
+        Some(poly) => poly.clone(),
+        None => problem.defined_nodes(),
+    };
+    let (mut x0, mut y0, mut x1, mut y1) = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
+    for p in &pts {
+        x0 = x0.min(p[0]);
+        y0 = y0.min(p[1]);
+        x1 = x1.max(p[0]);
+        y1 = y1.max(p[1]);
+    }
+    if problem.allowed_space.is_none() {
+        let g = problem.characteristic_length() / 2.0;
+        (x0, y0, x1, y1) = (x0 - g, y0 - g, x1 + g, y1 + g);
+    }
+    (x0, y0, x1, y1)
+}
+
+/// The variables of a decomposition, SOC by SOC, in solving order.
+pub fn variables_of(problem: &Problem, d: &Decomposition) -> Vec<Variable> {
+    let (x0, y0, x1, y1) = pivot_box(problem);
+    let pi = std::f64::consts::PI;
+    let mut out = Vec::new();
+    for (si, s) in d.socs.iter().enumerate() {
+        if s.choice.chosen_pivot {
+            let p = s.node_names.last().expect("a SOC has nodes").clone();
+            out.push(Variable {
+                name: format!("{p}.x"),
+                kind: VariableKind::PivotX(p.clone()),
+                soc: si,
+                lower: x0,
+                upper: x1,
+            });
+            out.push(Variable {
+                name: format!("{p}.y"),
+                kind: VariableKind::PivotY(p),
+                soc: si,
+                lower: y0,
+                upper: y1,
+            });
+        }
+        let positions: Vec<usize> = if s.choice.module == Module::Dyad4ChosenRotation {
+            vec![1]
+        } else {
+            (1..problem.precision_positions).collect()
+        };
+        for &k in &s.choice.chosen_rotations {
+            let link = s.links[k];
+            for &j in &positions {
+                out.push(Variable {
+                    name: format!("theta{link}@{j}"),
+                    kind: VariableKind::Rotation { link, position: j },
+                    soc: si,
+                    lower: -pi,
+                    upper: pi,
+                });
+            }
+        }
+    }
+    out
+}

@@ -1,0 +1,328 @@
+//! Decomposition and chain solving: the paper's flap-tab results, hand-checked cases, the
+//! V1 four-bar of the vectors file, and round trips through a four-bar built by hand.
+
+use linksyn_kinematics::{Complex, cis};
+use linksyn_synthesis::chain_solver::ChainSolver;
+use linksyn_synthesis::decomposition::{Module, decompose, variables_of};
+use linksyn_synthesis::nodes::NodeModel;
+use linksyn_synthesis::number_synthesis::{Occurrence, SearchSettings, search};
+use linksyn_synthesis::{InitialGraph, Problem, parse};
+
+fn load(name: &str) -> Problem {
+    let text = std::fs::read_to_string(format!(
+        "{}/../../examples/{name}",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .unwrap();
+    parse(&text, name).unwrap().0
+}
+
+fn occurrences(p: &Problem) -> Vec<Occurrence> {
+    let ini = InitialGraph::new(p);
+    search(&ini, &SearchSettings::from_problem(p))
+        .unwrap()
+        .occurrences
+}
+
+/// The paper (section 4.1): the six-link occurrences are over-constrained, and the eq. (5)
+/// eight-bar decomposes into five SOCs, three triads and two dyads, the dyads with two
+/// solutions each and the triads with one.
+#[test]
+fn flap_tab_decompositions_follow_the_paper() {
+    let p = load("flap-tab.toml");
+    let occ = occurrences(&p);
+    for o in occ.iter().filter(|o| o.links() == 6) {
+        let d = decompose(&p, o);
+        assert!(
+            d.best.is_none(),
+            "six-link occurrence {} must be rejected",
+            o.id
+        );
+        assert!(d.reason.as_deref().unwrap().contains("no decomposition"));
+    }
+    let eq5: Vec<(u32, u32)> = vec![
+        (0, 3),
+        (0, 5),
+        (1, 5),
+        (1, 7),
+        (1, 8),
+        (2, 3),
+        (2, 7),
+        (2, 8),
+        (3, 6),
+        (5, 6),
+    ];
+    let o = occ
+        .iter()
+        .find(|o| o.edges() == eq5)
+        .expect("eq. (5) eight-bar");
+    let best = decompose(&p, o).best.expect("decomposable");
+    let kinds: Vec<String> = best.socs.iter().map(|s| s.kind()).collect();
+    assert_eq!(kinds.iter().filter(|k| *k == "triad").count(), 3);
+    assert_eq!(kinds.iter().filter(|k| *k == "dyad").count(), 2);
+    for s in &best.socs {
+        let expected = if s.kind() == "dyad" { 2 } else { 1 };
+        assert_eq!(s.choice.multiplicity, expected, "{:?}", s.node_names);
+    }
+    // The variables: one new pivot (P5) and the missing rotations of links 6, 7, 8.
+    let names: Vec<String> = variables_of(&p, &best)
+        .into_iter()
+        .map(|v| v.name)
+        .collect();
+    assert!(names.contains(&"P5.x".to_string()) && names.contains(&"P5.y".to_string()));
+    for l in [6, 7, 8] {
+        assert!(names.contains(&format!("theta{l}@1")) && names.contains(&format!("theta{l}@2")));
+    }
+    assert_eq!(names.len(), 8);
+}
+
+/// V1 of the vectors file, poses 1–3: the four-bar decomposes into the crank dyad (both
+/// ends known: circle intersection) and the rocker dyad (pivot chosen). With the rocker
+/// pivot at the original O4 = (4, 0) the solver recovers the original linkage: the crank
+/// pin A = (cos 30°, sin 30°) and the rocker pin B1 = (3.379928338, 2.935219095).
+#[test]
+fn v1_four_bar_is_recovered() {
+    let p = load("fourbar-v1.toml");
+    let occ = occurrences(&p);
+    assert_eq!(occ.len(), 1);
+    let best = decompose(&p, &occ[0])
+        .best
+        .expect("the four-bar decomposes");
+    let modules: Vec<Module> = best.socs.iter().map(|s| s.choice.module).collect();
+    assert_eq!(
+        modules,
+        vec![Module::DyadKnownEnds, Module::DyadChosenPivot]
+    );
+    let vars = variables_of(&p, &best);
+    assert_eq!(
+        vars.iter().map(|v| v.name.as_str()).collect::<Vec<_>>(),
+        vec!["P4.x", "P4.y"]
+    );
+    let solver = ChainSolver::new(&p, &occ[0], &best);
+    let m = solver.solve(&[4.0, 0.0], &[0, 0]).unwrap();
+    let model = NodeModel::new(&p, &occ[0]);
+    let at = |name: &str| m.positions[model.index(name).unwrap()][0];
+    let a = at("J1_2");
+    assert!(
+        (a - Complex::new(30f64.to_radians().cos(), 30f64.to_radians().sin())).norm() < 1e-7,
+        "{a}"
+    );
+    let b = at("J1_4");
+    assert!(
+        (b - Complex::new(3.379928338, 2.935219095)).norm() < 1e-6,
+        "{b}"
+    );
+    assert!((at("P4") - Complex::new(4.0, 0.0)).norm() < 1e-12);
+    // The second branch of each dyad is the trivial root: no solution there.
+    assert!(solver.solve(&[4.0, 0.0], &[1, 0]).is_err());
+}
+
+/// A four-bar built by hand: ground pivots, crank, coupler with a coupler point, rocker.
+struct FourBar {
+    o2: Complex,
+    o4: Complex,
+    crank: f64,
+    coupler: f64,
+    rocker: f64,
+    /// Coupler point relative to A → B, as in V1: P = A + k (B − A).
+    k: Complex,
+}
+
+impl FourBar {
+    /// A, B, P at crank angle `t` (closed form, the assembly with B left of A → O4).
+    fn pose(&self, t: f64) -> (Complex, Complex, Complex) {
+        let a = self.o2 + self.crank * cis(t);
+        let d = self.o4 - a;
+        let l = d.norm();
+        let cos_g = (self.coupler * self.coupler + l * l - self.rocker * self.rocker)
+            / (2.0 * self.coupler * l);
+        let g = cos_g.clamp(-1.0, 1.0).acos();
+        let b = a + self.coupler * cis(d.arg() + g);
+        (a, b, a + self.k * (b - a))
+    }
+}
+
+/// Round trip: poses of a hand-built four-bar at three crank angles → problem file →
+/// decomposition → solve with the true rocker pivot → the original joints at every
+/// position.
+#[test]
+fn four_bar_round_trips() {
+    let cases = [
+        FourBar {
+            o2: Complex::new(0.0, 0.0),
+            o4: Complex::new(4.0, 0.0),
+            crank: 1.0,
+            coupler: 3.5,
+            rocker: 3.0,
+            k: Complex::new(0.5, 0.8),
+        },
+        FourBar {
+            o2: Complex::new(1.0, -0.5),
+            o4: Complex::new(3.2, 0.7),
+            crank: 0.8,
+            coupler: 2.6,
+            rocker: 2.0,
+            k: Complex::new(0.3, -0.6),
+        },
+        FourBar {
+            o2: Complex::new(-2.0, 1.0),
+            o4: Complex::new(1.5, 1.5),
+            crank: 1.2,
+            coupler: 3.0,
+            rocker: 2.8,
+            k: Complex::new(1.2, 0.4),
+        },
+    ];
+    for (ci, fb) in cases.iter().enumerate() {
+        let angles = [0.4, 0.9, 1.6];
+        let poses: Vec<(Complex, Complex, Complex)> = angles.iter().map(|&t| fb.pose(t)).collect();
+        let phi: Vec<f64> = poses.iter().map(|(a, b, _)| (b - a).arg()).collect();
+        let p0 = poses[0].2;
+        let disp: Vec<String> = poses
+            .iter()
+            .map(|(_, _, p)| format!("[{:.12}, {:.12}]", p.re - p0.re, p.im - p0.im))
+            .collect();
+        let rot: Vec<String> = phi
+            .iter()
+            .map(|f| format!("{:.12}", (f - phi[0]).to_degrees()))
+            .collect();
+        let text = format!(
+            r#"
+[problem]
+name = "round-trip-{ci}"
+precision_positions = 3
+[[bodies]]
+id = 0
+name = "ground"
+role = "ground"
+[[bodies]]
+id = 1
+name = "coupler"
+role = "guided"
+node = "P"
+reference = [{:.12}, {:.12}]
+displacements = [{}]
+rotations_deg = [{}]
+[[bodies]]
+id = 2
+name = "crank"
+role = "actuator"
+[[joints]]
+id = 3
+name = "O2"
+kind = "revolute"
+bodies = [0, 2]
+location = [{:.12}, {:.12}]
+input = true
+[atlas]
+name = "RigidOneDofR"
+max_links = 4
+"#,
+            p0.re,
+            p0.im,
+            disp.join(", "),
+            rot.join(", "),
+            fb.o2.re,
+            fb.o2.im
+        );
+        let p = parse(&text, "round-trip.toml").unwrap().0;
+        let occ = occurrences(&p);
+        let best = decompose(&p, &occ[0]).best.unwrap();
+        let solver = ChainSolver::new(&p, &occ[0], &best);
+        let m = solver.solve(&[fb.o4.re, fb.o4.im], &[0, 0]).unwrap();
+        let model = NodeModel::new(&p, &occ[0]);
+        for (j, (a, b, _)) in poses.iter().enumerate() {
+            let ga = m.positions[model.index("J1_2").unwrap()][j];
+            let gb = m.positions[model.index("J1_4").unwrap()][j];
+            assert!(
+                (ga - a).norm() < 1e-8,
+                "case {ci} position {j}: A {ga} vs {a}"
+            );
+            assert!(
+                (gb - b).norm() < 1e-8,
+                "case {ci} position {j}: B {gb} vs {b}"
+            );
+        }
+    }
+}
+
+/// The solved mechanism is rigid and passes through the task: for every decomposable
+/// flap-tab topology and random variable values, every body keeps its node distances,
+/// the guided points and body rotations are as prescribed, and the ground stays put.
+#[test]
+fn solved_flap_tab_mechanisms_are_rigid_and_meet_the_task() {
+    let p = load("flap-tab.toml");
+    let mut state = 12345u64;
+    let mut rnd = move || {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut solved = 0;
+    for o in occurrences(&p) {
+        let Some(best) = decompose(&p, &o).best else {
+            continue;
+        };
+        let vars = variables_of(&p, &best);
+        let solver = ChainSolver::new(&p, &o, &best);
+        let model = NodeModel::new(&p, &o);
+        let mut found = false;
+        for _ in 0..200 {
+            let values: Vec<f64> = vars
+                .iter()
+                .map(|v| v.lower + rnd() * (v.upper - v.lower))
+                .collect();
+            let Ok(m) = solver.solve(&values, &vec![0; best.socs.len()]) else {
+                continue;
+            };
+            found = true;
+            for (v, (id, nodes)) in model.bodies.iter().enumerate() {
+                for (x, &a) in nodes.iter().enumerate() {
+                    for &b in &nodes[x + 1..] {
+                        let d0 = m.positions[b][0] - m.positions[a][0];
+                        for j in 1..3 {
+                            let dj = m.positions[b][j] - m.positions[a][j];
+                            let rotated = d0 * cis(m.rotations[v][j]);
+                            assert!(
+                                (dj - rotated).norm() < 1e-8 * (1.0 + d0.norm()),
+                                "body {id} not rigid"
+                            );
+                            if *id == 0 {
+                                assert!(
+                                    (m.positions[a][j] - m.positions[a][0]).norm() < 1e-9,
+                                    "ground node moves"
+                                );
+                            }
+                        }
+                    }
+                }
+            }
+            for body in p.guided_bodies() {
+                let t = body.task().unwrap();
+                let idx = model.index(&t.node).unwrap();
+                let v = o.vertex(body.id).unwrap();
+                for (j, q) in t.positions().iter().enumerate() {
+                    assert!((m.positions[idx][j] - Complex::new(q[0], q[1])).norm() < 1e-12);
+                    let r = t.rotations.as_ref().unwrap()[j];
+                    assert!(
+                        (cis(m.rotations[v][j]) - cis(r)).norm() < 1e-9,
+                        "rotation of {}",
+                        body.name
+                    );
+                }
+            }
+            break;
+        }
+        assert!(
+            found,
+            "occurrence {}: no random individual solved in 200 tries",
+            o.id
+        );
+        solved += 1;
+    }
+    assert!(
+        solved >= 10,
+        "the flap-tab has at least ten decomposable topologies among its first 100"
+    );
+}
