@@ -14,6 +14,7 @@ pub mod initial_graph;
 pub mod nodes;
 pub mod number_synthesis;
 pub mod problem;
+pub mod results;
 
 pub use initial_graph::InitialGraph;
 pub use problem::{Problem, ProblemError, Warning, load, parse};

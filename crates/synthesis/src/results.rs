@@ -1,0 +1,195 @@
+//! The `results.json` contract (`linksyn.results/1`), as serde types.
+//!
+//! The contract (team document `shared/results-schema.md`) fixes the minimum fields; the
+//! fields marked *extension* are additions allowed by it ("extend it only by adding
+//! fields"). Anyone must be able to check a solution from this file and the problem file
+//! alone, so every quantity is stated in problem units, at full double precision (serde
+//! writes the shortest round-trip form), and never NaN or infinite.
+
+use serde::{Deserialize, Serialize};
+
+/// Schema identifier written in every file.
+pub const SCHEMA: &str = "linksyn.results/1";
+
+/// The whole file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Results {
+    /// Always [`SCHEMA`].
+    pub schema: String,
+    /// The problem's name.
+    pub problem: String,
+    /// Number of precision positions.
+    pub precision_positions: usize,
+    /// L_min = C_H / 10.
+    pub l_min: f64,
+    /// Every occurrence of the number synthesis, best solutions first.
+    pub alternatives: Vec<Alternative>,
+    /// *Extension*: C_H, the diagonal of the bounding box of every node the problem defines.
+    #[serde(default)]
+    pub characteristic_length: f64,
+    /// *Extension*: length unit.
+    #[serde(default)]
+    pub units: String,
+    /// *Extension*: the seed of the run.
+    #[serde(default)]
+    pub seed: u64,
+    /// *Extension*: whether every alternative was processed (false for a partial file
+    /// left by an interrupted run).
+    #[serde(default = "default_true")]
+    pub complete: bool,
+}
+
+fn default_true() -> bool {
+    true
+}
+
+/// The three constraint terms, problem units (transmission: radians).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Violations {
+    /// Σ over node pairs of a body of the shortfall below L_min.
+    pub min_length: f64,
+    /// Accumulated rotation outside the admissible interval (Fig. 8), radians.
+    pub transmission: f64,
+    /// Largest outer distance of a joint to the allowed polygon over the positions.
+    pub space: f64,
+}
+
+/// One alternative (an occurrence of the number synthesis).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Alternative {
+    /// The occurrence id (as `linksyn topologies`).
+    pub id: usize,
+    /// Links, the ground included.
+    pub links: usize,
+    /// Kinematic pairs.
+    pub joints: usize,
+    /// `sized`, `not-decomposable`, `no-real-solution`, …
+    pub status: String,
+    /// Lower bounds of the violation terms that no choice of the variables goes below.
+    pub bounds: Violations,
+    /// Solutions, best first.
+    pub solutions: Vec<Solution>,
+    /// *Extension*: why the alternative has no solution, in words.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reason: Option<String>,
+    /// *Extension*: the joints as pairs of link ids.
+    #[serde(default)]
+    pub edges: Vec<[u32; 2]>,
+    /// *Extension*: the SOCs of the decomposition, in solving order.
+    #[serde(default)]
+    pub socs: Vec<SocSummary>,
+    /// *Extension*: which joints force the bounds, in words.
+    #[serde(default)]
+    pub forced: Vec<String>,
+    /// *Extension*: seconds spent sizing this alternative.
+    #[serde(default)]
+    pub seconds: f64,
+}
+
+/// *Extension*: a SOC as reported.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SocSummary {
+    /// "dyad", "triad", …
+    #[serde(rename = "type")]
+    pub kind: String,
+    /// Link ids from A to B.
+    pub links: Vec<u32>,
+    /// Node names from A to B.
+    pub nodes: Vec<String>,
+    /// Module name.
+    pub module: String,
+}
+
+/// A sized mechanism.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Solution {
+    /// 1 for the best.
+    pub rank: usize,
+    /// F = F* + Q (eqs. 12–13).
+    pub fitness: f64,
+    /// F*: the summed link sizes.
+    pub size: f64,
+    /// The constraint terms.
+    pub violations: Violations,
+    /// Every link with its nodes.
+    pub bodies: Vec<BodyOut>,
+    /// Every node with its positions.
+    pub nodes: Vec<NodeOut>,
+    /// Every kinematic pair.
+    pub joints: Vec<JointOut>,
+    /// The driven joint.
+    pub input: InputOut,
+    /// *Extension*: the solution branch chosen in each SOC.
+    #[serde(default)]
+    pub branches: Vec<usize>,
+    /// *Extension*: the design variables (name, value).
+    #[serde(default)]
+    pub variables: Vec<(String, f64)>,
+    /// *Extension* (motion analysis): defects found when driving the input continuously;
+    /// empty when none.
+    #[serde(default)]
+    pub defects: Vec<String>,
+    /// *Extension*: the smallest transmission angle along the motion, degrees.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub min_transmission_deg: Option<f64>,
+    /// *Extension*: the largest outer distance of any joint to the allowed space along the
+    /// whole motion (not only at the precision positions).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub space_violation_continuous: Option<f64>,
+    /// *Extension*: sampled continuous motion.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub trajectories: Option<Trajectories>,
+}
+
+/// A body of a solution.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct BodyOut {
+    /// Problem id, or a new id for synthesized links.
+    pub id: u32,
+    /// `ground`, `guided`, `actuator`, `synthesized`.
+    pub role: String,
+    /// Name for prescribed bodies.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    /// Names of all its nodes.
+    pub nodes: Vec<String>,
+}
+
+/// A node of a solution.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct NodeOut {
+    /// Name (E4, P5, J1_5, N1).
+    pub name: String,
+    /// Absolute coordinates at each precision position.
+    pub positions: Vec<[f64; 2]>,
+}
+
+/// A kinematic pair of a solution.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct JointOut {
+    /// The node where it sits.
+    pub node: String,
+    /// `revolute`, `prismatic`.
+    pub kind: String,
+    /// The two links it connects.
+    pub bodies: [u32; 2],
+}
+
+/// The driven joint and its angles.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct InputOut {
+    /// Node name of the input joint.
+    pub joint: String,
+    /// Rotation of the second body relative to the first, degrees, from position 0,
+    /// unwrapped along the motion.
+    pub angles_deg: Vec<f64>,
+}
+
+/// *Extension*: the motion sampled between the precision positions.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Trajectories {
+    /// Input angle of each sample, degrees relative to position 0.
+    pub input_deg: Vec<f64>,
+    /// `positions[k][s]`: node `k` (in the order of [`Solution::nodes`]) at sample `s`.
+    pub positions: Vec<Vec<[f64; 2]>>,
+}
