@@ -124,7 +124,9 @@ impl Lu {
 pub(crate) fn singular_values(m: &Matrix) -> Vec<f64> {
     let n = m.n;
     // Column-major copy.
-    let mut u: Vec<Vec<f64>> = (0..n).map(|c| (0..n).map(|r| m.get(r, c)).collect()).collect();
+    let mut u: Vec<Vec<f64>> = (0..n)
+        .map(|c| (0..n).map(|r| m.get(r, c)).collect())
+        .collect();
     for _sweep in 0..60 {
         let mut rotated = false;
         for p in 0..n {

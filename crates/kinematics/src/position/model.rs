@@ -159,9 +159,7 @@ impl Linkage {
         }
         let m = self.mobility();
         if m != 1 {
-            return bad(format!(
-                "not a 1-DOF linkage: mobility 3(B-1) - 2J = {m}"
-            ));
+            return bad(format!("not a 1-DOF linkage: mobility 3(B-1) - 2J = {m}"));
         }
         Ok(())
     }
@@ -217,8 +215,5 @@ pub(crate) fn reference_size(reference: &[Complex]) -> f64 {
         return 0.0;
     }
     let c = reference.iter().sum::<Complex>() / reference.len() as f64;
-    reference
-        .iter()
-        .map(|z| (z - c).norm())
-        .fold(0.0, f64::max)
+    reference.iter().map(|z| (z - c).norm()).fold(0.0, f64::max)
 }

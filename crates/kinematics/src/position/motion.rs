@@ -180,7 +180,8 @@ pub fn transmission_joints(linkage: &Linkage) -> Vec<TransmissionJoint> {
                 }
                 let inp = linkage.input;
                 if n == inp.node
-                    && ((b1, b2) == (inp.body_a, inp.body_b) || (b2, b1) == (inp.body_a, inp.body_b))
+                    && ((b1, b2) == (inp.body_a, inp.body_b)
+                        || (b2, b1) == (inp.body_a, inp.body_b))
                 {
                     continue;
                 }
@@ -329,10 +330,27 @@ pub fn simulate(
 
     // Expected configurations: rigidity and their transmission angles.
     let mut expected_tr: Vec<Vec<Option<f64>>> = Vec::with_capacity(targets.len() + 1);
-    expected_tr.push(joints.iter().map(|j| Some(j.signed_angle(reference))).collect());
+    expected_tr.push(
+        joints
+            .iter()
+            .map(|j| Some(j.signed_angle(reference)))
+            .collect(),
+    );
     for (k, t) in targets.iter().enumerate() {
         let pos = k + 1;
-        let lookup = |n: usize| t.expected.iter().find(|e| e.0 == n).map(|e| e.1);
+        // Ground nodes are where the reference has them.
+        let lookup = |n: usize| {
+            t.expected
+                .iter()
+                .find(|e| e.0 == n)
+                .map(|e| e.1)
+                .or_else(|| {
+                    linkage.bodies[linkage.ground]
+                        .nodes
+                        .contains(&n)
+                        .then(|| reference[n])
+                })
+        };
         let mut err: f64 = 0.0;
         for body in &linkage.bodies {
             for (i, &a) in body.nodes.iter().enumerate() {
@@ -420,7 +438,8 @@ pub fn simulate(
     let mut last_good = 0;
     'segments: for j in 1..angles.len() {
         let (a, b) = (angles[j - 1], angles[j]);
-        let n = ((b - a).abs() / options.step).ceil().max(1.0) as usize;
+        // (The 1e-9 keeps an exact multiple of the step from gaining a sample by rounding.)
+        let n = ((b - a).abs() / options.step - 1e-9).ceil().max(1.0) as usize;
         for k in 1..=n {
             let to = if k == n {
                 b

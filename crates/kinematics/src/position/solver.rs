@@ -25,7 +25,7 @@
 //! is singular, otherwise it is reported as stalled. Near a simple turning point `σ_min`
 //! grows like `√ε` with the distance `ε` to it, so a stop `1e-10` rad from a dead point
 //! measures about `1e-5`, well below the threshold, while regular configurations of
-//! reasonable linkages measure `1e-2 … 1`.
+//! reasonable linkages measure `1e-3 … 1`.
 
 use super::dense::{Matrix, lu, singular_values};
 use super::model::{Configuration, Linkage, Pose};
@@ -286,11 +286,7 @@ impl PositionSolver {
     }
 
     /// Solves at input `input` starting from `from` (no step control): closed form or Newton.
-    pub fn solve_at(
-        &self,
-        from: &Configuration,
-        input: f64,
-    ) -> Result<Configuration, StepFailure> {
+    pub fn solve_at(&self, from: &Configuration, input: f64) -> Result<Configuration, StepFailure> {
         match self.method {
             Method::ClosedForm => self.closed_form(from, input),
             _ => self.newton(from, input),
