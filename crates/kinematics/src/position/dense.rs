@@ -6,6 +6,9 @@
 //! eight-bar), only a solve, a determinant sign and the singular values are needed, and the
 //! crate's other solvers are hand-written too (`linalg.rs`).
 
+// Index loops read like the textbook algorithms they implement.
+#![allow(clippy::needless_range_loop)]
+
 /// Row-major `n × n` matrix.
 #[derive(Debug, Clone)]
 pub(crate) struct Matrix {

@@ -390,7 +390,7 @@ impl PositionSolver {
         q
     }
 
-    fn from_q(&self, q: &[f64], input: f64) -> Configuration {
+    fn config_of(&self, q: &[f64], input: f64) -> Configuration {
         let poses = self
             .var
             .iter()
@@ -476,7 +476,7 @@ impl PositionSolver {
                 return Err(StepFailure::NoConvergence);
             }
             if fmax <= tol {
-                return Ok(self.from_q(&q, input));
+                return Ok(self.config_of(&q, input));
             }
             let lu = lu(&self.jac(&q));
             let rhs: Vec<f64> = f.iter().map(|x| -x).collect();
