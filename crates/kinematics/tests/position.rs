@@ -448,6 +448,15 @@ fn v1_is_defect_free_through_poses_1_to_5() {
         assert!(!t.sign_change);
         // Every transmission angle: at A (crank–coupler, through O2 and B) and at B.
         assert_eq!(rep.transmission.len(), 2);
+        // The crank–coupler angle is on the input link: not a transmission quality.
+        let (k, worst) = rep.min_transmission.unwrap();
+        assert_eq!(k, at_b(&rep));
+        assert!((worst.to_degrees() - 57.8393).abs() < 1e-4);
+        assert!(
+            rep.transmission
+                .iter()
+                .any(|t| t.joint.on_input && t.joint.node == 1)
+        );
         // Sampled crank monotone.
         assert!(rep.samples.windows(2).all(|w| w[1].input > w[0].input));
     }
@@ -526,6 +535,18 @@ fn v1_with_the_other_rocker_dyad_has_a_branch_defect() {
                 .any(|d| matches!(d, Defect::Order { .. }))
         );
         assert_ne!(rep.positions[1].matches, Some(true));
+        // This crank turns through all four angles: the continuation reaches them, in the
+        // other assembly mode of the C dyad.
+        assert!(rep.positions.iter().all(|p| p.reached));
+        for d in &rep.defects {
+            match d {
+                Defect::Branch {
+                    reason: BranchReason::ModeChange { error },
+                    ..
+                } => assert!(*error > 0.1),
+                other => panic!("unexpected {other:?}"),
+            }
+        }
         // The transmission angle at C (coupler through A, rocker through G) changes sign
         // between the synthesized poses 1 and 2.
         let k = rep
@@ -536,6 +557,8 @@ fn v1_with_the_other_rocker_dyad_has_a_branch_defect() {
         let s0 = rep.positions[0].expected_transmission[k].unwrap();
         let s1 = rep.positions[1].expected_transmission[k].unwrap();
         assert!(s0 * s1 < 0.0, "{s0} {s1}");
+        // ... while along the continuous motion it keeps its sign.
+        assert!(!rep.transmission[k].sign_change);
         for p in &rep.positions {
             assert!(p.expected_transmission[k].unwrap().is_finite());
         }

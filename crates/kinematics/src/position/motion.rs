@@ -151,6 +151,11 @@ pub struct TransmissionJoint {
     pub bodies: (usize, usize),
     /// The other joint of each body defining its line.
     pub through: (usize, usize),
+    /// One of the two bodies is an input body (driven by the actuator, e.g. the crank): the
+    /// angle is reported but left out of [`MotionReport::min_transmission`], since the input
+    /// link's motion is imposed and its collinearity with the next link is no dead point
+    /// (it is one only when the linkage is driven from the other side).
+    pub on_input: bool,
 }
 
 impl TransmissionJoint {
@@ -173,12 +178,12 @@ pub fn transmission_joints(linkage: &Linkage) -> Vec<TransmissionJoint> {
     let is_joint = |n: usize| nb[n].len() >= 2;
     let mut out = Vec::new();
     for (n, bodies) in nb.iter().enumerate() {
+        let inp = linkage.input;
         for (i, &b1) in bodies.iter().enumerate() {
             for &b2 in &bodies[i + 1..] {
                 if b1 == linkage.ground || b2 == linkage.ground {
                     continue;
                 }
-                let inp = linkage.input;
                 if n == inp.node
                     && ((b1, b2) == (inp.body_a, inp.body_b)
                         || (b2, b1) == (inp.body_a, inp.body_b))
@@ -199,6 +204,7 @@ pub fn transmission_joints(linkage: &Linkage) -> Vec<TransmissionJoint> {
                             node: n,
                             bodies: (b1, b2),
                             through: (j1, j2),
+                            on_input: [b1, b2].iter().any(|&b| b == inp.body_a || b == inp.body_b),
                         });
                     }
                 }
@@ -283,7 +289,8 @@ pub struct MotionReport {
     pub samples: Vec<Sample>,
     /// The transmission angles and their ranges over the samples.
     pub transmission: Vec<TransmissionSummary>,
-    /// The smallest `worst` over all transmission angles: (index into `transmission`, value).
+    /// The smallest `worst` over the transmission angles not `on_input`: (index into
+    /// `transmission`, value). `None` when there is none.
     pub min_transmission: Option<(usize, f64)>,
 }
 
@@ -538,6 +545,7 @@ pub fn simulate(
     let min_transmission = transmission
         .iter()
         .enumerate()
+        .filter(|(_, s)| !s.joint.on_input)
         .map(|(i, s)| (i, s.worst))
         .min_by(|a, b| a.1.total_cmp(&b.1));
     Ok(MotionReport {
