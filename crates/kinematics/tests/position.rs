@@ -348,6 +348,37 @@ fn non_grashof_triple_rocker_dead_point() {
     check_dead_points(&l, &r, 0.0, (-hi, hi), (2, 1, 3));
 }
 
+#[test]
+fn reference_at_a_dead_point_is_reported() {
+    // The Grashof double rocker with coupler and rocker collinear in the reference.
+    let (a, b, d) = (3.0, 1.0, 4.0);
+    let pa = Complex::from_polar(a, deg(60.0));
+    let o4 = c(d, 0.0);
+    let pb = pa + (o4 - pa) / (o4 - pa).norm() * b;
+    let l = linkage(&[&[0, 3], &[0, 1], &[1, 2], &[2, 3]], 4, (0, 0, 1));
+    let r = vec![c(0.0, 0.0), pa, pb, o4];
+    let s = PositionSolver::new(&l, &r, SolverOptions::default()).unwrap();
+    assert!(!s.has_closed_form()); // the dyad has no assembly sign
+    assert!(s.conditioning(&s.reference_configuration()) < 1e-12);
+    for dir in [1.0, -1.0] {
+        let rep = simulate(
+            &l,
+            &r,
+            &[Target::angle(dir * deg(5.0))],
+            &SimOptions::default(),
+        )
+        .unwrap();
+        let dead = rep
+            .defects
+            .iter()
+            .filter(|d| matches!(d, Defect::DeadPoint { at_input, .. } if *at_input == 0.0))
+            .count();
+        assert_eq!(dead, 1, "{:?}", rep.defects);
+        assert!(rep.samples.iter().all(|s| s.conditioning.is_finite()
+            && s.transmission.iter().all(|t| t.is_finite())));
+    }
+}
+
 // ---------------------------------------------------------------------------------------
 // V1 of the validation vectors (numbers copied from precision-position-vectors.md).
 

@@ -10,7 +10,9 @@
 //!   Positions out of order are still visited (the input reverses) and checked.
 //! * [`Defect::DeadPoint`]: the continuation stopped at a singular configuration (see
 //!   [`super::solver`]) — the input cannot be driven further in that direction. Also reported
-//!   with `at_input = 0` when the reference itself is singular.
+//!   with `at_input = 0` when the reference itself is singular; the continuation cannot start
+//!   from an exactly singular reference (Newton needs a regular Jacobian), in either
+//!   direction.
 //! * [`Defect::Branch`]: position `j` cannot be reached from the reference by continuous
 //!   motion on the same assembly mode: either a dead point lies between position `i` (the last
 //!   one reached in the synthesized configuration) and `j` ([`BranchReason::DeadPoint`]), or
@@ -489,10 +491,15 @@ pub fn simulate(
                     let at_input = cur.input;
                     match stop.kind {
                         StopKind::DeadPoint => {
-                            defects.push(Defect::DeadPoint {
-                                at_input,
-                                conditioning: stop.conditioning,
-                            });
+                            // (Already reported when the reference itself is the dead point.)
+                            if !(at_input == 0.0
+                                && matches!(defects.first(), Some(Defect::DeadPoint { .. })))
+                            {
+                                defects.push(Defect::DeadPoint {
+                                    at_input,
+                                    conditioning: stop.conditioning,
+                                });
+                            }
                             defects.push(Defect::Branch {
                                 between: (last_good, j),
                                 reason: BranchReason::DeadPoint { at_input },
