@@ -16,7 +16,6 @@ pub mod number_synthesis;
 pub mod optimize;
 pub mod problem;
 pub mod results;
-pub mod sizing;
 
 pub use initial_graph::InitialGraph;
 pub use problem::{Problem, ProblemError, Warning, load, parse};
