@@ -129,17 +129,20 @@ pub fn genetic_algorithm<O: Objective + ?Sized>(obj: &O, settings: &GaSettings) 
 
     let mut order: Vec<usize> = Vec::with_capacity(n);
     let mut generation = 0usize;
+    let mut idle = 0usize;
     while !counter.exhausted() && pop.len() == n {
         generation += 1;
         let over = match settings.max_evaluations {
             None => generation > settings.generations,
-            // Safety net for degenerate settings (no crossover, no mutation): a generation
-            // that evaluates nothing still counts towards this bound.
-            Some(max) => generation > max,
+            // Safety net for a budget that can never be spent (a collapsed population with no
+            // mutation makes only clones): stop after IDLE_LIMIT generations in a row without
+            // a single evaluation.
+            Some(_) => idle >= IDLE_LIMIT,
         };
         if over {
             break;
         }
+        let spent = counter.evaluations;
 
         order.clear();
         order.extend(0..n);
@@ -198,9 +201,17 @@ pub fn genetic_algorithm<O: Objective + ?Sized>(obj: &O, settings: &GaSettings) 
         pop = next;
         fit = next_fit;
         history.push(counter.best_f);
+        idle = if counter.evaluations == spent {
+            idle + 1
+        } else {
+            0
+        };
     }
     counter.finish(history)
 }
+
+/// Generations in a row without an evaluation after which a run on an explicit budget stops.
+const IDLE_LIMIT: usize = 1000;
 
 /// Tournament selection with replacement; lowest key wins, first drawn on ties.
 fn select(rng: &mut Stream, fit: &[f64], size: usize) -> usize {
