@@ -1,11 +1,21 @@
 //! # linksyn-report
 //!
-//! What people look at: SVG drawings of atlases, topologies and mechanisms.
+//! What people look at: SVG drawings of atlases, topologies and mechanisms; the results
+//! report (HTML with an animation), PNG renderings and DXF exports of sized mechanisms.
 //!
 //! Pipeline position: atlas → number synthesis → decomposition → sizing → motion → **report**.
 
 pub mod atlas_sheet;
+pub mod dxf;
+pub mod html;
 pub mod layout;
+pub mod mechanism;
+pub mod png;
 pub mod sketch;
 pub mod svg;
 pub mod topology_graph;
+
+pub use dxf::solution_dxf;
+pub use html::{report_html, write_report};
+pub use mechanism::{mechanism_svg, solution_positions_svg, trajectories_svg};
+pub use png::svg_to_png;
