@@ -418,10 +418,10 @@ fn body(npp: usize) -> impl Strategy<Value = BodySpec> {
                         extra += &format!("d_max = {d}\n");
                     }
                 }
-                if matches!(role, "guided" | "actuator") {
-                    if let Some(r) = rot {
-                        extra += &format!("rotations_deg = [{}]\n", r.join(", "));
-                    }
+                if matches!(role, "guided" | "actuator")
+                    && let Some(r) = rot
+                {
+                    extra += &format!("rotations_deg = [{}]\n", r.join(", "));
                 }
                 if let Some(d) = degmin {
                     extra += &format!("deg_min = {d}\n");

@@ -594,22 +594,22 @@ fn valid_embedding(p: &Pattern, host: &TypeMatrix, map: &[usize]) -> Result<(), 
         if d < lo || d > hi {
             return Err(format!("degree {d} of image of {i} outside {lo}..={hi}"));
         }
-        if let Some((dmin, dmax)) = p.distance[i] {
-            if dist[v] < dmin || dist[v] > dmax {
-                return Err(format!(
-                    "distance {} of {i} outside {dmin}..={dmax}",
-                    dist[v]
-                ));
-            }
+        if let Some((dmin, dmax)) = p.distance[i]
+            && (dist[v] < dmin || dist[v] > dmax)
+        {
+            return Err(format!(
+                "distance {} of {i} outside {dmin}..={dmax}",
+                dist[v]
+            ));
         }
-        for j in 0..k {
+        for (j, &w) in map.iter().enumerate() {
             if i == j {
                 continue;
             }
-            if let Some(t) = p.matrix.joint(i, j) {
-                if host.joint(v, map[j]) != Some(t) {
-                    return Err(format!("joint {i}-{j} ({t:?}) not kept"));
-                }
+            if let Some(t) = p.matrix.joint(i, j)
+                && host.joint(v, w) != Some(t)
+            {
+                return Err(format!("joint {i}-{j} ({t:?}) not kept"));
             }
         }
     }
