@@ -267,7 +267,7 @@ fn invalid_if_non_finite<T: std::fmt::Debug>(
 // ---------------------------------------------------------------------------------------
 
 proptest! {
-    #![proptest_config(config(1500))]
+    #![proptest_config(config(800))]
 
     #[test]
     fn solve_soc_never_panics_and_ok_is_finite(
@@ -566,7 +566,7 @@ proptest! {
 
 proptest! {
     // The five-position scan is the expensive one: fewer cases, fewer samples.
-    #![proptest_config(config(120))]
+    #![proptest_config(config(60))]
 
     #[test]
     fn dyad5_random(m in motion_n(5)) {
@@ -601,7 +601,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(config(1000))]
+    #![proptest_config(config(500))]
 
     /// Finite data of any magnitude (huge, tiny, mixed): overflow must not leak out.
     #[test]

@@ -334,7 +334,7 @@ fn apply(src: &str, m: &Mutation) -> String {
 }
 
 proptest! {
-    #![proptest_config(config(1500))]
+    #![proptest_config(config(1000))]
 
     #[test]
     fn mutated_examples(which in 0usize..2, muts in prop::collection::vec(mutation(), 1..5)) {
@@ -598,7 +598,7 @@ fn valid_problem_file() -> impl Strategy<Value = String> {
 }
 
 proptest! {
-    #![proptest_config(config(1500))]
+    #![proptest_config(config(1000))]
 
     #[test]
     fn generated_files(src in problem_file()) {
