@@ -202,7 +202,7 @@ fn no_solution_plateau() {
         let d = de(&f, s);
         assert!(d.f < 1e-6 && d.x[0] >= 0.0, "DE seed {s}: {d:?}");
         let r = random_search(&f, 4840, s);
-        assert!(r.f < 1.0 && r.f < NO_SOLUTION, "random seed {s}: {}", r.f);
+        assert!(r.f < 1.0, "random seed {s}: {}", r.f);
         let p = g.polished(&f, &PolishSettings::default());
         assert!(p.f < 1e-10, "GA+polish seed {s}: {}", p.f);
     }

@@ -34,10 +34,10 @@
 //! A `NaN` returned by [`Objective::evaluate`] is ranked as `+∞` (worse than everything,
 //! including the penalty); ±∞ are ranked as such. Ties keep the incumbent.
 
-mod de;
-mod ga;
-mod nelder_mead;
-mod random;
+pub mod de;
+pub mod ga;
+pub mod nelder_mead;
+pub mod random;
 pub mod test_functions;
 
 pub use de::{DeSettings, DeStrategy, differential_evolution};

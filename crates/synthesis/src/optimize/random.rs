@@ -22,7 +22,7 @@ pub fn random_search<O: Objective + ?Sized>(obj: &O, evaluations: usize, seed: u
             *xi = rng.uniform(lo, hi);
         }
         counter.eval(&x);
-        if counter.evaluations % block == 0 || counter.exhausted() {
+        if counter.evaluations.is_multiple_of(block) || counter.exhausted() {
             history.push(counter.best_f);
         }
     }
