@@ -101,10 +101,22 @@ details{margin:.8em 0}summary{cursor:pointer;font-weight:bold}
 const SCRIPT: &str = r#"
 (function () {
   'use strict';
-  function centre(pts) {
+  // As mechanism::label_point: beside a bar, above a polygon's centroid.
+  function labelPoint(pts) {
+    if (pts.length === 2) {
+      var dx = pts[1][0] - pts[0][0], dy = pts[1][1] - pts[0][1];
+      var len = Math.sqrt(dx * dx + dy * dy);
+      var mx = (pts[0][0] + pts[1][0]) / 2, my = (pts[0][1] + pts[1][1]) / 2;
+      if (len > 0) {
+        var nx = -dy / len, ny = dx / len;
+        if (ny > 0 || (ny === 0 && nx < 0)) { nx = -nx; ny = -ny; }
+        return [mx + 12 * nx, my + 12 * ny + 4];
+      }
+      return [mx, my - 8];
+    }
     var x = 0, y = 0;
     for (var i = 0; i < pts.length; i++) { x += pts[i][0]; y += pts[i][1]; }
-    return [x / pts.length, y / pts.length];
+    return [x / pts.length, y / pts.length - 8];
   }
   function setup(fig) {
     var svg = fig.querySelector('svg.mechanism-animation');
@@ -140,8 +152,8 @@ const SCRIPT: &str = r#"
           } else if (tag === 'polygon') {
             el.setAttribute('points', pts.map(function (p) { return p[0] + ',' + p[1]; }).join(' '));
           } else if (tag === 'text') {
-            var c = centre(pts);
-            el.setAttribute('x', c[0]); el.setAttribute('y', c[1] - 8);
+            var c = labelPoint(pts);
+            el.setAttribute('x', c[0]); el.setAttribute('y', c[1]);
           }
         } else if (it.k >= 0 && fr[it.k]) {
           var q = fr[it.k];
@@ -673,7 +685,9 @@ fn animation(problem: &Problem, s: &Solution, ids: &str) -> (String, String, usi
         &format!("{}: rank {}, motion", problem.name, s.rank),
     );
     draw_allowed_space(&mut svg, problem, &view);
-    draw_poses(&mut svg, problem, &view, None);
+    draw_poses(&mut svg, problem, &view, None, &|b| {
+        geo.reference_angle(problem, b)
+    });
     if let Some(p) = sampled_positions(s) {
         for (k, series) in p.iter().enumerate() {
             if geo.guided[k] {

@@ -233,6 +233,33 @@ impl<'a> Geo<'a> {
         }
     }
 
+    /// The direction (radians from the world x axis) from the guided point of body `id` to
+    /// the body's first joint at position 0, less the prescribed rotation at position 0: the
+    /// body's reference direction; 0 when the body has no such nodes.
+    pub fn reference_angle(&self, problem: &Problem, id: u32) -> f64 {
+        let Some(link) = self.links.iter().find(|l| l.id == id) else {
+            return 0.0;
+        };
+        let guided = link.nodes.iter().find(|&&k| self.guided[k]);
+        let joint = link.nodes.iter().find(|&&k| self.joint[k]);
+        let (Some(p), Some(q)) = (
+            guided.and_then(|&k| self.at(k, 0)),
+            joint.and_then(|&k| self.at(k, 0)),
+        ) else {
+            return 0.0;
+        };
+        if p == q {
+            return 0.0;
+        }
+        let rot0 = problem
+            .body(id)
+            .and_then(|b| b.task())
+            .and_then(|t| t.rotations.as_ref())
+            .and_then(|r| r.first().copied())
+            .unwrap_or(0.0);
+        (q[1] - p[1]).atan2(q[0] - p[0]) - rot0
+    }
+
     /// Node `k` at precision position `j`.
     pub fn at(&self, k: usize, j: usize) -> Option<[f64; 2]> {
         self.solution.nodes.get(k)?.positions.get(j).copied()
@@ -298,11 +325,21 @@ pub(crate) fn draw_allowed_space(svg: &mut Svg, problem: &Problem, view: &View) 
 
 /// The prescribed poses of every guided body: its guided point at every position (a small
 /// cross, numbered) and, for rigid-body guidance, a short line at the prescribed rotation
-/// (the body's reference direction is the world x axis). `current` is emphasised.
-pub(crate) fn draw_poses(svg: &mut Svg, problem: &Problem, view: &View, current: Option<usize>) {
+/// from the body's reference direction, `reference(body id)` (radians from the world x
+/// axis; a solution's drawings use the direction from the guided point to a joint of the
+/// body at position 0, so that a correct mechanism's edge lies on every marker; the problem
+/// alone has none and uses the x axis). `current` is emphasised.
+pub(crate) fn draw_poses(
+    svg: &mut Svg,
+    problem: &Problem,
+    view: &View,
+    current: Option<usize>,
+    reference: &dyn Fn(u32) -> f64,
+) {
     let len = marker_length(problem);
     for b in problem.guided_bodies() {
         let task = b.task().expect("guided bodies have a task");
+        let r0 = reference(b.id);
         for (j, p) in task.positions().iter().enumerate() {
             let (x, y) = view.map(*p);
             let colour = position_colour(j);
@@ -312,7 +349,8 @@ pub(crate) fn draw_poses(svg: &mut Svg, problem: &Problem, view: &View, current:
                 b.id
             ));
             if let Some(rot) = task.rotations.as_ref().and_then(|r| r.get(j)) {
-                let (tx, ty) = view.map([p[0] + len * rot.cos(), p[1] + len * rot.sin()]);
+                let a = r0 + rot;
+                let (tx, ty) = view.map([p[0] + len * a.cos(), p[1] + len * a.sin()]);
                 svg.line(
                     x,
                     y,
@@ -389,7 +427,6 @@ pub(crate) fn draw_state(
             (None, false) => "#d9d9d9",
         };
         svg.raw(&format!(
-
             r#"<polygon class="link" data-body="{}" data-nodes="{}" points="{}" fill="{fill}" fill-opacity="{}" stroke="{stroke}" stroke-width="1.5" stroke-linejoin="round"/>"#,
             l.id,
             list(&order),
@@ -402,7 +439,6 @@ pub(crate) fn draw_state(
             continue;
         };
         svg.raw(&format!(
-
             r#"<line class="link" data-body="{}" data-nodes="{}" x1="{}" y1="{}" x2="{}" y2="{}" stroke="{stroke}" stroke-opacity="{}" stroke-width="5" stroke-linecap="round"/>"#,
             l.id,
             list(order),
@@ -433,7 +469,6 @@ pub(crate) fn draw_state(
         let name = escape(&node.name);
         if geo.joint[k] {
             svg.raw(&format!(
-
                 r#"<circle class="joint" data-node="{name}" data-k="{k}" cx="{}" cy="{}" r="3.5" fill="white" stroke="{}" stroke-width="1.5"/>"#,
                 num(x),
                 num(y),
@@ -441,7 +476,6 @@ pub(crate) fn draw_state(
             ));
         } else if geo.guided[k] {
             svg.raw(&format!(
-
                 r#"<polygon class="guided-point" data-node="{name}" data-k="{k}" points="{}" fill="{}"/>"#,
                 points_attr(&diamond(x, y)),
                 paint.colour.unwrap_or("black"),
@@ -449,7 +483,6 @@ pub(crate) fn draw_state(
         }
         if paint.labels && (geo.joint[k] || geo.guided[k]) {
             svg.raw(&format!(
-
                 r#"<text class="node-label" data-k="{k}" x="{}" y="{}" font-size="10" font-family="sans-serif">{name}</text>"#,
                 num(x + 7.0),
                 num(y - 6.0),
@@ -462,13 +495,12 @@ pub(crate) fn draw_state(
             if pts.is_empty() {
                 continue;
             }
-            let c = centroid(&pts);
+            let c = label_point(&pts);
             svg.raw(&format!(
-
                 r##"<text class="link-label" data-nodes="{}" x="{}" y="{}" font-size="11" text-anchor="middle" font-family="sans-serif" fill="#224">{}</text>"##,
                 list(&l.nodes),
                 num(c.0),
-                num(c.1 - 8.0),
+                num(c.1),
                 escape(&l.label),
             ));
         }
@@ -480,9 +512,25 @@ pub(crate) fn diamond(x: f64, y: f64) -> [(f64, f64); 4] {
     [(x, y - 5.0), (x + 5.0, y), (x, y + 5.0), (x - 5.0, y)]
 }
 
-fn centroid(pts: &[(f64, f64)]) -> (f64, f64) {
+/// Where a link's label goes (picture coordinates): beside a bar's midpoint, 12 units
+/// along the normal that points up; above the centroid of a polygon. The animation's script
+/// repeats this rule.
+pub(crate) fn label_point(pts: &[(f64, f64)]) -> (f64, f64) {
+    if pts.len() == 2 {
+        let (dx, dy) = (pts[1].0 - pts[0].0, pts[1].1 - pts[0].1);
+        let len = (dx * dx + dy * dy).sqrt();
+        let (mx, my) = ((pts[0].0 + pts[1].0) / 2.0, (pts[0].1 + pts[1].1) / 2.0);
+        if len > 0.0 {
+            let (mut nx, mut ny) = (-dy / len, dx / len);
+            if ny > 0.0 || (ny == 0.0 && nx < 0.0) {
+                (nx, ny) = (-nx, -ny);
+            }
+            return (mx + 12.0 * nx, my + 12.0 * ny + 4.0);
+        }
+        return (mx, my - 8.0);
+    }
     let c = pts.iter().fold((0.0, 0.0), |a, p| (a.0 + p.0, a.1 + p.1));
-    (c.0 / pts.len() as f64, c.1 / pts.len() as f64)
+    (c.0 / pts.len() as f64, c.1 / pts.len() as f64 - 8.0)
 }
 
 /// The title and the one-line caption of a solution's drawing.
@@ -530,7 +578,9 @@ pub(crate) fn mechanism_svg_ids(
         &caption(solution),
     );
     draw_allowed_space(&mut svg, problem, &view);
-    draw_poses(&mut svg, problem, &view, Some(position));
+    draw_poses(&mut svg, problem, &view, Some(position), &|b| {
+        geo.reference_angle(problem, b)
+    });
     let at = |k: usize| geo.at(k, position);
     draw_state(
         &mut svg,
@@ -572,7 +622,9 @@ pub(crate) fn solution_positions_svg_ids(
         &caption(solution),
     );
     draw_allowed_space(&mut svg, problem, &view);
-    draw_poses(&mut svg, problem, &view, None);
+    draw_poses(&mut svg, problem, &view, None, &|b| {
+        geo.reference_angle(problem, b)
+    });
     for j in 0..n {
         let at = |k: usize| geo.at(k, j);
         let outline_at = |k: usize| geo.at(k, 0);
@@ -669,7 +721,9 @@ pub(crate) fn trajectories_svg_ids(problem: &Problem, solution: &Solution, ids: 
             ids,
         },
     );
-    draw_poses(&mut svg, problem, &view, None);
+    draw_poses(&mut svg, problem, &view, None, &|b| {
+        geo.reference_angle(problem, b)
+    });
     for (k, node) in solution.nodes.iter().enumerate() {
         if geo.pivot[k] || !(geo.joint[k] || geo.guided[k]) {
             continue;
@@ -753,7 +807,7 @@ pub(crate) fn problem_svg_ids(problem: &Problem, ids: &str) -> String {
         ),
     );
     draw_allowed_space(&mut svg, problem, &view);
-    draw_poses(&mut svg, problem, &view, None);
+    draw_poses(&mut svg, problem, &view, None, &|_| 0.0);
     let ground = problem.ground().id;
     for j in &problem.joints {
         let (x, y) = view.map(j.location);
