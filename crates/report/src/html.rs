@@ -88,7 +88,8 @@ th{background:#f2f2f2}td.text,th.text{text-align:left}
 tr.unsized td{color:#888}
 td.violated{background:#fde4e4}td.met{background:#e6f4e6}td.impossible{background:#f7d0a8}
 .figures{display:flex;flex-wrap:wrap;gap:12px;align-items:flex-start}
-figure{margin:0;border:1px solid #ddd;padding:4px;background:#fff}
+figure{margin:0;border:1px solid #ddd;padding:4px;background:#fff;flex:0 1 440px}
+figure.animation{flex-basis:620px}
 figure svg{max-width:100%;height:auto;display:block}
 figcaption{font-size:.85em;color:#555;padding:2px}
 .controls{display:flex;gap:8px;align-items:center;padding:4px}
