@@ -81,6 +81,7 @@ pub fn run(args: &DecomposeArgs) -> anyhow::Result<()> {
                             .map(|v| json!({"name": v.name, "soc": v.soc, "lower": v.lower, "upper": v.upper}))
                             .collect();
                         item["combinations"] = json!(best.combinations);
+                        item["tabulated_combinations"] = json!(best.tabulated_combinations);
                         item["motion_constraints"] = json!(best.motion_constraints);
                     }
                     None => {
@@ -139,7 +140,10 @@ pub fn run(args: &DecomposeArgs) -> anyhow::Result<()> {
                     .map(|v| format!("{} ∈ [{:.4}, {:.4}]", v.name, v.lower, v.upper))
                     .collect();
                 println!("  variables ({}): {}", vars.len(), names.join(", "));
-                println!("  branch combinations: {}", best.combinations);
+                println!(
+                    "  branch combinations: {} ({} with trivial roots)",
+                    best.combinations, best.tabulated_combinations
+                );
             }
         }
     }

@@ -12,6 +12,7 @@ mod decompose_cmd;
 mod output;
 mod problem_input;
 mod sketch_files;
+mod synth_cmd;
 mod topologies_cmd;
 
 /// Designs planar linkage mechanisms: enumerates every non-isomorphic topology, sizes and
@@ -34,6 +35,9 @@ enum Command {
     /// Decompose every topology into single open chains solvable by the precision-position
     /// modules (steps D1 and D2).
     Decompose(decompose_cmd::DecomposeArgs),
+    /// The main job: topologies, decomposition and sizing of every alternative, written to
+    /// DIR/results.json with a summary table.
+    Synth(synth_cmd::SynthArgs),
 }
 
 fn run() -> anyhow::Result<ExitCode> {
@@ -42,6 +46,7 @@ fn run() -> anyhow::Result<ExitCode> {
         Command::Atlas(args) => atlas_cmd::run(&args)?,
         Command::Topologies(args) => topologies_cmd::run(&args)?,
         Command::Decompose(args) => decompose_cmd::run(&args)?,
+        Command::Synth(args) => synth_cmd::run(&args)?,
     }
     Ok(ExitCode::SUCCESS)
 }

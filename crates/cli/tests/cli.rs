@@ -243,7 +243,11 @@ fn topologies_reports_problem_errors_with_exit_code_2() {
 #[test]
 fn decompose_json_contract() {
     let out = linksyn(&["decompose", &example("flap-tab.toml"), "--json"]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let occ = v["occurrences"].as_array().unwrap();
     assert_eq!(occ.len(), 100);
@@ -253,7 +257,10 @@ fn decompose_json_contract() {
         assert!(o["socs"].is_array() && o["variables"].is_array());
         if o["decomposable"] == true {
             feasible += 1;
-            assert!(o["links"].as_u64().unwrap() >= 8, "feasible topologies start at 8 links");
+            assert!(
+                o["links"].as_u64().unwrap() >= 8,
+                "feasible topologies start at 8 links"
+            );
             for s in o["socs"].as_array().unwrap() {
                 assert!(["single", "dyad", "triad"].contains(&s["type"].as_str().unwrap()));
                 assert!(!s["links"].as_array().unwrap().is_empty());

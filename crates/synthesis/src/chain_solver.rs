@@ -199,12 +199,42 @@ impl ChainSolver {
         &self.decomposition
     }
 
-    /// Solution branches per SOC (tabulated multiplicities), for enumerating combinations.
-    pub fn multiplicities(&self) -> Vec<usize> {
+    /// The nodes whose positions no variable can move: prescribed nodes, and nodes of SOCs
+    /// without variables whose inputs (end nodes, known rotations) are themselves forced.
+    /// With three positions, a joint between a guided body and a link turning about a
+    /// prescribed pivot is one (the guided body's circle point for that centre). Their
+    /// positions depend only on the branch choice.
+    pub fn forced_nodes(&self) -> Vec<bool> {
+        let mut node: Vec<bool> = self.initial_positions.iter().map(Option::is_some).collect();
+        let mut rot: Vec<bool> = self.initial_rotations.iter().map(Option::is_some).collect();
+        let mut rot_known = rot.clone();
+        for (si, soc) in self.decomposition.socs.iter().enumerate() {
+            let slots = &self.slots[si];
+            let m = soc.links.len();
+            let verts = &self.soc_vertices[si];
+            let free = slots.pivot.is_none() && slots.rotations.iter().all(Option::is_none);
+            let b_ok = node[soc.nodes[m]] || self.fixed_unplaced[soc.nodes[m]];
+            let rotations_ok = verts.iter().all(|&v| !rot_known[v] || rot[v]);
+            let forced = free && node[soc.nodes[0]] && b_ok && rotations_ok;
+            for &x in &soc.nodes {
+                node[x] = node[x] || forced;
+            }
+            for &v in verts {
+                if !rot_known[v] {
+                    rot[v] = forced;
+                    rot_known[v] = true;
+                }
+            }
+        }
+        node
+    }
+
+    /// Usable solution branches per SOC, for enumerating combinations.
+    pub fn branch_counts(&self) -> Vec<usize> {
         self.decomposition
             .socs
             .iter()
-            .map(|s| s.choice.multiplicity)
+            .map(|s| s.choice.usable)
             .collect()
     }
 

@@ -14,8 +14,10 @@ pub mod initial_graph;
 pub mod nodes;
 pub mod number_synthesis;
 pub mod optimize;
+pub mod pipeline;
 pub mod problem;
 pub mod results;
+pub mod sizing;
 
 pub use initial_graph::InitialGraph;
 pub use problem::{Problem, ProblemError, Warning, load, parse};

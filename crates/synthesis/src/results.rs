@@ -81,9 +81,10 @@ pub struct Alternative {
     /// *Extension*: which joints force the bounds, in words.
     #[serde(default)]
     pub forced: Vec<String>,
-    /// *Extension*: seconds spent sizing this alternative.
+    /// *Extension*: fitness evaluations spent sizing this alternative (no wall times in
+    /// the file, so that equal seeds give byte-identical files).
     #[serde(default)]
-    pub seconds: f64,
+    pub evaluations: usize,
 }
 
 /// *Extension*: a SOC as reported.

@@ -57,8 +57,12 @@ pub struct Decomposition {
     pub socs: Vec<Soc>,
     /// Prescribed motion data solved (sum over SOCs).
     pub motion_constraints: usize,
-    /// Number of solution-branch combinations (product of multiplicities).
+    /// Number of solution-branch combinations that can give mechanisms (product of the
+    /// usable branches). The paper counts trivial roots too (its eq. (5) eight-bar: "12
+    /// problems"); linksyn skips branches that never give a mechanism.
     pub combinations: usize,
+    /// The same count with trivial roots included (product of tabulated multiplicities).
+    pub tabulated_combinations: usize,
 }
 
 /// The outcome of decomposing one occurrence.
@@ -311,7 +315,8 @@ impl<'a> Topology<'a> {
             }
         }
         let motion_constraints = socs.iter().map(|s| s.motion_constraints).sum();
-        let combinations = socs.iter().map(|s| s.choice.multiplicity).product();
+        let combinations = socs.iter().map(|s| s.choice.usable).product();
+        let tabulated_combinations = socs.iter().map(|s| s.choice.multiplicity).product();
         Ok(Decomposition {
             loops: loops
                 .iter()
@@ -320,6 +325,7 @@ impl<'a> Topology<'a> {
             socs,
             motion_constraints,
             combinations,
+            tabulated_combinations,
         })
     }
 

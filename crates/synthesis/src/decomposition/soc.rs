@@ -85,6 +85,9 @@ pub struct ModuleChoice {
     pub chosen_pivot: bool,
     /// Solution branches, tabulated in advance (trivial roots included).
     pub multiplicity: usize,
+    /// Branches that can give a mechanism: the multiplicity less the trivial root, which
+    /// never does (β = α makes the dyad's two links one rigid body).
+    pub usable: usize,
 }
 
 /// The shape of a SOC as far as module selection is concerned.
@@ -113,11 +116,16 @@ pub fn choose_module(s: &SocShape) -> Option<ModuleChoice> {
     // the A-side link (known).
     let pivot_side_only = s.unknown_rotation == [false, true];
     let choice = |module, chosen_rotations: Vec<usize>, chosen_pivot, multiplicity| {
+        let trivial = usize::from(matches!(
+            module,
+            Module::DyadKnownEnds | Module::DyadChosenPivot
+        ));
         Some(ModuleChoice {
             module,
             chosen_rotations,
             chosen_pivot,
             multiplicity,
+            usable: multiplicity - trivial,
         })
     };
     if n == 3 {

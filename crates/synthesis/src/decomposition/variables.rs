@@ -8,6 +8,9 @@
 //!   of the problem's nodes grown by C_H/2 on every side;
 //! * a chosen rotation at a precision position: [−180°, 180°] relative to the reference
 //!   position, the whole circle once.
+//!
+//! All are overridable in the problem's `[sizing]` table: `pivot_box`, `rotation_bounds_deg`
+//! and, per variable by name, `[sizing.bounds]` (`"P5.x" = [20.0, 21.0]`).
 
 use crate::decomposition::{Decomposition, Module};
 use crate::problem::Problem;
@@ -43,8 +46,12 @@ pub struct Variable {
     pub upper: f64,
 }
 
-/// Default bounds of new pivots: `(xmin, ymin, xmax, ymax)`.
+/// Bounds of new pivots: `(xmin, ymin, xmax, ymax)`, the problem's `pivot_box` or the
+/// default.
 pub fn pivot_box(problem: &Problem) -> (f64, f64, f64, f64) {
+    if let Some([lo, hi]) = problem.sizing.pivot_box {
+        return (lo[0], lo[1], hi[0], hi[1]);
+    }
     let pts: Vec<[f64; 2]> = match &problem.allowed_space {
         Some(poly) => poly.clone(),
         None => problem.defined_nodes(),
@@ -66,7 +73,7 @@ pub fn pivot_box(problem: &Problem) -> (f64, f64, f64, f64) {
 /// The variables of a decomposition, SOC by SOC, in solving order.
 pub fn variables_of(problem: &Problem, d: &Decomposition) -> Vec<Variable> {
     let (x0, y0, x1, y1) = pivot_box(problem);
-    let pi = std::f64::consts::PI;
+    let [r0, r1] = problem.sizing.rotation_bounds;
     let mut out = Vec::new();
     for (si, s) in d.socs.iter().enumerate() {
         if s.choice.chosen_pivot {
@@ -98,10 +105,21 @@ pub fn variables_of(problem: &Problem, d: &Decomposition) -> Vec<Variable> {
                     name: format!("theta{link}@{j}"),
                     kind: VariableKind::Rotation { link, position: j },
                     soc: si,
-                    lower: -pi,
-                    upper: pi,
+                    lower: r0,
+                    upper: r1,
                 });
             }
+        }
+    }
+    // Bounds given by name in the problem file win.
+    for v in &mut out {
+        if let Some((_, [lo, hi])) = problem
+            .sizing
+            .variable_bounds
+            .iter()
+            .find(|(n, _)| *n == v.name)
+        {
+            (v.lower, v.upper) = (*lo, *hi);
         }
     }
     out

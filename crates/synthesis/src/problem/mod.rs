@@ -118,8 +118,8 @@ pub use geometry::{
     Point, PolygonDefect, bounding_box_diagonal, check_simple_polygon, contains, outer_distance,
 };
 pub use model::{
-    AtlasSettings, Body, BodyRole, Constraints, GuidedTask, Joint, NAMED_ATLASES, Problem,
-    SizingSettings,
+    AtlasSettings, Body, BodyRole, Constraints, GuidedTask, Joint, NAMED_ATLASES, Optimizer,
+    Problem, SizingSettings,
 };
 
 /// Largest `max_links` accepted.

@@ -214,6 +214,33 @@ pub struct SizingSettings {
     pub mutation: f64,
     /// Penalty λ_max for an individual without a solution (section 4.2); 1000.
     pub lambda_max: f64,
+    /// Margin δ of the transmission-angle constraint (Fig. 8d), radians; 15°. The paper
+    /// gives no value; 15° keeps every relative angle at least that far from the aligned
+    /// (singular) configurations while leaving the search room for three-position tasks.
+    pub delta: f64,
+    /// The optimiser of the sizing: differential evolution (the default, stronger on the
+    /// same budget, see `sizing::optimise`) or the paper's genetic algorithm (`"ga"`). Both
+    /// get the GA's budget: individuals per variable × variables × (generations + 1).
+    pub optimizer: Optimizer,
+    /// Bounds of new pivots `[[xmin, ymin], [xmax, ymax]]`; `None`: the default (the
+    /// allowed space's bounding box, see `decomposition::variables`).
+    pub pivot_box: Option<[[f64; 2]; 2]>,
+    /// Bounds of chosen rotations, radians; default [−π, π].
+    pub rotation_bounds: [f64; 2],
+    /// Bounds of named variables (`"P5.x" = [20.0, 21.0]`), overriding the defaults.
+    pub variable_bounds: Vec<(String, [f64; 2])>,
+    /// At most this many combinations of solution branches are sized per alternative
+    /// (`None`: all).
+    pub max_combinations: Option<usize>,
+}
+
+/// The optimiser of the sizing stage.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Optimizer {
+    /// The genetic algorithm of section 4.2.
+    Genetic,
+    /// Differential evolution on the same budget.
+    DifferentialEvolution,
 }
 
 impl Default for SizingSettings {
@@ -225,6 +252,12 @@ impl Default for SizingSettings {
             crossover: 0.5,
             mutation: 0.01,
             lambda_max: 1000.0,
+            delta: 15f64.to_radians(),
+            optimizer: Optimizer::DifferentialEvolution,
+            pivot_box: None,
+            rotation_bounds: [-std::f64::consts::PI, std::f64::consts::PI],
+            variable_bounds: Vec::new(),
+            max_combinations: None,
         }
     }
 }

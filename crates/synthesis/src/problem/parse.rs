@@ -6,8 +6,8 @@ use linksyn_topology::JointType;
 
 use super::error::{ErrorKind, ProblemError, WithHelp};
 use super::model::{
-    AtlasSettings, Body, BodyRole, Constraints, GuidedTask, Joint, NAMED_ATLASES, Problem,
-    SizingSettings,
+    AtlasSettings, Body, BodyRole, Constraints, GuidedTask, Joint, NAMED_ATLASES, Optimizer,
+    Problem, SizingSettings,
 };
 use super::reader::{Ctx, Field, TableView, suggest};
 use super::{MAX_LINKS, MAX_PRECISION_POSITIONS, MIN_PRECISION_POSITIONS};
@@ -49,7 +49,14 @@ const SIZING_FIELDS: &[&str] = &[
     "crossover",
     "mutation",
     "lambda_max",
+    "delta_deg",
+    "optimizer",
+    "pivot_box",
+    "rotation_bounds_deg",
+    "bounds",
+    "max_combinations",
 ];
+const OPTIMIZERS: &[&str] = &["ga", "de"];
 
 /// Reads the whole document. `ctx.spans` records where every field was found.
 pub(crate) fn read(ctx: &Ctx<'_>, doc: &toml_edit::Table) -> Result<Problem, ProblemError> {
@@ -523,6 +530,57 @@ fn read_sizing(t: &TableView<'_, '_>) -> Result<SizingSettings, ProblemError> {
             ));
         }
         s.lambda_max = l;
+    }
+    if let Some(f) = t.get("delta_deg") {
+        let d = f.number()?;
+        if !(0.0..90.0).contains(&d) {
+            return Err(f.error(
+                ErrorKind::OutOfRange,
+                format!("expected a margin in [0, 90) degrees, found {d}"),
+            ));
+        }
+        s.delta = d.to_radians();
+    }
+    if let Some(f) = t.get("optimizer") {
+        s.optimizer = match choice(&f, OPTIMIZERS, "optimizer")? {
+            "de" => Optimizer::DifferentialEvolution,
+            _ => Optimizer::Genetic,
+        };
+    }
+    if let Some(f) = t.get("pivot_box") {
+        let pts = f.points()?;
+        if pts.len() != 2 || pts[0][0] >= pts[1][0] || pts[0][1] >= pts[1][1] {
+            return Err(f.invalid(
+                "expected [[xmin, ymin], [xmax, ymax]] with xmin < xmax and ymin < ymax",
+            ));
+        }
+        s.pivot_box = Some([pts[0], pts[1]]);
+    }
+    if let Some(f) = t.get("rotation_bounds_deg") {
+        let r = f.point()?;
+        if r[0] >= r[1] {
+            return Err(f.invalid(format!(
+                "expected [low, high] with low < high, found [{}, {}]",
+                r[0], r[1]
+            )));
+        }
+        s.rotation_bounds = [r[0].to_radians(), r[1].to_radians()];
+    }
+    if let Some(f) = t.get("bounds") {
+        let b = f.table("a table of variable bounds, e.g. \"P5.x\" = [20.0, 21.0]")?;
+        for key in b.keys() {
+            let v = b.get(&key).expect("listed key").point()?;
+            if v[0] >= v[1] {
+                return Err(b.get(&key).expect("listed key").invalid(format!(
+                    "expected [low, high] with low < high, found [{}, {}]",
+                    v[0], v[1]
+                )));
+            }
+            s.variable_bounds.push((key, v));
+        }
+    }
+    if let Some(f) = t.get("max_combinations") {
+        s.max_combinations = Some(f.count(1)?);
     }
     Ok(s)
 }

@@ -200,6 +200,11 @@ impl<'a, 's> TableView<'a, 's> {
         Ok(())
     }
 
+    /// The keys of the table, in file order.
+    pub fn keys(&self) -> Vec<String> {
+        self.table.iter().map(|(k, _)| k.to_string()).collect()
+    }
+
     /// The field `key`, if present.
     pub fn get(&self, key: &str) -> Option<Field<'a, 's>> {
         let (k, item) = self.table.get_key_value(key)?;

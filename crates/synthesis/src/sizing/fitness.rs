@@ -1,0 +1,259 @@
+//! The fitness of a sized mechanism (section 4.2, eqs. 12 and 13):
+//! F = F* + λ_L q_L + λ_T q_T + λ_A q_A.
+//!
+//! Definitions the paper leaves open, decided here:
+//! * **C_H** is the diagonal of the bounding box of every node the problem defines (the
+//!   guided nodes at every position, the prescribed joints, the allowed-space vertices);
+//!   L_min = C_H/10, λ_L = λ_max/(2 C_H), λ_T = λ_max/2, λ_A = λ_max/C_H (the paper's).
+//! * **Link size** (Fig. 7, F* is their sum): the length of the minimum spanning tree of
+//!   the link's nodes at the reference position, its joints and (for a guided body) its
+//!   guided point. For a bar it is its length; for a ternary plate the two shortest sides
+//!   that connect its three joints, the material a designer would need. The ground is not
+//!   a link to be built and does not count.
+//! * **q_L**: the sum, over every pair of nodes of one body (the ground included), of the
+//!   shortfall below L_min (the results contract's definition).
+//! * **q_A**: the largest outer distance of any joint to the allowed polygon over the
+//!   precision positions (guided points are the task, not the mechanism, and are left out).
+//! * **q_T** (Fig. 8): the significant dimensions of two links at a joint are the two SOC
+//!   vectors that meet there: every joint inside a SOC of the decomposition (not at its
+//!   ends) joins the segment of the link before it and the segment of the link after it,
+//!   as a dyad's moving joint joins its two links. The angle ψ between those two vectors
+//!   must keep the sign it has at the reference position and stay at least δ from 0 and
+//!   from π: the admissible interval is [δ, π − δ] when ψ⁰ > 0 and [−π + δ, −δ] otherwise.
+//!   q_T sums, over those joints and the precision positions, the distance of ψ outside
+//!   the interval (radians). Joints at SOC ends (ground pivots, the input joint, guided
+//!   points) have no such pair of vectors and are not watched; neither are the joints of
+//!   the input link (the actuator), whose alignment with its neighbour is no dead point
+//!   while it drives (a crank passes through it), as in the classical transmission angle,
+//!   taken on the driven side. δ = 15° by default
+//!   (`delta_deg`). Taking the SOC vectors, rather than an arbitrary pair of a ternary
+//!   link's joints, makes the definition independent of node numbering.
+
+use linksyn_kinematics::Complex;
+
+use crate::chain_solver::SizedMechanism;
+use crate::decomposition::Decomposition;
+use crate::nodes::{NodeKind, NodeModel};
+use crate::problem::{Problem, outer_distance};
+use crate::results::Violations;
+
+/// The fitness terms of one mechanism.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Evaluation {
+    /// F = F* + Q.
+    pub fitness: f64,
+    /// F*, the summed link sizes.
+    pub size: f64,
+    /// q_L, q_T, q_A.
+    pub violations: Violations,
+}
+
+/// A joint whose transmission angle is watched: the joint node and the nodes before and
+/// after it in its SOC (the ends of the two significant dimensions).
+#[derive(Clone, Debug, PartialEq)]
+pub struct TransmissionJoint {
+    /// The joint node.
+    pub node: usize,
+    /// Reference node on the first body.
+    pub a: usize,
+    /// Reference node on the second body.
+    pub b: usize,
+}
+
+/// Everything needed to evaluate mechanisms of one topology.
+#[derive(Clone, Debug)]
+pub struct FitnessModel {
+    /// Node indices of each body (by vertex of the occurrence).
+    pub bodies: Vec<Vec<usize>>,
+    /// Whether each vertex is the ground.
+    pub is_ground: Vec<bool>,
+    /// Joint nodes (for q_A).
+    pub joints: Vec<usize>,
+    /// Joints watched by q_T.
+    pub transmission: Vec<TransmissionJoint>,
+    /// The allowed-space polygon.
+    pub polygon: Option<Vec<[f64; 2]>>,
+    /// L_min.
+    pub l_min: f64,
+    /// λ_L, λ_T, λ_A.
+    pub lambdas: [f64; 3],
+    /// δ, radians.
+    pub delta: f64,
+}
+
+impl FitnessModel {
+    /// The model for an occurrence of a problem.
+    pub fn new(problem: &Problem, model: &NodeModel, decomposition: &Decomposition) -> Self {
+        let c_h = problem.characteristic_length();
+        let lambda_max = problem.sizing.lambda_max;
+        let ground = problem.ground().id;
+        let bodies: Vec<Vec<usize>> = model.bodies.iter().map(|(_, n)| n.clone()).collect();
+        let is_joint = |i: usize| matches!(model.nodes[i].kind, NodeKind::Joint { .. });
+        let input_links: Vec<u32> = problem.input_joints().iter().map(|j| j.bodies[1]).collect();
+        let on_input_link = |i: usize| input_links.iter().any(|&b| model.nodes[i].is_on(b));
+        let transmission = decomposition
+            .socs
+            .iter()
+            .flat_map(|s| {
+                s.nodes.windows(3).map(|w| TransmissionJoint {
+                    node: w[1],
+                    a: w[0],
+                    b: w[2],
+                })
+            })
+            .filter(|t| is_joint(t.node) && !on_input_link(t.node))
+            .collect();
+        FitnessModel {
+            is_ground: model.bodies.iter().map(|(id, _)| *id == ground).collect(),
+            joints: (0..model.nodes.len()).filter(|&i| is_joint(i)).collect(),
+            bodies,
+            transmission,
+            polygon: problem.allowed_space.clone(),
+            l_min: c_h / 10.0,
+            lambdas: [lambda_max / (2.0 * c_h), lambda_max / 2.0, lambda_max / c_h],
+            delta: problem.sizing.delta,
+        }
+    }
+
+    /// Evaluates a mechanism.
+    pub fn evaluate(&self, m: &SizedMechanism) -> Evaluation {
+        let p = &m.positions;
+        let size: f64 = self
+            .bodies
+            .iter()
+            .zip(&self.is_ground)
+            .filter(|(_, g)| !**g)
+            .map(|(nodes, _)| {
+                spanning_tree_length(&nodes.iter().map(|&i| p[i][0]).collect::<Vec<_>>())
+            })
+            .sum();
+        let violations = Violations {
+            min_length: self.min_length_term(m, |_| true),
+            transmission: self.transmission_term(m, |_| true),
+            space: self.space_term(m, |_| true),
+        };
+        let [ll, lt, la] = self.lambdas;
+        let fitness = size
+            + ll * violations.min_length
+            + lt * violations.transmission
+            + la * violations.space;
+        Evaluation {
+            fitness,
+            size,
+            violations,
+        }
+    }
+
+    /// q_L over the node pairs for which `keep(node)` holds for both nodes.
+    pub fn min_length_term(&self, m: &SizedMechanism, keep: impl Fn(usize) -> bool) -> f64 {
+        let mut q = 0.0;
+        for nodes in &self.bodies {
+            for (x, &a) in nodes.iter().enumerate() {
+                for &b in &nodes[x + 1..] {
+                    if keep(a) && keep(b) {
+                        q += (self.l_min - (m.positions[a][0] - m.positions[b][0]).norm()).max(0.0);
+                    }
+                }
+            }
+        }
+        q
+    }
+
+    /// q_A over the joints for which `keep(node)` holds.
+    pub fn space_term(&self, m: &SizedMechanism, keep: impl Fn(usize) -> bool) -> f64 {
+        let Some(poly) = &self.polygon else {
+            return 0.0;
+        };
+        self.joints
+            .iter()
+            .filter(|&&i| keep(i))
+            .flat_map(|&i| {
+                m.positions[i]
+                    .iter()
+                    .map(|c| outer_distance(poly, [c.re, c.im]))
+            })
+            .fold(0.0, f64::max)
+    }
+
+    /// q_T over the watched joints whose three nodes all satisfy `keep`.
+    pub fn transmission_term(&self, m: &SizedMechanism, keep: impl Fn(usize) -> bool) -> f64 {
+        let mut q = 0.0;
+        for t in self
+            .transmission
+            .iter()
+            .filter(|t| keep(t.node) && keep(t.a) && keep(t.b))
+        {
+            let psi = |j: usize| {
+                let (o, a, b) = (
+                    m.positions[t.node][j],
+                    m.positions[t.a][j],
+                    m.positions[t.b][j],
+                );
+                ((a - o) / (b - o)).arg()
+            };
+            let psi0 = psi(0);
+            let (lo, hi) = if psi0 >= 0.0 {
+                (self.delta, std::f64::consts::PI - self.delta)
+            } else {
+                (-std::f64::consts::PI + self.delta, -self.delta)
+            };
+            for j in 0..m.positions[t.node].len() {
+                let s = psi(j);
+                if s.is_finite() {
+                    q += (lo - s).max(0.0) + (s - hi).max(0.0);
+                } else {
+                    q += std::f64::consts::PI;
+                }
+            }
+        }
+        q
+    }
+}
+
+/// Length of the minimum spanning tree of points (Prim's algorithm; a handful of points).
+pub fn spanning_tree_length(points: &[Complex]) -> f64 {
+    let n = points.len();
+    if n < 2 {
+        return 0.0;
+    }
+    let mut in_tree = vec![false; n];
+    let mut best = vec![f64::INFINITY; n];
+    best[0] = 0.0;
+    let mut total = 0.0;
+    for _ in 0..n {
+        let (u, _) = (0..n)
+            .filter(|&i| !in_tree[i])
+            .map(|i| (i, best[i]))
+            .fold((usize::MAX, f64::INFINITY), |acc, x| {
+                if x.1 < acc.1 { x } else { acc }
+            });
+        if u == usize::MAX {
+            break;
+        }
+        in_tree[u] = true;
+        total += best[u];
+        for v in 0..n {
+            if !in_tree[v] {
+                best[v] = best[v].min((points[u] - points[v]).norm());
+            }
+        }
+    }
+    total
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn spanning_trees_of_bars_and_plates() {
+        let c = |x, y| Complex::new(x, y);
+        assert_eq!(spanning_tree_length(&[c(0.0, 0.0), c(3.0, 4.0)]), 5.0);
+        // Right triangle 3-4-5: the two shorter sides.
+        assert_eq!(
+            spanning_tree_length(&[c(0.0, 0.0), c(3.0, 0.0), c(0.0, 4.0)]),
+            7.0
+        );
+        assert_eq!(spanning_tree_length(&[c(1.0, 1.0)]), 0.0);
+    }
+}
