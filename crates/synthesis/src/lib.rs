@@ -11,6 +11,7 @@
 pub mod chain_solver;
 pub mod decomposition;
 pub mod initial_graph;
+pub mod motion;
 pub mod nodes;
 pub mod number_synthesis;
 pub mod optimize;

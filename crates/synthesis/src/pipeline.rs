@@ -9,6 +9,7 @@ use rayon::prelude::*;
 
 use crate::decomposition::{DecompositionOutcome, decompose, variables_of};
 use crate::initial_graph::InitialGraph;
+use crate::motion::MotionFindings;
 use crate::nodes::{NodeKind, NodeModel};
 use crate::number_synthesis::{Occurrence, SearchSettings, search};
 use crate::problem::{BodyRole, Problem};
@@ -94,14 +95,33 @@ pub fn process(problem: &Problem, occurrence: &Occurrence, seed: u64) -> Alterna
         .into_iter()
         .map(|v| v.name)
         .collect();
+    // Sizing ranks defect-free solutions first: a defective one never ranks above them.
     alt.solutions = sizing
         .solutions
         .iter()
         .enumerate()
-        .map(|(r, s)| solution_out(problem, occurrence, &model, s, r + 1, &names))
+        .map(|(r, s)| {
+            let mut out = solution_out(problem, occurrence, &model, s, r + 1, &names);
+            apply_motion(&mut out, s.motion.clone());
+            out
+        })
         .collect();
     alt.forced = forced_descriptions(&alt);
     alt
+}
+
+/// Writes the motion analysis into a solution.
+fn apply_motion(s: &mut Solution, findings: Option<MotionFindings>) {
+    match findings {
+        Some(f) => {
+            s.input.angles_deg = f.input_angles.iter().map(|a| a.to_degrees()).collect();
+            s.defects = f.defects;
+            s.min_transmission_deg = f.min_transmission_deg;
+            s.space_violation_continuous = Some(f.space_violation_continuous);
+            s.trajectories = Some(f.trajectories);
+        }
+        None => s.defects = vec!["the motion could not be analysed (no input joint, or the position solver refused the linkage)".into()],
+    }
 }
 
 /// Words for the bounds: which constraint is forced and by how much.
@@ -239,13 +259,22 @@ fn input_out(problem: &Problem, occurrence: &Occurrence, s: &SizedSolution) -> I
     }
 }
 
-/// Orders alternatives as the contract asks: sized ones by their best fitness, then the
-/// others by id.
+/// Orders alternatives as the contract asks, best solutions first: sized ones with a
+/// defect-free best solution by its fitness, then sized ones whose solutions all have
+/// defects, then the others by id.
 pub fn rank_alternatives(alts: &mut [Alternative]) {
     alts.sort_by(|a, b| {
-        let key = |x: &Alternative| x.solutions.first().map(|s| s.fitness);
+        let key = |x: &Alternative| {
+            x.solutions
+                .first()
+                .map(|s| (!s.defects.is_empty(), s.fitness))
+        };
         match (key(a), key(b)) {
-            (Some(fa), Some(fb)) => fa.total_cmp(&fb).then(a.id.cmp(&b.id)),
+            (Some(fa), Some(fb)) => {
+                fa.0.cmp(&fb.0)
+                    .then(fa.1.total_cmp(&fb.1))
+                    .then(a.id.cmp(&b.id))
+            }
             (Some(_), None) => std::cmp::Ordering::Less,
             (None, Some(_)) => std::cmp::Ordering::Greater,
             (None, None) => a.id.cmp(&b.id),

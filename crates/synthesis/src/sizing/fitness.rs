@@ -221,12 +221,12 @@ pub fn spanning_tree_length(points: &[Complex]) -> f64 {
     best[0] = 0.0;
     let mut total = 0.0;
     for _ in 0..n {
-        let (u, _) = (0..n)
-            .filter(|&i| !in_tree[i])
-            .map(|i| (i, best[i]))
-            .fold((usize::MAX, f64::INFINITY), |acc, x| {
+        let (u, _) = (0..n).filter(|&i| !in_tree[i]).map(|i| (i, best[i])).fold(
+            (usize::MAX, f64::INFINITY),
+            |acc, x| {
                 if x.1 < acc.1 { x } else { acc }
-            });
+            },
+        );
         if u == usize::MAX {
             break;
         }

@@ -5,22 +5,41 @@
 //! Seeds: the optimiser of alternative `a`, combination `c` is seeded from
 //! (run seed, a, c) by a fixed mixing function, so results do not depend on the order or
 //! the thread in which alternatives are sized.
+//!
+//! Defect-free solutions: the fitness only sees the precision positions, and its best
+//! individual often cannot move from one position to the next without a dead point or a
+//! change of assembly (a branch defect). So the objective keeps an archive of the best
+//! distinct individuals it evaluated; after the optimisation they are driven through their
+//! positions ([`crate::motion::analyse`]) in order of fitness, and the first defect-free
+//! one is kept beside the best overall (at most [`MOTION_CANDIDATES`] are tried).
 
 pub mod fitness;
 
+use std::sync::Mutex;
 use std::time::Instant;
 
 use crate::chain_solver::{ChainSolver, SizedMechanism};
 use crate::decomposition::{Decomposition, variables_of};
+use crate::motion::{MotionFindings, analyse};
 use crate::nodes::NodeModel;
 use crate::number_synthesis::Occurrence;
 use crate::optimize::{
-    DeSettings, GaSettings, Objective, OptimResult, PolishSettings, differential_evolution,
-    genetic_algorithm, same_budget,
+    DeSettings, FnObjective, GaSettings, Objective, OptimResult, PolishSettings,
+    differential_evolution, genetic_algorithm, polish, same_budget,
 };
 use crate::problem::{Optimizer, Problem};
 use crate::results::Violations;
 pub use fitness::{Evaluation, FitnessModel};
+
+/// How many archived individuals are driven through their positions, at most, in search
+/// of a defect-free solution.
+pub const MOTION_CANDIDATES: usize = 40;
+/// Evaluations (each with a motion analysis) of the polish of the defect-free solution.
+pub const MOTION_POLISH: usize = 60;
+/// Size of the archive of distinct good individuals.
+const ARCHIVE: usize = 200;
+/// Two archived individuals closer than this fraction of every variable's range are one.
+const ARCHIVE_SPACING: f64 = 0.02;
 
 /// One sized mechanism of an alternative.
 #[derive(Clone, Debug)]
@@ -33,6 +52,46 @@ pub struct SizedSolution {
     pub mechanism: SizedMechanism,
     /// Its fitness terms.
     pub evaluation: Evaluation,
+    /// The motion analysis (`None` when the mechanism could not be analysed).
+    pub motion: Option<MotionFindings>,
+}
+
+impl SizedSolution {
+    /// Whether the motion analysis found no defect.
+    pub fn defect_free(&self) -> bool {
+        self.motion.as_ref().is_some_and(|m| m.defects.is_empty())
+    }
+}
+
+/// The best distinct individuals seen: `(fitness, x)`, ascending; two individuals closer
+/// than 1e-6 of every variable's range are one.
+#[derive(Default)]
+struct Archive {
+    entries: Vec<(f64, Vec<f64>)>,
+}
+
+impl Archive {
+    fn offer(&mut self, f: f64, x: &[f64], bounds: &[(f64, f64)]) {
+        if self.entries.len() == ARCHIVE && f >= self.entries[ARCHIVE - 1].0 {
+            return;
+        }
+        let close = |y: &[f64]| {
+            x.iter()
+                .zip(y)
+                .zip(bounds)
+                .all(|((a, b), (lo, hi))| (a - b).abs() <= ARCHIVE_SPACING * (hi - lo).max(1e-12))
+        };
+        if let Some(i) = self.entries.iter().position(|(_, y)| close(y)) {
+            if f < self.entries[i].0 {
+                self.entries.remove(i);
+            } else {
+                return;
+            }
+        }
+        let at = self.entries.partition_point(|(g, _)| *g <= f);
+        self.entries.insert(at, (f, x.to_vec()));
+        self.entries.truncate(ARCHIVE);
+    }
 }
 
 /// The sizing of one alternative.
@@ -67,6 +126,7 @@ pub struct SizingObjective<'a> {
     branches: Vec<usize>,
     bounds: Vec<(f64, f64)>,
     lambda_max: f64,
+    archive: Mutex<Archive>,
 }
 
 impl<'a> SizingObjective<'a> {
@@ -87,6 +147,7 @@ impl<'a> SizingObjective<'a> {
             branches,
             bounds,
             lambda_max: problem.sizing.lambda_max,
+            archive: Mutex::default(),
         }
     }
 
@@ -103,7 +164,16 @@ impl Objective for SizingObjective<'_> {
         &self.bounds
     }
     fn evaluate(&self, x: &[f64]) -> f64 {
-        self.solve(x).map_or(self.lambda_max, |(_, e)| e.fitness)
+        match self.solve(x) {
+            Some((_, e)) => {
+                self.archive
+                    .lock()
+                    .expect("archive lock")
+                    .offer(e.fitness, x, &self.bounds);
+                e.fitness
+            }
+            None => self.lambda_max,
+        }
     }
 }
 
@@ -205,6 +275,13 @@ pub fn size_alternative(
         let Some((mechanism, evaluation)) = found else {
             continue;
         };
+        let motion = analyse(
+            problem,
+            occurrence,
+            &model,
+            &fitness.transmission,
+            &mechanism,
+        );
         let b = Violations {
             min_length: fitness.min_length_term(&mechanism, |i| forced[i]),
             transmission: fitness.transmission_term(&mechanism, |i| forced[i]),
@@ -218,14 +295,59 @@ pub fn size_alternative(
                 space: o.space.min(b.space),
             },
         });
-        solutions.push(SizedSolution {
-            branches,
+        let best = SizedSolution {
+            branches: branches.clone(),
             values,
             mechanism,
             evaluation,
-        });
+            motion,
+        };
+        let best_is_free = best.defect_free();
+        let archived = std::mem::take(&mut objective.archive.lock().expect("archive lock").entries);
+        solutions.push(best);
+        if !best_is_free {
+            // The best defect-free archived individual, if any.
+            let sized = |x: &[f64]| -> Option<SizedSolution> {
+                let (m, e) = objective.solve(x)?;
+                let motion = analyse(problem, occurrence, &model, &fitness.transmission, &m);
+                Some(SizedSolution {
+                    branches: branches.clone(),
+                    values: x.to_vec(),
+                    mechanism: m,
+                    evaluation: e,
+                    motion,
+                })
+            };
+            let free = archived
+                .iter()
+                .take(MOTION_CANDIDATES)
+                .find_map(|(_, x)| sized(x).filter(SizedSolution::defect_free));
+            // Refine it with the motion in the loop: a short polish that only accepts
+            // defect-free individuals (never worse than where it starts).
+            let refined = free.map(|s| {
+                let motion_objective =
+                    FnObjective::new(objective.bounds().to_vec(), |x: &[f64]| {
+                        sized(x)
+                            .filter(SizedSolution::defect_free)
+                            .map_or(objective.lambda_max, |s| s.evaluation.fitness)
+                    });
+                let settings = PolishSettings {
+                    max_evaluations: Some(MOTION_POLISH),
+                    ..PolishSettings::default()
+                };
+                let r = polish(&motion_objective, &s.values, &settings);
+                evaluations += r.evaluations;
+                sized(&r.x).filter(SizedSolution::defect_free).unwrap_or(s)
+            });
+            solutions.extend(refined);
+        }
     }
-    solutions.sort_by(|a, b| a.evaluation.fitness.total_cmp(&b.evaluation.fitness));
+    // Defect-free first, then by fitness: a defective solution never ranks above them.
+    solutions.sort_by(|a, b| {
+        (!a.defect_free(), a.evaluation.fitness)
+            .partial_cmp(&(!b.defect_free(), b.evaluation.fitness))
+            .expect("finite fitness")
+    });
     AlternativeSizing {
         solutions,
         bounds: bounds.unwrap_or_default(),

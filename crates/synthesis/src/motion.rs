@@ -1,0 +1,229 @@
+//! Motion analysis of sized mechanisms (issue "continuous motion"): the input is driven
+//! from position 0 through every precision position in order with the position solver of
+//! `linksyn_kinematics::position`, which reports branch, order and dead-point defects and
+//! the transmission angles along the way; here the mechanism is built from a sized
+//! solution and the findings are turned into `results.json` fields.
+//!
+//! The input angles: the sizing knows the input joint's rotation at each position only
+//! modulo a turn. The motion analysis first tries the interpretation in which the input
+//! keeps turning in the direction of its first (smallest) step, reaching each next
+//! position by turning on (so a crank may pass a full turn: +270° and −90° differ); when
+//! that motion is not defect-free it also tries the smallest turn between consecutive
+//! positions, and keeps the report with fewer defects (the first on a tie). The chosen
+//! angles, unwrapped along the motion, are the `input.angles_deg` of the file.
+
+use linksyn_kinematics::Complex;
+use linksyn_kinematics::position::{
+    BodyDef, Defect, InputJoint, Linkage, MotionReport, SimOptions, Target, simulate,
+};
+
+use crate::chain_solver::SizedMechanism;
+use crate::nodes::{NodeKind, NodeModel};
+use crate::number_synthesis::Occurrence;
+use crate::problem::{Problem, outer_distance};
+use crate::results::Trajectories;
+use crate::sizing::fitness::TransmissionJoint;
+
+/// What the motion analysis found for one solution.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MotionFindings {
+    /// Input angles at the precision positions, radians from position 0, unwrapped along
+    /// the motion.
+    pub input_angles: Vec<f64>,
+    /// Defects in words (empty when none).
+    pub defects: Vec<String>,
+    /// The smallest transmission angle along the motion, degrees: over the joints the
+    /// fitness watches (see `sizing::fitness`, q_T) and every sample, the angle ψ between
+    /// the two SOC vectors meeting at the joint, as its distance from alignment
+    /// min(|ψ|, 180° − |ψ|). `None` when no joint is watched.
+    pub min_transmission_deg: Option<f64>,
+    /// Largest outer distance of a joint to the allowed space over every sample.
+    pub space_violation_continuous: f64,
+    /// Sampled motion of every node.
+    pub trajectories: Trajectories,
+}
+
+/// Degrees between samples of the motion.
+pub const SAMPLE_STEP_DEG: f64 = 2.0;
+
+/// The mechanism of a sized solution as a linkage for the position solver.
+pub fn linkage(problem: &Problem, occurrence: &Occurrence, model: &NodeModel) -> Option<Linkage> {
+    let joint = problem.input_joints().first().copied()?;
+    let node = model.index(&joint.name)?;
+    let ground = occurrence.vertex(problem.ground().id)?;
+    Some(Linkage {
+        bodies: model.bodies.iter().map(|(_, n)| BodyDef::new(n)).collect(),
+        nodes: model.nodes.len(),
+        ground,
+        input: InputJoint {
+            node,
+            body_a: occurrence.vertex(joint.bodies[0])?,
+            body_b: occurrence.vertex(joint.bodies[1])?,
+        },
+    })
+}
+
+/// Input rotation (body b relative to body a) at each position, modulo a turn.
+fn relative_input(m: &SizedMechanism, linkage: &Linkage) -> Vec<f64> {
+    let (a, b) = (linkage.input.body_a, linkage.input.body_b);
+    (0..m.positions[0].len())
+        .map(|j| m.rotations[b][j] - m.rotations[a][j])
+        .collect()
+}
+
+/// Both unwrappings: turning on in the first step's direction, and smallest turns.
+fn unwrappings(rel: &[f64]) -> [Vec<f64>; 2] {
+    let tau = std::f64::consts::TAU;
+    let wrap = linksyn_kinematics::wrap;
+    let first = rel.get(1).map_or(1.0, |r| wrap(r - rel[0]).signum());
+    let direction = if first == 0.0 { 1.0 } else { first };
+    let mut monotone = vec![0.0];
+    let mut smallest = vec![0.0];
+    for j in 1..rel.len() {
+        let step = wrap(rel[j] - rel[j - 1]);
+        smallest.push(smallest[j - 1] + step);
+        let turn = (step * direction).rem_euclid(tau) * direction;
+        monotone.push(monotone[j - 1] + turn);
+    }
+    [monotone, smallest]
+}
+
+fn describe(d: &Defect) -> String {
+    match d {
+        Defect::Branch { between, reason } => match reason {
+            linksyn_kinematics::position::BranchReason::DeadPoint { at_input } => format!(
+                "branch defect: position {} is not reached from position {}: dead point at input {:.3}°",
+                between.1,
+                between.0,
+                at_input.to_degrees()
+            ),
+            linksyn_kinematics::position::BranchReason::ModeChange { error } => format!(
+                "branch defect: at the input angle of position {} the mechanism is in another assembly (off by {:.3e}) than synthesized; reached from position {}",
+                between.1, error, between.0
+            ),
+        },
+        Defect::DeadPoint { at_input, .. } => {
+            format!("dead point at input {:.3}°", at_input.to_degrees())
+        }
+        Defect::Order { between } => {
+            format!(
+                "order defect: the input turns back between positions {} and {}",
+                between.0, between.1
+            )
+        }
+        Defect::NotAssembled { position, error } => {
+            format!("not assembled at position {position} (distance error {error:.3e})")
+        }
+        Defect::Stalled { at_input } => {
+            format!("motion stalled at input {:.3}°", at_input.to_degrees())
+        }
+    }
+}
+
+/// The smallest distance from alignment of the watched angles over the samples, degrees.
+fn min_transmission(report: &MotionReport, watched: &[TransmissionJoint]) -> Option<f64> {
+    let pi = std::f64::consts::PI;
+    watched
+        .iter()
+        .flat_map(|t| {
+            report.samples.iter().map(move |s| {
+                let (o, a, b) = (s.nodes[t.node], s.nodes[t.a], s.nodes[t.b]);
+                let psi = ((a - o) / (b - o)).arg().abs();
+                psi.min(pi - psi)
+            })
+        })
+        .filter(|x| x.is_finite())
+        .reduce(f64::min)
+        .map(f64::to_degrees)
+}
+
+/// Drives a sized solution through its positions and reports what happens.
+pub fn analyse(
+    problem: &Problem,
+    occurrence: &Occurrence,
+    model: &NodeModel,
+    watched: &[TransmissionJoint],
+    m: &SizedMechanism,
+) -> Option<MotionFindings> {
+    let linkage = linkage(problem, occurrence, model)?;
+    let reference: Vec<Complex> = m.positions.iter().map(|p| p[0]).collect();
+    let n = problem.precision_positions;
+    let options = SimOptions {
+        step: SAMPLE_STEP_DEG.to_radians(),
+        trace: (0..model.nodes.len()).collect(),
+        ..SimOptions::default()
+    };
+    let run = |angles: &[f64]| -> Option<MotionReport> {
+        let targets: Vec<Target> = (1..n)
+            .map(|j| Target {
+                input: angles[j],
+                expected: (0..model.nodes.len())
+                    .map(|k| (k, m.positions[k][j]))
+                    .collect(),
+            })
+            .collect();
+        simulate(&linkage, &reference, &targets, &options).ok()
+    };
+    let [monotone, smallest] = unwrappings(&relative_input(m, &linkage));
+    let mut best = (monotone.clone(), run(&monotone)?);
+    if !best.1.defect_free() && smallest != monotone {
+        if let Some(r) = run(&smallest) {
+            if r.defects.len() < best.1.defects.len() {
+                best = (smallest, r);
+            }
+        }
+    }
+    let (angles, report) = best;
+    let joints: Vec<usize> = (0..model.nodes.len())
+        .filter(|&k| matches!(model.nodes[k].kind, NodeKind::Joint { .. }))
+        .collect();
+    let space = problem.allowed_space.as_ref().map_or(0.0, |poly| {
+        report
+            .samples
+            .iter()
+            .flat_map(|s| joints.iter().map(move |&k| s.nodes[k]))
+            .map(|c| outer_distance(poly, [c.re, c.im]))
+            .fold(0.0, f64::max)
+    });
+    let trajectories = Trajectories {
+        input_deg: report
+            .samples
+            .iter()
+            .map(|s| s.input.to_degrees())
+            .collect(),
+        positions: (0..model.nodes.len())
+            .map(|k| {
+                report
+                    .samples
+                    .iter()
+                    .map(|s| [s.nodes[k].re, s.nodes[k].im])
+                    .collect()
+            })
+            .collect(),
+    };
+    Some(MotionFindings {
+        input_angles: angles,
+        defects: report.defects.iter().map(describe).collect(),
+        min_transmission_deg: min_transmission(&report, watched),
+        space_violation_continuous: space,
+        trajectories,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn unwrapping_keeps_turning_or_takes_the_smallest_step() {
+        let d = |x: f64| x.to_radians();
+        let [mono, small] = unwrappings(&[0.0, d(40.0), d(-60.0)]);
+        assert!((mono[2] - d(300.0)).abs() < 1e-12, "turning on: 0, 40, 300");
+        assert!(
+            (small[2] - d(-60.0)).abs() < 1e-12,
+            "smallest steps: 0, 40, -60"
+        );
+        let [mono, _] = unwrappings(&[0.0, d(-30.0), d(-80.0)]);
+        assert!((mono[2] - d(-80.0)).abs() < 1e-12);
+    }
+}
