@@ -9,8 +9,10 @@ use clap::{Parser, Subcommand};
 
 mod atlas_cmd;
 mod decompose_cmd;
+mod export_cmd;
 mod output;
 mod problem_input;
+mod simulate_cmd;
 mod sketch_files;
 mod synth_cmd;
 mod topologies_cmd;
@@ -38,6 +40,11 @@ enum Command {
     /// The main job: topologies, decomposition and sizing of every alternative, written to
     /// DIR/results.json with a summary table.
     Synth(synth_cmd::SynthArgs),
+    /// Drive one solution of a results.json through its positions: defects, transmission
+    /// angles, the sampled motion (CSV).
+    Simulate(simulate_cmd::SimulateArgs),
+    /// Export one solution of a results.json at a precision position: DXF for CAD, SVG, PNG.
+    Export(export_cmd::ExportArgs),
 }
 
 fn run() -> anyhow::Result<ExitCode> {
@@ -47,6 +54,8 @@ fn run() -> anyhow::Result<ExitCode> {
         Command::Topologies(args) => topologies_cmd::run(&args)?,
         Command::Decompose(args) => decompose_cmd::run(&args)?,
         Command::Synth(args) => synth_cmd::run(&args)?,
+        Command::Simulate(args) => simulate_cmd::run(&args)?,
+        Command::Export(args) => export_cmd::run(&args)?,
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -173,9 +173,11 @@ pub fn run(args: &SynthArgs) -> anyhow::Result<()> {
         &path,
         (serde_json::to_string_pretty(&results)? + "\n").as_bytes(),
     )?;
+    linksyn_report::write_report(&args.out, &problem, &results)
+        .with_context(|| format!("cannot write the report into {}", args.out.display()))?;
     print_summary(&results);
     eprintln!(
-        "{} alternatives ({} sized) in {:.2} s; wrote {}",
+        "{} alternatives ({} sized) in {:.2} s; wrote {} and report.html",
         results.alternatives.len(),
         results
             .alternatives

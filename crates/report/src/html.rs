@@ -47,23 +47,14 @@ pub fn fmt(x: f64) -> String {
     }
 }
 
-/// The alternatives in report order: sized ones by the best solution's fitness, then the
-/// others in file order. Returns indices into `results.alternatives`.
+/// The alternatives in report order: the file's own ranking (`linksyn synth` puts sized
+/// alternatives with a defect-free best solution first, by fitness, then sized ones with
+/// defects only), sized ones before the others. Returns indices into
+/// `results.alternatives`.
 pub fn ranked(results: &Results) -> Vec<usize> {
     let mut idx: Vec<usize> = (0..results.alternatives.len()).collect();
-    let key = |i: &usize| {
-        results.alternatives[*i]
-            .solutions
-            .first()
-            .map(|s| s.fitness)
-            .filter(|f| f.is_finite())
-    };
-    idx.sort_by(|a, b| match (key(a), key(b)) {
-        (Some(x), Some(y)) => x.total_cmp(&y),
-        (Some(_), None) => std::cmp::Ordering::Less,
-        (None, Some(_)) => std::cmp::Ordering::Greater,
-        (None, None) => std::cmp::Ordering::Equal,
-    });
+    // A stable sort keeps the file order within each group.
+    idx.sort_by_key(|&i| results.alternatives[i].solutions.is_empty());
     idx
 }
 
@@ -333,7 +324,7 @@ fn term_cells(h: &mut String, value: Option<f64>, bound: f64) {
 fn table(h: &mut String, results: &Results) {
     h.push_str("<section id=\"ranking\">\n<h2>Alternatives, ranked</h2>\n");
     h.push_str(
-        "<p class=\"note\">Sized alternatives by the fitness of their best solution, then the others. \
+        "<p class=\"note\">Sized alternatives as linksyn ranks them (defect-free best solutions first, then by fitness), then the others. \
          Each violation term (best solution) stands beside its bound, the lowest value no choice of the variables reaches: \
          green met, red violated, orange violated no more than the bound forces.</p>\n",
     );

@@ -177,7 +177,8 @@ fn results() -> Results {
         "seed": 1
     }))
     .expect("contract results");
-    r.alternatives = vec![failed, second, sized(1, 11.5, true)];
+    // In the contract's order: best solutions first (linksyn synth ranks them).
+    r.alternatives = vec![sized(1, 11.5, true), second, failed];
     r
 }
 
@@ -476,7 +477,7 @@ fn html_report_is_self_contained_and_complete() {
     let html = report_html(&pr, &r);
     assert!(html.starts_with("<!doctype html>"));
     assert_eq!(html.matches("<table id=\"alternatives\"").count(), 1);
-    // The table ranks the sized alternatives by fitness: 1 (11.5), 2 (12), then 3.
+    // The table keeps the file's ranking, sized alternatives first: 1 (11.5), 2 (12), then 3.
     let ids: Vec<String> = elements(&html, "tr", "sized")
         .iter()
         .chain(elements(&html, "tr", "unsized").iter())

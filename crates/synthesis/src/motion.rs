@@ -137,6 +137,45 @@ fn min_transmission(report: &MotionReport, watched: &[TransmissionJoint]) -> Opt
         .map(f64::to_degrees)
 }
 
+/// A mechanism ready for the motion analysis, independent of where it comes from (the
+/// pipeline, or a solution read back from `results.json`).
+#[derive(Clone, Debug)]
+pub struct MotionInput {
+    /// Bodies, ground, input joint.
+    pub linkage: Linkage,
+    /// `positions[node][j]` at every precision position.
+    pub positions: Vec<Vec<Complex>>,
+    /// Input rotation (second body relative to the first) at each position, any turn.
+    pub input_rotation: Vec<f64>,
+    /// Joints whose transmission angle is watched.
+    pub watched: Vec<TransmissionJoint>,
+    /// Joint nodes (for the continuous space violation).
+    pub joints: Vec<usize>,
+    /// The allowed space, if any.
+    pub polygon: Option<Vec<[f64; 2]>>,
+}
+
+/// The motion input of a sized mechanism of the pipeline.
+pub fn input_of(
+    problem: &Problem,
+    occurrence: &Occurrence,
+    model: &NodeModel,
+    watched: &[TransmissionJoint],
+    m: &SizedMechanism,
+) -> Option<MotionInput> {
+    let linkage = linkage(problem, occurrence, model)?;
+    Some(MotionInput {
+        input_rotation: relative_input(m, &linkage),
+        linkage,
+        positions: m.positions.clone(),
+        watched: watched.to_vec(),
+        joints: (0..model.nodes.len())
+            .filter(|&k| matches!(model.nodes[k].kind, NodeKind::Joint { .. }))
+            .collect(),
+        polygon: problem.allowed_space.clone(),
+    })
+}
+
 /// Drives a sized solution through its positions and reports what happens.
 pub fn analyse(
     problem: &Problem,
@@ -145,43 +184,43 @@ pub fn analyse(
     watched: &[TransmissionJoint],
     m: &SizedMechanism,
 ) -> Option<MotionFindings> {
-    let linkage = linkage(problem, occurrence, model)?;
-    let reference: Vec<Complex> = m.positions.iter().map(|p| p[0]).collect();
-    let n = problem.precision_positions;
+    analyse_input(&input_of(problem, occurrence, model, watched, m)?)
+}
+
+/// Drives a mechanism from position 0 through its precision positions in order.
+pub fn analyse_input(input: &MotionInput) -> Option<MotionFindings> {
+    let nodes = input.positions.len();
+    let n = input.positions.first()?.len();
+    let reference: Vec<Complex> = input.positions.iter().map(|p| p[0]).collect();
     let options = SimOptions {
         step: SAMPLE_STEP_DEG.to_radians(),
-        trace: (0..model.nodes.len()).collect(),
+        trace: (0..nodes).collect(),
         ..SimOptions::default()
     };
     let run = |angles: &[f64]| -> Option<MotionReport> {
         let targets: Vec<Target> = (1..n)
             .map(|j| Target {
                 input: angles[j],
-                expected: (0..model.nodes.len())
-                    .map(|k| (k, m.positions[k][j]))
-                    .collect(),
+                expected: (0..nodes).map(|k| (k, input.positions[k][j])).collect(),
             })
             .collect();
-        simulate(&linkage, &reference, &targets, &options).ok()
+        simulate(&input.linkage, &reference, &targets, &options).ok()
     };
-    let [monotone, smallest] = unwrappings(&relative_input(m, &linkage));
+    let [monotone, smallest] = unwrappings(&input.input_rotation);
     let mut best = (monotone.clone(), run(&monotone)?);
-    if !best.1.defect_free() && smallest != monotone {
-        if let Some(r) = run(&smallest) {
-            if r.defects.len() < best.1.defects.len() {
-                best = (smallest, r);
-            }
-        }
+    if !best.1.defect_free()
+        && smallest != monotone
+        && let Some(r) = run(&smallest)
+        && r.defects.len() < best.1.defects.len()
+    {
+        best = (smallest, r);
     }
     let (angles, report) = best;
-    let joints: Vec<usize> = (0..model.nodes.len())
-        .filter(|&k| matches!(model.nodes[k].kind, NodeKind::Joint { .. }))
-        .collect();
-    let space = problem.allowed_space.as_ref().map_or(0.0, |poly| {
+    let space = input.polygon.as_ref().map_or(0.0, |poly| {
         report
             .samples
             .iter()
-            .flat_map(|s| joints.iter().map(move |&k| s.nodes[k]))
+            .flat_map(|s| input.joints.iter().map(move |&k| s.nodes[k]))
             .map(|c| outer_distance(poly, [c.re, c.im]))
             .fold(0.0, f64::max)
     });
@@ -191,7 +230,7 @@ pub fn analyse(
             .iter()
             .map(|s| s.input.to_degrees())
             .collect(),
-        positions: (0..model.nodes.len())
+        positions: (0..nodes)
             .map(|k| {
                 report
                     .samples
@@ -204,7 +243,7 @@ pub fn analyse(
     Some(MotionFindings {
         input_angles: angles,
         defects: report.defects.iter().map(describe).collect(),
-        min_transmission_deg: min_transmission(&report, watched),
+        min_transmission_deg: min_transmission(&report, &input.watched),
         space_violation_continuous: space,
         trajectories,
     })

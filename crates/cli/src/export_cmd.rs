@@ -1,0 +1,79 @@
+//! `linksyn export`: a solution of a results.json as DXF (for CAD), SVG or PNG.
+
+use std::path::PathBuf;
+
+use anyhow::{Context, bail};
+use clap::Args;
+
+use crate::output::write_atomic;
+use crate::problem_input::load_problem;
+use crate::simulate_cmd::{find, read_results};
+
+#[derive(Args, Debug)]
+pub struct ExportArgs {
+    /// A results.json written by `linksyn synth`.
+    results: PathBuf,
+    /// The alternative (occurrence id).
+    #[arg(long)]
+    alternative: usize,
+    /// The solution's rank within the alternative.
+    #[arg(long, default_value_t = 1)]
+    solution: usize,
+    /// The precision position to export (0 is the reference).
+    #[arg(long, default_value_t = 0)]
+    position: usize,
+    /// Write DXF (lines for links, circles for joints, a layer per body).
+    #[arg(long, value_name = "FILE")]
+    dxf: Option<PathBuf>,
+    /// Write the mechanism at that position as SVG (needs --problem).
+    #[arg(long, value_name = "FILE")]
+    svg: Option<PathBuf>,
+    /// Write the mechanism at that position as PNG (needs --problem).
+    #[arg(long, value_name = "FILE")]
+    png: Option<PathBuf>,
+    /// The problem file (for drawings: the allowed space and the prescribed poses).
+    #[arg(long)]
+    problem: Option<PathBuf>,
+}
+
+pub fn run(args: &ExportArgs) -> anyhow::Result<()> {
+    let results = read_results(&args.results)?;
+    let (_, sol) = find(&results, args.alternative, args.solution)?;
+    let positions = sol.nodes.first().map_or(0, |n| n.positions.len());
+    if args.position >= positions {
+        bail!(
+            "--position {}: the solution has positions 0 to {}",
+            args.position,
+            positions.saturating_sub(1)
+        );
+    }
+    if args.dxf.is_none() && args.svg.is_none() && args.png.is_none() {
+        bail!("nothing to export: give --dxf FILE, --svg FILE or --png FILE");
+    }
+    if let Some(path) = &args.dxf {
+        write_atomic(
+            path,
+            linksyn_report::solution_dxf(sol, args.position).as_bytes(),
+        )?;
+        eprintln!("wrote {}", path.display());
+    }
+    if args.svg.is_some() || args.png.is_some() {
+        let Some(problem_path) = &args.problem else {
+            bail!(
+                "--svg and --png draw the allowed space and the prescribed poses: give --problem FILE"
+            );
+        };
+        let problem = load_problem(problem_path)?;
+        let svg = linksyn_report::mechanism_svg(&problem, sol, args.position);
+        if let Some(path) = &args.svg {
+            write_atomic(path, svg.as_bytes())?;
+            eprintln!("wrote {}", path.display());
+        }
+        if let Some(path) = &args.png {
+            let png = linksyn_report::svg_to_png(&svg, 1200).context("cannot render the PNG")?;
+            write_atomic(path, &png)?;
+            eprintln!("wrote {}", path.display());
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,233 @@
+//! `linksyn simulate`: the motion analysis of one solution of a `results.json`, from the
+//! file alone (plus, optionally, the problem for the allowed space).
+
+use std::collections::HashMap;
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+use anyhow::{Context, anyhow, bail};
+use clap::Args;
+use linksyn_kinematics::Complex;
+use linksyn_kinematics::position::{BodyDef, InputJoint, Linkage};
+use linksyn_synthesis::motion::{MotionInput, analyse_input};
+use linksyn_synthesis::results::{Alternative, Results, Solution};
+use linksyn_synthesis::sizing::fitness::TransmissionJoint;
+
+use crate::output::write_atomic;
+use crate::problem_input::load_problem;
+
+#[derive(Args, Debug)]
+pub struct SimulateArgs {
+    /// A results.json written by `linksyn synth`.
+    results: PathBuf,
+    /// The alternative (occurrence id).
+    #[arg(long)]
+    alternative: usize,
+    /// The solution's rank within the alternative.
+    #[arg(long, default_value_t = 1)]
+    solution: usize,
+    /// The problem file, for the allowed space (the continuous space violation).
+    #[arg(long)]
+    problem: Option<PathBuf>,
+    /// Write the sampled motion as CSV: input angle, then x and y of every node.
+    #[arg(long, value_name = "FILE")]
+    csv: Option<PathBuf>,
+}
+
+/// Reads a results file with a clear error.
+pub fn read_results(path: &std::path::Path) -> anyhow::Result<Results> {
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+    serde_json::from_str(&text)
+        .with_context(|| format!("{}: not a linksyn results file", path.display()))
+}
+
+/// The alternative and solution asked for.
+pub fn find<'a>(
+    results: &'a Results,
+    alternative: usize,
+    rank: usize,
+) -> anyhow::Result<(&'a Alternative, &'a Solution)> {
+    let alt = results
+        .alternatives
+        .iter()
+        .find(|a| a.id == alternative)
+        .ok_or_else(|| anyhow!("no alternative {alternative} in the results"))?;
+    let sol = alt
+        .solutions
+        .iter()
+        .find(|s| s.rank == rank)
+        .ok_or_else(|| {
+            anyhow!(
+                "alternative {alternative} ({}) has no solution of rank {rank} ({} solutions)",
+                alt.status,
+                alt.solutions.len()
+            )
+        })?;
+    Ok((alt, sol))
+}
+
+/// The motion input of a solution, from the file's bodies, nodes, joints and SOCs.
+pub fn motion_input(
+    alt: &Alternative,
+    sol: &Solution,
+    polygon: Option<Vec<[f64; 2]>>,
+) -> anyhow::Result<MotionInput> {
+    let index: HashMap<&str, usize> = sol
+        .nodes
+        .iter()
+        .enumerate()
+        .map(|(i, n)| (n.name.as_str(), i))
+        .collect();
+    let node = |name: &str| {
+        index
+            .get(name)
+            .copied()
+            .ok_or_else(|| anyhow!("node {name} is not in the solution's nodes"))
+    };
+    let mut bodies = Vec::new();
+    for b in &sol.bodies {
+        bodies.push(BodyDef::new(
+            &b.nodes
+                .iter()
+                .map(|n| node(n))
+                .collect::<anyhow::Result<Vec<_>>>()?,
+        ));
+    }
+    let body = |id: u32| {
+        sol.bodies
+            .iter()
+            .position(|b| b.id == id)
+            .ok_or_else(|| anyhow!("body {id} is not in the solution"))
+    };
+    let ground = sol
+        .bodies
+        .iter()
+        .position(|b| b.role == "ground")
+        .ok_or_else(|| anyhow!("the solution has no ground"))?;
+    let input_joint = sol
+        .joints
+        .iter()
+        .find(|j| j.node == sol.input.joint)
+        .ok_or_else(|| {
+            anyhow!(
+                "the input joint {} is not among the joints",
+                sol.input.joint
+            )
+        })?;
+    let (a, b) = (body(input_joint.bodies[0])?, body(input_joint.bodies[1])?);
+    let input_link = &sol.bodies[b].nodes;
+    let mut watched = Vec::new();
+    for s in &alt.socs {
+        for w in s.nodes.windows(3) {
+            let is_joint = sol.joints.iter().any(|j| j.node == w[1]);
+            if is_joint && !input_link.contains(&w[1]) {
+                watched.push(TransmissionJoint {
+                    node: node(&w[1])?,
+                    a: node(&w[0])?,
+                    b: node(&w[2])?,
+                });
+            }
+        }
+    }
+    Ok(MotionInput {
+        linkage: Linkage {
+            bodies,
+            nodes: sol.nodes.len(),
+            ground,
+            input: InputJoint {
+                node: node(&sol.input.joint)?,
+                body_a: a,
+                body_b: b,
+            },
+        },
+        positions: sol
+            .nodes
+            .iter()
+            .map(|n| {
+                n.positions
+                    .iter()
+                    .map(|p| Complex::new(p[0], p[1]))
+                    .collect()
+            })
+            .collect(),
+        input_rotation: sol
+            .input
+            .angles_deg
+            .iter()
+            .map(|d| d.to_radians())
+            .collect(),
+        watched,
+        joints: sol
+            .joints
+            .iter()
+            .map(|j| node(&j.node))
+            .collect::<anyhow::Result<Vec<_>>>()?,
+        polygon,
+    })
+}
+
+pub fn run(args: &SimulateArgs) -> anyhow::Result<()> {
+    let results = read_results(&args.results)?;
+    let (alt, sol) = find(&results, args.alternative, args.solution)?;
+    let polygon = match &args.problem {
+        Some(p) => load_problem(p)?.allowed_space,
+        None => None,
+    };
+    let input = motion_input(alt, sol, polygon)?;
+    let Some(f) = analyse_input(&input) else {
+        bail!(
+            "the position solver refused this linkage (it is not a one-DOF mechanism with a revolute input)"
+        );
+    };
+    println!(
+        "alternative {} solution {}: fitness {:.6}",
+        alt.id, sol.rank, sol.fitness
+    );
+    let angles: Vec<String> = f
+        .input_angles
+        .iter()
+        .map(|a| format!("{:.4}", a.to_degrees()))
+        .collect();
+    println!(
+        "input {} angles at the precision positions: [{}] deg",
+        sol.input.joint,
+        angles.join(", ")
+    );
+    if f.defects.is_empty() {
+        println!("defects: none (the input reaches every position, in order, on one branch)");
+    } else {
+        println!("defects:");
+        for d in &f.defects {
+            println!("  - {d}");
+        }
+    }
+    match f.min_transmission_deg {
+        Some(t) => println!("smallest transmission angle along the motion: {t:.3} deg"),
+        None => println!("no transmission angle watched"),
+    }
+    if args.problem.is_some() {
+        println!(
+            "largest joint distance outside the allowed space along the motion: {:.6}",
+            f.space_violation_continuous
+        );
+    }
+    println!("samples: {}", f.trajectories.input_deg.len());
+    if let Some(path) = &args.csv {
+        let mut csv = String::from("input_deg");
+        for n in &sol.nodes {
+            let _ = write!(csv, ",{0}_x,{0}_y", n.name);
+        }
+        csv.push('\n');
+        for (s, a) in f.trajectories.input_deg.iter().enumerate() {
+            let _ = write!(csv, "{a}");
+            for p in &f.trajectories.positions {
+                let _ = write!(csv, ",{},{}", p[s][0], p[s][1]);
+            }
+            csv.push('\n');
+        }
+        write_atomic(path, csv.as_bytes())?;
+        eprintln!("wrote {}", path.display());
+    }
+    Ok(())
+}
