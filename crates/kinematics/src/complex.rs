@@ -26,6 +26,11 @@ pub fn cis_m1(theta: f64) -> Complex {
 /// Wraps an angle into `(−π, π]`.
 pub fn wrap(theta: f64) -> f64 {
     use std::f64::consts::{PI, TAU};
+    if theta > -PI && theta <= PI {
+        // Already in range: returned exactly (`rem_euclid` would round a small negative
+        // angle to a multiple of the ulp of 2π, e.g. −2e-9 to 8e-16 relative precision).
+        return theta;
+    }
     let mut t = theta.rem_euclid(TAU);
     if t > PI {
         t -= TAU;
@@ -78,5 +83,9 @@ mod tests {
         assert!((wrap(-PI) - PI).abs() < 1e-12);
         assert!((wrap(0.5) - 0.5).abs() < 1e-15);
         assert!((angle_dist(0.1, 2.0 * PI - 0.1) - 0.2).abs() < 1e-12);
+        // Guards the exactness of in-range angles (a wrapped small negative rotation used
+        // to lose ~7 digits, which broke the residual of dyads with such rotations).
+        assert_eq!(wrap(-2.0215429330505685e-9), -2.0215429330505685e-9);
+        assert_eq!(wrap(PI), PI);
     }
 }

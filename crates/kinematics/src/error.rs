@@ -12,7 +12,9 @@ use thiserror::Error;
 /// Why a module could not produce a solution.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum ModuleError {
-    /// Wrong lengths, too few positions, non-finite numbers, a non-square system…
+    /// Wrong lengths, too few positions, non-finite numbers, a non-square system…, or
+    /// finite inputs so large that a result would overflow `f64` (a module never returns
+    /// `Ok` holding NaN or infinity; the check is `crate::finite::representable`).
     #[error("invalid input: {0}")]
     InvalidInput(String),
     /// The linear system for the link vectors (or a compatibility equation) is rank
@@ -85,8 +87,12 @@ impl<T> Outcome<T> {
 
 /// Tolerance policy. All thresholds are *relative* so results do not depend on units.
 ///
-/// * `singular`: a linear system is declared rank deficient when, after scaling every row
-///   to unit max-norm, a QR diagonal entry `|r_kk|` falls below `singular · ‖column k‖`.
+/// * `singular`: a linear system `C Z = D` is declared rank deficient when a QR diagonal
+///   entry `|r_kk|` falls below `singular · max_ij |c_ij|` (the largest coefficient of the
+///   whole matrix) or below `singular · ‖column k‖`. Rows are not rescaled one by one (every
+///   coefficient `e^{iθ} − 1` or closure `1` is already at most 2 in modulus), so a link or a
+///   position that does not move (a column or row of rounding noise, e.g. `e^{i2π} − 1 ≈
+///   2.4e-16`, or rotations of `1e-12` rad) is singular, not a source of an arbitrary solution.
 /// * `angle`: two rotations closer than this (radians) are equal; used to recognise trivial
 ///   (`β = α`) and zero (`β = 0`) roots.
 /// * `geometric`: points are collinear when `|cross(u, v)| ≤ geometric · |u| |v|`; coefficients

@@ -24,6 +24,7 @@ mod compat;
 pub mod complex;
 pub mod dyad;
 pub mod error;
+mod finite;
 mod linalg;
 pub mod linear;
 pub mod position;

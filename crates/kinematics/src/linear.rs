@@ -11,7 +11,7 @@
 //! rotations known this is the linear system `C Z = D` of Eq. (11) of Pucheta & Cardona;
 //! it has a unique solution when it is square and regular.
 
-use crate::complex::{Complex, cis_m1, is_finite};
+use crate::complex::{Complex, angle_dist, cis_m1, is_finite};
 use crate::error::{ModuleError, Tolerance};
 use crate::linalg;
 
@@ -59,6 +59,57 @@ pub(crate) fn system<R: AsRef<[f64]>>(
     Ok((a, b))
 }
 
+/// The coefficient matrix of [`system`] with every coefficient of a *still* rotation (within
+/// `tol.angle` of a whole number of turns, the crate's "zero rotation") set to exactly
+/// zero. It is what the rank decision looks at: a link that does not move in any position,
+/// or a position at which no link moves, is singular by the tolerance policy instead of
+/// being resolved from coefficients of the size of rounding (`e^{i2π} − 1 ≈ 2.4e-16`) or
+/// of `1e-12` rad. The solution itself is computed from the exact coefficients.
+pub(crate) fn still_pattern<R: AsRef<[f64]>>(
+    rotations: &[R],
+    equations: usize,
+    closure: bool,
+    tol: &Tolerance,
+) -> Vec<Vec<Complex>> {
+    let mut a: Vec<Vec<Complex>> = (0..equations)
+        .map(|j| {
+            rotations
+                .iter()
+                .map(|r| {
+                    let t = r.as_ref()[j];
+                    if angle_dist(t, 0.0) <= tol.angle {
+                        Complex::new(0.0, 0.0)
+                    } else {
+                        cis_m1(t)
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    if closure {
+        a.push(vec![Complex::new(1.0, 0.0); rotations.len()]);
+    }
+    a
+}
+
+/// [`system`] solved for the links: the rank decided on [`still_pattern`], the solution of
+/// the exact coefficients, then the residual check.
+pub(crate) fn solve_checked<R: AsRef<[f64]>>(
+    rotations: &[R],
+    rhs: &[Complex],
+    closure: Option<Complex>,
+    tol: &Tolerance,
+) -> Result<Vec<Complex>, ModuleError> {
+    let (a, b) = system(rotations, rhs, closure)?;
+    linalg::check_rank(
+        &still_pattern(rotations, rhs.len(), closure.is_some(), tol),
+        tol,
+    )?;
+    let z = linalg::solve(&a, &b, tol)?;
+    check_residual(&z, rotations, rhs, closure, tol)?;
+    Ok(z)
+}
+
 /// Solves the linear SOC standard form for the link vectors.
 ///
 /// The system must be square: `rhs.len()` (+1 with a closure) equations for
@@ -76,8 +127,11 @@ pub(crate) fn system<R: AsRef<[f64]>>(
 ///
 /// # Returns
 /// The link vectors `Z_k` at position 0, in the order of `rotations`.
-/// `Err(InvalidInput)` for a non-square or malformed system, `Err(Singular)` when it is rank
-/// deficient (e.g. two links with identical rotations, a link that never rotates).
+/// `Err(InvalidInput)` for a non-square or malformed system (or data so large that the
+/// links would overflow), `Err(Singular)` when it is rank deficient (e.g. two links with
+/// identical rotations, a link that never rotates). A rotation within `tol.angle` of a
+/// whole number of turns counts as no rotation in the rank decision, so a link turning by
+/// `2π` or by `1e-12` rad in every position is as singular as one turning by exactly `0`.
 ///
 /// # Examples
 /// ```
@@ -97,7 +151,7 @@ pub fn solve_soc<R: AsRef<[f64]>>(
     closure: Option<Complex>,
     tol: &Tolerance,
 ) -> Result<Vec<Complex>, ModuleError> {
-    let (a, b) = system(rotations, rhs, closure)?;
+    let (a, _) = system(rotations, rhs, closure)?;
     if a.len() != rotations.len() {
         return Err(ModuleError::InvalidInput(format!(
             "system is not square: {} complex equations for {} links",
@@ -105,9 +159,7 @@ pub fn solve_soc<R: AsRef<[f64]>>(
             rotations.len()
         )));
     }
-    let z = linalg::solve(&a, &b, tol)?;
-    check_residual(&z, rotations, rhs, closure, tol)?;
-    Ok(z)
+    solve_checked(rotations, rhs, closure, tol)
 }
 
 /// Largest relative residual of the loop (and closure) equations for the links `z`.

@@ -11,6 +11,7 @@
 use crate::complex::{Complex, cis_m1, is_finite};
 use crate::dyad::{Dyad, Motion, dyad3_chosen};
 use crate::error::{ModuleError, Tolerance};
+use crate::finite::{AllFinite, not_representable, representable};
 use crate::linear::solve_soc;
 
 /// A function-generating four-bar.
@@ -34,7 +35,9 @@ pub struct FunctionGenerator {
 /// * `u` — chosen output link vector at position 0.
 ///
 /// # Returns
-/// `W`, `Z`, `U` and the ground vector, or `Err(Singular)` (e.g. `γ = φ`).
+/// `W`, `Z`, `U` and the ground vector, or `Err(Singular)` (e.g. `γ = φ`, or a crank or
+/// coupler that does not move), or `Err(InvalidInput)` for non-finite data or data so large
+/// that a result (e.g. the ground `W + Z − U`) would overflow.
 ///
 /// # Examples
 /// ```
@@ -57,7 +60,7 @@ pub fn function_generation3(
     }
     let rhs = psi.map(|p| u * cis_m1(p));
     let x = solve_soc(&[phi, gamma], &rhs, None, tol)?;
-    Ok(FunctionGenerator {
+    representable(FunctionGenerator {
         w: x[0],
         z: x[1],
         u,
@@ -74,7 +77,9 @@ pub fn function_generation3(
 /// * `coupler` — chosen coupler rotations for positions 1, 2.
 ///
 /// # Returns
-/// The dyad (`pivot` is the crank's ground pivot) or `Err(Singular)`.
+/// The dyad (`pivot` is the crank's ground pivot) or `Err(Singular)`; `Err(InvalidInput)`
+/// for non-finite data or data so large that a result (e.g. `P_j − P_0`, the circle point
+/// `P_0 − Z`) would overflow.
 pub fn path_with_timing3(
     points: [Complex; 3],
     timing: [f64; 2],
@@ -86,5 +91,11 @@ pub fn path_with_timing3(
         delta: vec![points[1] - points[0], points[2] - points[0]],
         alpha: coupler.to_vec(),
     };
-    dyad3_chosen(&motion, timing, tol)
+    if !points.all_finite() {
+        return Err(ModuleError::InvalidInput("non-finite path point".into()));
+    }
+    if !motion.delta.all_finite() {
+        return Err(not_representable());
+    }
+    representable(dyad3_chosen(&motion, timing, tol)?)
 }

@@ -7,6 +7,7 @@
 
 use crate::complex::{Complex, is_finite, wrap};
 use crate::error::{ModuleError, Tolerance};
+use crate::finite::{not_representable, representable};
 use crate::linear::solve_soc;
 
 /// A synthesised triad.
@@ -30,7 +31,9 @@ pub struct Triad {
 ///
 /// # Returns
 /// The unique triad, `Err(InvalidInput)` unless exactly one link is unknown,
-/// `Err(Singular)` when the system is singular (e.g. two links with equal rotations).
+/// `Err(Singular)` when the system is singular (e.g. two links with equal rotations),
+/// `Err(InvalidInput)` also for non-finite data or data so large that a result (the
+/// closure `B_0 − A_0`, a joint `A_0 + Z_1 + Z_2`) would overflow.
 ///
 /// # Examples
 /// ```
@@ -61,9 +64,16 @@ pub fn triad3(
         return Err(ModuleError::InvalidInput("non-finite end node".into()));
     }
     let rotations = known.map(|k| k.unwrap_or(chosen));
-    let x = solve_soc(&rotations, &delta, Some(b0 - a0), tol)?;
+    let closure = b0 - a0;
+    if rotations.iter().flatten().all(|r| r.is_finite())
+        && delta.iter().all(|d| is_finite(*d))
+        && !is_finite(closure)
+    {
+        return Err(not_representable());
+    }
+    let x = solve_soc(&rotations, &delta, Some(closure), tol)?;
     let links = [x[0], x[1], x[2]];
-    Ok(Triad {
+    representable(Triad {
         links,
         rotations: rotations.map(|r| r.map(wrap)),
         joints: [a0 + links[0], a0 + links[0] + links[1]],

@@ -62,8 +62,7 @@ fn pooled() -> impl Strategy<Value = f64> {
 }
 
 /// Any kind of number, including the nasty ones, with finite magnitudes up to 1e50 (the
-/// range the modules handle; beyond ~1e100 intermediate products overflow, see the ignored
-/// tests at the end).
+/// full range up to `f64::MAX` is [`wild_full`], see `full_range_ok_is_finite`).
 fn wild() -> impl Strategy<Value = f64> {
     wild_upto(50)
 }
@@ -232,21 +231,6 @@ fn check_outcome(o: &Outcome<Dyad>) -> Result<(), TestCaseError> {
 /// Relative residual of the dyad's loop equations for the motion.
 fn dyad_residual(d: &Dyad, m: &Motion) -> f64 {
     soc_residual(&[d.w, d.z], &[&d.beta[..], &m.alpha[..]], &m.delta, None)
-}
-
-/// Whether a rotation is (practically) no motion: within 1e-6 rad (the angle tolerance) of
-/// a whole number of turns.
-fn still(x: f64) -> bool {
-    cis_m1(x).norm() < 1e-6
-}
-
-/// Whether a link does not move (all its rotations still) or a position repeats the
-/// reference (all links still there). The linear solver then returns an arbitrary solution
-/// instead of `Singular` unless the zeros are exact (see `bug_still_link_is_not_singular_*`).
-fn has_still_link_or_position(beta: &[f64], alpha: &[f64]) -> bool {
-    beta.iter().all(|b| still(*b))
-        || alpha.iter().all(|a| still(*a))
-        || beta.iter().zip(alpha).any(|(b, a)| still(*b) && still(*a))
 }
 
 fn invalid_if_non_finite<T: std::fmt::Debug>(
@@ -470,11 +454,9 @@ proptest! {
     fn dyad3_chosen_solves_back((m, _g, w, z, beta) in dyad_motion(3)) {
         let tol = Tolerance::default();
         let beta = [beta[0], beta[1]];
-        // A link that does not move (β ≈ 0 mod 2π) is a known bug (see
-        // `bug_still_link_is_not_singular_*`): the module then returns an arbitrary W.
-        if has_still_link_or_position(&beta, &m.alpha) {
-            return Ok(());
-        }
+        // No skip for a link that does not move (β ≈ 0 mod 2π, within the angle tolerance):
+        // that is `Err(Singular)` since the rank decision treats still rotations as zero
+        // (`bug_still_link_is_not_singular_*`, fixed).
         if let Ok(d) = dyad3_chosen(&m, beta, &tol) {
             check_dyad(&d)?;
             // The module accepted the system as regular and its solution satisfies the loop
@@ -501,11 +483,8 @@ proptest! {
     /// Data from an actual dyad with its pivot chosen: the pivot module either finds a dyad
     /// through that pivot or reports a documented degeneracy.
     #[test]
-    fn dyad3_pivot_on_actual_dyads((m, g, _w, _z, beta) in dyad_motion(3)) {
+    fn dyad3_pivot_on_actual_dyads((m, g, _w, _z, _beta) in dyad_motion(3)) {
         let tol = Tolerance::default();
-        if has_still_link_or_position(&beta, &m.alpha) {
-            return Ok(());
-        }
         match dyad3_pivot(g, &m, &tol) {
             Ok(o) => {
                 check_outcome(&o)?;
@@ -543,18 +522,13 @@ proptest! {
     #[test]
     fn dyad4_on_actual_dyads((m, _g, _w, _z, beta) in dyad_motion(4)) {
         let tol = Tolerance::default();
-        if has_still_link_or_position(&beta, &m.alpha) {
-            return Ok(());
-        }
         match dyad4(&m, beta[0], &tol) {
             Ok(o) => {
                 check_outcome(&o)?;
                 for d in &o.solutions {
-                    // A root at which a position is still for both links makes a noise row
-                    // (see `bug_still_link_is_not_singular_*`): skip it.
-                    if has_still_link_or_position(&d.beta, &m.alpha) {
-                        continue;
-                    }
+                    // No skip for a root at which a position is still for both links: that
+                    // position's row is zero for the rank decision, so such a root is rejected
+                    // as singular instead of giving a dyad fitted to rounding noise.
                     let res = dyad_residual(d, &m);
                     prop_assert!(res <= 1e-8, "residual {res} for {d:?}");
                 }
@@ -578,12 +552,10 @@ proptest! {
     }
 
     #[test]
-    fn dyad5_on_actual_dyads((m, _g, _w, _z, beta) in dyad_motion(5)) {
-        // A still rotation can make a point fixed in several positions, and then a
-        // continuum of dyads (see `bug_dyad5_continuum_gives_hundreds_of_pairs`).
-        if beta.iter().chain(&m.alpha).any(|x| still(*x)) {
-            return Ok(());
-        }
+    fn dyad5_on_actual_dyads((m, _g, _w, _z, _beta) in dyad_motion(5)) {
+        // No skip for still rotations: a point fixed in several positions gives a
+        // continuum of dyads, which is `Err(Singular)` (see
+        // `bug_dyad5_continuum_gives_hundreds_of_pairs`, fixed), never more than 4 pairs.
         match dyad5(&m, &fast5()) {
             Ok(o) => {
                 check_outcome(&o)?;
@@ -630,7 +602,7 @@ proptest! {
 }
 
 // ---------------------------------------------------------------------------------------
-// Bugs found (kept failing, ignored until fixed in the library)
+// Bugs found by the fuzzing (fixed in the library; kept as regression tests)
 // ---------------------------------------------------------------------------------------
 
 proptest! {
@@ -638,7 +610,6 @@ proptest! {
 
     /// The full finite range, up to `f64::MAX`: results overflow (see the minimal cases).
     #[test]
-    #[ignore = "bug: Ok results with inf/NaN for inputs of magnitude > ~1e102 (see below)"]
     fn full_range_ok_is_finite(
         m3 in (wild_full_c(), prop::collection::vec(wild_full_c(), 2), prop::collection::vec(wild_full(), 2)),
         x in wild_full_c(),
@@ -668,7 +639,6 @@ proptest! {
 /// `dyad3_circle_point` computes the circumcentre with `u |v|² − v |u|²` (cubes of the
 /// coordinates), which overflows for coordinates above ~5.6e102: `Ok` with NaN everywhere.
 #[test]
-#[ignore = "bug: dyad3_circle_point returns Ok with NaN pivot/w/beta when |c0| >= ~1e103"]
 fn bug_circle_point_nan_for_coordinates_1e103() {
     let m = Motion {
         p0: c(0.0, 0.0),
@@ -691,7 +661,6 @@ fn bug_circle_point_nan_for_coordinates_1e103() {
 /// `function_generation3`: `W`, `Z` pass the checks, but `ground = W + Z − U` overflows.
 /// Here with an ordinary `u`: a subnormal input rotation makes W ~ 7.8e307.
 #[test]
-#[ignore = "bug: function_generation3 returns Ok with ground = inf (u = -3.556, phi_2 = -1.3e-308)"]
 fn bug_function_generation3_ground_overflows() {
     for (phi, psi, gamma, u) in [
         (
@@ -720,7 +689,6 @@ fn bug_function_generation3_ground_overflows() {
 /// overflows to NaN once |W| exceeds ~1.3e154 (num-complex squares the divisor). With the
 /// degeneracy threshold at 0 a nearly collinear triple gives such a W from ordinary data.
 #[test]
-#[ignore = "bug: dyad3_circle_point returns Ok with beta = [NaN, NaN] when |W| > ~1e154 (tol.geometric = 0)"]
 fn bug_circle_point_nan_beta_for_large_w() {
     let m = Motion {
         p0: c(1e50, 0.0),
@@ -741,7 +709,6 @@ fn bug_circle_point_nan_beta_for_large_w() {
 
 /// `triad3`: the links pass the checks, but the joint `A_0 + Z_1 + Z_2` overflows.
 #[test]
-#[ignore = "bug: triad3 returns Ok with joints[1] = inf for |b0 - a0| = 1e308"]
 fn bug_triad3_joint_overflows() {
     let r = triad3(
         c(0.0, 0.0),
@@ -766,7 +733,6 @@ fn bug_triad3_joint_overflows() {
 /// `path_with_timing3` (that is `dyad3_chosen`): `W`, `Z` pass the checks, but the
 /// circle point `P_0 − Z` overflows.
 #[test]
-#[ignore = "bug: dyad3_chosen/path_with_timing3 return Ok with circle_point = inf near f64::MAX"]
 fn bug_path_with_timing3_circle_point_overflows() {
     let r = path_with_timing3(
         [c(0.0, f64::MAX), c(0.0, 0.0), c(0.0, 0.0)],
@@ -789,7 +755,6 @@ fn bug_path_with_timing3_circle_point_overflows() {
 /// arbitrary W (here the data come from W = 0, and the module returns W ≈ 0.86 + 1.21i,
 /// which fits the loop equations only because W is multiplied by ~1e-16).
 #[test]
-#[ignore = "bug: dyad3_chosen/solve_soc accept beta = [2pi, 2pi] (W does not move) and return an arbitrary W"]
 fn bug_still_link_is_not_singular_full_turn() {
     let tol = Tolerance::default();
     let m = Motion {
@@ -813,7 +778,6 @@ fn bug_still_link_is_not_singular_full_turn() {
 /// crate's own policy): data from W = 0, Z = −3.5126i; the module returns
 /// W ≈ −0.2835 − 0.0893i, Z ≈ 4.9e-10 + 0.98905i (relative residual ~1e-10, accepted).
 #[test]
-#[ignore = "bug: dyad3_chosen/solve_soc accept beta = [1e-12, 1e-12] (W does not move) and return an arbitrary W"]
 fn bug_still_link_is_not_singular_tiny_rotation() {
     let tol = Tolerance::default();
     let m = Motion {
@@ -842,7 +806,6 @@ fn bug_still_link_is_not_singular_tiny_rotation() {
 /// `Err(Singular)` for degenerate equations, but returns hundreds of "solutions" (the
 /// scan's samples of the continuum; 207 with 360 samples).
 #[test]
-#[ignore = "bug: dyad5 returns 207 Burmester pairs (documented: at most 4) for a motion with a continuum of dyads"]
 fn bug_dyad5_continuum_gives_hundreds_of_pairs() {
     let m = Motion {
         p0: c(0.0, 6.4194206467648485),
@@ -867,4 +830,220 @@ fn bug_dyad5_continuum_gives_hundreds_of_pairs() {
         ),
         Err(e) => assert!(matches!(e, ModuleError::Singular(_)), "{e:?}"),
     }
+}
+
+#[test]
+fn regression_circle_point_centre_is_scale_free() {
+    // Guards bug 1 (dyad3_circle_point NaN for huge coordinates or a huge W): the
+    // circumcentre is computed translated and scaled, so the same figure at any scale up
+    // to ~1e300 gives the same (scaled) centre and finite β, and a centre that cannot be
+    // represented is an error, never an `Ok` holding NaN.
+    let tol = Tolerance::default();
+    let alpha = vec![0.3, 0.8];
+    let unit = dyad3_circle_point(
+        c(1.0, 1.0),
+        &{
+            let p0 = c(2.0, 0.0);
+            let delta = alpha.iter().map(|a| p0 * cis(*a) - p0).collect();
+            Motion {
+                p0,
+                delta,
+                alpha: alpha.clone(),
+            }
+        },
+        &tol,
+    )
+    .unwrap();
+    for s in [1e-200, 1e103, 1e200, 1e300] {
+        let p0 = c(2.0 * s, 0.0);
+        let delta = alpha.iter().map(|a| p0 * cis(*a) - p0).collect();
+        let m = Motion {
+            p0,
+            delta,
+            alpha: alpha.clone(),
+        };
+        let d = dyad3_circle_point(c(s, s), &m, &tol).unwrap();
+        check_dyad(&d).unwrap();
+        assert!(
+            d.pivot.norm() <= 1e-12 * s,
+            "scale {s}: pivot {:?}",
+            d.pivot
+        );
+        for j in 0..2 {
+            assert!(
+                (d.beta[j] - unit.beta[j]).abs() < 1e-12,
+                "scale {s}: {:?}",
+                d.beta
+            );
+        }
+    }
+    // Nearly collinear points with the degeneracy threshold off: W far beyond 1e154.
+    let m = Motion {
+        p0: c(1e50, 0.0),
+        delta: vec![c(0.0, -4.804268324531629), c(1.0, 0.8982513904970983)],
+        alpha: vec![0.0, 1e-8],
+    };
+    let tol0 = Tolerance {
+        geometric: 0.0,
+        ..Tolerance::default()
+    };
+    match dyad3_circle_point(c(1e-112, 0.0), &m, &tol0) {
+        Ok(d) => check_dyad(&d).unwrap(),
+        Err(e) => assert!(
+            matches!(e, ModuleError::InvalidInput(_) | ModuleError::Degenerate(_)),
+            "{e:?}"
+        ),
+    }
+    // A centre beyond f64::MAX: a documented error.
+    let m = Motion {
+        p0: c(0.0, 0.0),
+        delta: vec![c(0.0, 0.0), c(0.0, 0.0)],
+        alpha: vec![1.0, 2.0],
+    };
+    let r = dyad3_circle_point(c(f64::MAX, f64::MAX), &m, &tol);
+    assert!(matches!(r, Err(ModuleError::InvalidInput(_))), "{r:?}");
+}
+
+#[test]
+fn regression_overflowing_results_are_invalid_input() {
+    // Guards bug 2 (Ok results holding inf because a derived sum overflows): the triad's
+    // joint, the function generator's ground and the dyad's circle point near f64::MAX are
+    // `Err(InvalidInput)` ("input magnitudes too large"), not `Ok` with infinities.
+    let tol = Tolerance::default();
+    let t = triad3(
+        c(-1e308, 0.0),
+        c(1e308, 0.0),
+        [c(0.0, 0.0), c(0.0, 0.0)],
+        [Some([-1.08, 0.4]), Some([0.0, -0.5]), None],
+        [-0.81, -0.54],
+        &tol,
+    );
+    assert!(matches!(t, Err(ModuleError::InvalidInput(_))), "{t:?}");
+    let f = function_generation3(
+        [0.0, 1.1387191136556736],
+        [-6.938163091679232, 4.466037565011578],
+        [0.9947772214260553, 0.5],
+        c(1e308, 0.0),
+        &tol,
+    );
+    if let Ok(f) = f {
+        assert!(fin(f.w) && fin(f.z) && fin(f.ground), "{f:?}");
+    }
+    let r = path_with_timing3(
+        [c(0.0, f64::MAX), c(0.0, 0.0), c(0.0, 0.0)],
+        [1.6621585933198717, 7.779903771083928],
+        [-2.0964991907744492, 0.0],
+        &tol,
+    );
+    assert!(matches!(r, Err(ModuleError::InvalidInput(_))), "{r:?}");
+    // Ordinary data still solves.
+    let ok = path_with_timing3(
+        [c(0.0, 1.0), c(0.5, 1.2), c(0.9, 1.1)],
+        [0.4, 0.9],
+        [-0.1, -0.3],
+        &tol,
+    );
+    assert!(ok.is_ok(), "{ok:?}");
+}
+
+#[test]
+fn regression_still_links_and_positions_are_singular() {
+    // Guards bug 3 (a link or a position that does not move was not `Singular`): whole
+    // turns and rotations below the angle tolerance count as no rotation in the rank
+    // decision, in `solve_soc` and in the nonlinear modules' link solve (dyad4's root at a
+    // position still for both links, which gave a "dyad" with links of ~1e9).
+    let tol = Tolerance::default();
+    let tau = std::f64::consts::TAU;
+    let rhs = [c(1.0, -2.0), c(0.3, 0.1)];
+    for still in [[tau, tau], [1e-12, 1e-12], [0.0, -tau], [2.0 * tau, 1e-9]] {
+        let r = solve_soc(&[still, [0.7, -1.3]], &rhs, None, &tol);
+        assert!(
+            matches!(r, Err(ModuleError::Singular(_))),
+            "{still:?}: {r:?}"
+        );
+        // A position at which no link moves (position 2 repeats the reference).
+        let r = solve_soc(&[[0.4, still[0]], [0.7, still[1]]], &rhs, None, &tol);
+        assert!(
+            matches!(r, Err(ModuleError::Singular(_))),
+            "{still:?}: {r:?}"
+        );
+    }
+    // A still link is fine when the closure fixes it (a triad with a link that does not
+    // turn): the rank is full and the solution is the linkage.
+    let z = [c(1.0, 0.2), c(0.4, 1.3), c(-0.6, 0.5)];
+    let rot = [[tau, tau], [-0.2, 0.1], [0.9, 1.4]];
+    let delta: [Complex; 2] = [0, 1].map(|j| (0..3).map(|k| z[k] * cis_m1(rot[k][j])).sum());
+    let t = triad3(
+        c(0.0, 0.0),
+        z[0] + z[1] + z[2],
+        delta,
+        [Some(rot[0]), None, Some(rot[2])],
+        rot[1],
+        &tol,
+    )
+    .unwrap();
+    for (got, want) in t.links.iter().zip(&z) {
+        assert!((got - want).norm() < 1e-12, "{t:?}");
+    }
+    // dyad4 at a nearly still configuration: W = −4.75i, Z = 0, α = [−5.6, 1e-9, 0]. The
+    // second branch was accepted with links of ~5e9; now every solution fits the data.
+    let m = Motion {
+        p0: c(0.0, -4.751789763144412),
+        delta: vec![
+            c(2.4895062853627166, 8.799241357452065),
+            c(-2.134166979015829, 8.997356540242905),
+            c(3.0211645263285245, 8.419496247853647),
+        ],
+        alpha: vec![-5.616801498927548, 1e-9, 0.0],
+    };
+    if let Ok(o) = dyad4(&m, 2.5901586885559493, &tol) {
+        for d in &o.solutions {
+            assert!(d.w.norm() + d.z.norm() < 1e3, "spurious dyad {d:?}");
+            assert!(dyad_residual(d, &m) <= 1e-8, "{d:?}");
+        }
+    }
+}
+
+#[test]
+fn regression_dyad5_continuum_is_singular() {
+    // Guards bug 4 (dyad5 returned hundreds of "Burmester pairs" for a motion with a
+    // continuum of dyads): the continuum is `Err(Singular)` at any scan resolution, and an
+    // `Ok` never holds more than four pairs.
+    let m = Motion {
+        p0: c(0.0, 6.4194206467648485),
+        delta: vec![
+            c(0.886613918186102, -0.23025287824568963),
+            c(4.272135756586504, -6.2955124297108505),
+            c(-0.8196966070364459, -9.120918342594303),
+            c(4.501191469065767, -5.532370375263409),
+        ],
+        alpha: vec![
+            0.0,
+            -1.9491550226187258,
+            2.9623342896893403,
+            -1.7756231318153557,
+        ],
+    };
+    for samples in [64, 360, 3600] {
+        let tol = Tolerance {
+            scan_samples: samples,
+            ..Tolerance::default()
+        };
+        let r = dyad5(&m, &tol);
+        assert!(
+            matches!(r, Err(ModuleError::Singular(_))),
+            "{samples}: {r:?}"
+        );
+    }
+    // A regular five-position task still gives its pairs.
+    let (g, w, z) = (c(0.5, -1.0), c(1.0, 0.3), c(0.4, 2.0));
+    let beta = [0.5, 1.1, 1.8, 2.6];
+    let alpha = vec![-0.12, -0.2, -0.18, -0.05];
+    let p0 = g + w + z;
+    let delta = (0..4)
+        .map(|j| g + w * cis(beta[j]) + z * cis(alpha[j]) - p0)
+        .collect();
+    let o = dyad5(&Motion { p0, delta, alpha }, &fast5()).unwrap();
+    assert!((1..=4).contains(&o.solutions.len()));
+    assert!(o.solutions.iter().any(|d| (d.pivot - g).norm() < 1e-8));
 }

@@ -28,6 +28,7 @@ use super::four::{branches, deltas};
 use super::{Dyad, Motion, resolve_root};
 use crate::complex::{Complex, angle_dist, cis_m1, wrap};
 use crate::error::{ModuleError, Outcome, RejectedRoot, Tolerance};
+use crate::finite::representable;
 use std::f64::consts::TAU;
 
 type Pair = [(f64, f64); 2];
@@ -38,9 +39,14 @@ type Pair = [(f64, f64); 2];
 /// * `motion` — five positions of the end node and rotations `α` of `Z`.
 ///
 /// # Returns
-/// All real Burmester dyads (at most four) in `solutions`; the spurious roots `β = α` and
-/// `β = 0` met by the scan in `rejected`. `Err(NoRealSolution)` when there is none,
-/// `Err(Singular)` when the compatibility equations degenerate (e.g. repeated positions).
+/// All real Burmester dyads (at most four, never more) in `solutions`; the spurious roots
+/// `β = α` and `β = 0` met by the scan in `rejected`. `Err(NoRealSolution)` when there is
+/// none, `Err(Singular)` when the compatibility equations degenerate: repeated positions,
+/// or a motion with a *continuum* of dyads (e.g. a point of the moving body that stays
+/// fixed in four of the five positions, so every pivot on a bisector works), recognised by
+/// a branch residual that vanishes (below rounding) at more than a handful of scan samples,
+/// or by more than four distinct roots. `Err(InvalidInput)` for non-finite data or data so
+/// large that the result would overflow.
 ///
 /// # Examples
 /// ```
@@ -61,12 +67,12 @@ pub fn dyad5(motion: &Motion, tol: &Tolerance) -> Result<Outcome<Dyad>, ModuleEr
     let mut rejected: Vec<RejectedRoot> = Vec::new();
     for (k, m) in [(2, 3), (3, 2)] {
         let curve = Curve::new(motion, k, m, tol)?;
-        for (x, branch) in curve.roots() {
+        for (x, branch) in curve.roots()? {
             let Some(beta) = curve.rotations(x, branch) else {
                 continue;
             };
             let (mut s, mut r) = (Vec::new(), Vec::new());
-            resolve_root(motion, beta, None, tol, &mut s, &mut r);
+            resolve_root(motion, beta, None, tol, &mut s, &mut r)?;
             for d in s {
                 if !solutions.iter().any(|e| same_dyad(e, &d)) {
                     solutions.push(d);
@@ -89,11 +95,32 @@ pub fn dyad5(motion: &Motion, tol: &Tolerance) -> Result<Outcome<Dyad>, ModuleEr
     if solutions.is_empty() {
         return Err(ModuleError::NoRealSolution);
     }
-    Ok(Outcome {
+    if solutions.len() > MAX_PAIRS {
+        // Distinct "roots" beyond what five positions allow: the scan is sampling a
+        // continuum (a residual that vanishes only up to rounding was not caught above).
+        return Err(ModuleError::Singular(CONTINUUM));
+    }
+    representable(Outcome {
         solutions,
         rejected,
     })
 }
+
+/// Five positions have at most this many real Burmester pairs.
+const MAX_PAIRS: usize = 4;
+
+/// A branch residual at or below this (it is normalised to order 1, see `Curve::residual`)
+/// is rounding noise: the residual vanishes there.
+const NOISE: f64 = 1e-12;
+
+/// More scan samples than this with a vanishing residual on one curve mean the residual
+/// vanishes identically (an analytic function of `β_1` that is zero on an interval is zero
+/// on the whole branch), i.e. a continuum of dyads: isolated roots, at most four plus the
+/// spurious `β_1 = α_1` and `β_1 = 0`, cannot put more samples within rounding of zero.
+const MAX_NOISE_SAMPLES: usize = 8;
+
+const CONTINUUM: &str = "five-position compatibility equations degenerate: a continuum of \
+     Burmester dyads (e.g. a moving point fixed in four of the five positions)";
 
 /// The compatibility curve of positions (0, 1, 2, k), checked at position m.
 struct Curve<'a> {
@@ -151,12 +178,22 @@ impl<'a> Curve<'a> {
         self.eval(x).map(|p| self.residual(x, p[branch].0))
     }
 
-    /// All bracketed, polished roots `(β_1, branch)`.
-    fn roots(&self) -> Vec<(f64, usize)> {
+    /// All bracketed, polished roots `(β_1, branch)`; `Err(Singular)` when the residual
+    /// vanishes identically on a branch (a continuum of dyads).
+    fn roots(&self) -> Result<Vec<(f64, usize)>, ModuleError> {
         let n = self.tol.scan_samples.max(64);
         let step = TAU / n as f64;
         let xs: Vec<f64> = (0..=n).map(|i| (i as f64 + 0.5) * step).collect();
         let vals: Vec<Option<Pair>> = xs.iter().map(|x| self.eval(*x)).collect();
+        let vanishing = xs
+            .iter()
+            .zip(&vals)
+            .filter_map(|(x, v)| v.map(|p| (x, p)))
+            .filter(|(x, p)| (0..2).any(|b| self.residual(**x, p[b].0).abs() <= NOISE))
+            .count();
+        if vanishing > MAX_NOISE_SAMPLES {
+            return Err(ModuleError::Singular(CONTINUUM));
+        }
         let mut out = Vec::new();
         for i in 0..n {
             let (lo, hi) = match (&vals[i], &vals[i + 1]) {
@@ -171,7 +208,7 @@ impl<'a> Curve<'a> {
                 }
             }
         }
-        out
+        Ok(out)
     }
 
     /// Last point on the defined side of the fold between `inside` and `outside`.

@@ -4,6 +4,7 @@ use super::{Dyad, Motion, resolve_root};
 use crate::compat;
 use crate::complex::{Complex, cis, cis_m1};
 use crate::error::{ModuleError, Outcome, Tolerance};
+use crate::finite::{AllFinite, not_representable, representable};
 
 /// Coefficients `Δ_1..Δ_3` of the four-position compatibility equation
 /// `Σ_j Δ_j (e^{iβ_j} − 1) = 0` (the vanishing determinant of `[b | a | δ]`, expanded along
@@ -41,7 +42,10 @@ pub(crate) fn branches(
 ///
 /// # Returns
 /// One or two dyads (two branches; one at tangency) or `Err(NoRealSolution | TrivialRoot |
-/// Singular)`.
+/// Singular)`; `Err(InvalidInput)` for non-finite data or data so large that the result
+/// would overflow. A branch at which a position is still for both links (its equation is
+/// rounding noise) is decided by the rank test relative to the whole system (see
+/// [`Tolerance`]), never by that noise rescaled into an equation.
 ///
 /// # Examples
 /// ```
@@ -63,6 +67,9 @@ pub fn dyad4(motion: &Motion, beta1: f64, tol: &Tolerance) -> Result<Outcome<Dya
     let alpha = [motion.alpha[0], motion.alpha[1], motion.alpha[2]];
     let delta = [motion.delta[0], motion.delta[1], motion.delta[2]];
     let dl = deltas(alpha, delta);
+    if !dl.all_finite() {
+        return Err(not_representable());
+    }
     let roots = match branches(&dl, beta1, tol)? {
         None => return Err(ModuleError::NoRealSolution),
         Some([p, q]) if p == q => vec![p],
@@ -78,11 +85,13 @@ pub fn dyad4(motion: &Motion, beta1: f64, tol: &Tolerance) -> Result<Outcome<Dya
             tol,
             &mut solutions,
             &mut rejected,
-        );
+        )?;
     }
-    Outcome {
-        solutions,
-        rejected,
-    }
-    .into_result()
+    representable(
+        Outcome {
+            solutions,
+            rejected,
+        }
+        .into_result()?,
+    )
 }

@@ -28,8 +28,8 @@ pub use three::{dyad3_chosen, dyad3_circle_point, dyad3_pivot};
 
 use crate::complex::{Complex, angle_dist, is_finite, wrap};
 use crate::error::{ModuleError, RejectedRoot, Rejection, Tolerance};
-use crate::linalg;
-use crate::linear::check_residual;
+use crate::finite::representable;
+use crate::linear::solve_checked;
 
 /// Prescribed motion of the dyad's end node B (and of the body carrying link `Z`) relative to
 /// the start node A, over `n` positions.
@@ -132,11 +132,9 @@ pub(crate) fn solve_links(
 ) -> Result<Dyad, ModuleError> {
     let rot = [beta, &motion.alpha[..]];
     let closure = a0.map(|a| motion.p0 - a);
-    let (a, b) = crate::linear::system(&rot, &motion.delta, closure)?;
-    let x = linalg::solve(&a, &b, tol)?;
-    check_residual(&x, &rot, &motion.delta, closure, tol)?;
+    let x = solve_checked(&rot, &motion.delta, closure, tol)?;
     let (w, z) = (x[0], x[1]);
-    Ok(Dyad {
+    representable(Dyad {
         w,
         z,
         beta: beta.iter().map(|b| wrap(*b)).collect(),
@@ -147,6 +145,9 @@ pub(crate) fn solve_links(
 }
 
 /// Turns one root into a solution or a rejection.
+///
+/// A root whose dyad would not be representable (finite data so large that a pivot or a
+/// link overflows) is not a rejection but an error of the whole module: `Err(InvalidInput)`.
 pub(crate) fn resolve_root(
     motion: &Motion,
     beta: Vec<f64>,
@@ -154,20 +155,22 @@ pub(crate) fn resolve_root(
     tol: &Tolerance,
     solutions: &mut Vec<Dyad>,
     rejected: &mut Vec<RejectedRoot>,
-) {
+) -> Result<(), ModuleError> {
     let reason = classify(&beta, &motion.alpha, tol);
     let reason = match reason {
         Some(r) => r,
         None => match solve_links(motion, &beta, a0, tol) {
             Ok(d) => {
                 solutions.push(d);
-                return;
+                return Ok(());
             }
+            Err(e @ ModuleError::InvalidInput(_)) => return Err(e),
             Err(_) => Rejection::Singular,
         },
     };
     rejected.push(RejectedRoot {
-        rotations: beta.iter().map(|b| wrap(*b)).collect(),
+        rotations: representable(beta.iter().map(|b| wrap(*b)).collect())?,
         reason,
     });
+    Ok(())
 }

@@ -3,8 +3,9 @@
 
 use super::{Dyad, Motion, resolve_root};
 use crate::compat;
-use crate::complex::{Complex, cis_m1, cross, wrap};
+use crate::complex::{Complex, cis_m1, cross, is_finite, wrap};
 use crate::error::{ModuleError, Outcome, Tolerance};
+use crate::finite::{AllFinite, not_representable, representable};
 use crate::linear::solve_soc;
 
 /// Dyad, three positions, both rotation sets known or chosen: the square linear system (D).
@@ -14,7 +15,9 @@ use crate::linear::solve_soc;
 /// * `beta` — chosen rotations `β_1, β_2` of `W` (radians).
 ///
 /// # Returns
-/// The unique dyad, or `Err(Singular)` (e.g. `β = α`, `β = 0`).
+/// The unique dyad, or `Err(Singular)` (e.g. `β = α`, `β = 0`, or a link that does not
+/// move: `β = [2π, 2π]`, `β = [1e-12, 1e-12]`), or `Err(InvalidInput)` for non-finite data
+/// or data so large that the result would overflow.
 ///
 /// # Examples
 /// ```
@@ -31,7 +34,7 @@ pub fn dyad3_chosen(motion: &Motion, beta: [f64; 2], tol: &Tolerance) -> Result<
     motion.check(3)?;
     let x = solve_soc(&[&beta[..], &motion.alpha[..]], &motion.delta, None, tol)?;
     let (w, z) = (x[0], x[1]);
-    Ok(Dyad {
+    representable(Dyad {
         w,
         z,
         beta: beta.iter().map(|b| wrap(*b)).collect(),
@@ -62,7 +65,8 @@ pub fn dyad3_chosen(motion: &Motion, beta: [f64; 2], tol: &Tolerance) -> Result<
 /// # Returns
 /// An [`Outcome`] whose `solutions` hold the non-trivial dyad(s) and whose `rejected` hold
 /// the trivial root. `Err(NoRealSolution)`, `Err(TrivialRoot)` (only the trivial root is real)
-/// or `Err(Singular)` otherwise.
+/// or `Err(Singular)` otherwise; `Err(InvalidInput)` for non-finite data or data so large
+/// that the result would overflow.
 ///
 /// # Examples
 /// ```
@@ -91,6 +95,9 @@ pub fn dyad3_pivot(
     let c1 = d0 * a2 - d2;
     let c2 = d1 - d0 * a1;
     let c0 = a1 * d2 - a2 * d1;
+    if !is_finite(d0) || !is_finite(c1) || !is_finite(c2) || !is_finite(c1 + c2 - c0) {
+        return Err(not_representable());
+    }
     let roots = compat::roots(c1, c2, c1 + c2 - c0, tol)?;
     let mut solutions = Vec::new();
     let mut rejected = Vec::new();
@@ -102,13 +109,15 @@ pub fn dyad3_pivot(
             tol,
             &mut solutions,
             &mut rejected,
-        );
+        )?;
     }
-    Outcome {
-        solutions,
-        rejected,
-    }
-    .into_result()
+    representable(
+        Outcome {
+            solutions,
+            rejected,
+        }
+        .into_result()?,
+    )
 }
 
 /// Dyad, three positions, circle point chosen: the centre is the circumcentre of the three
@@ -122,7 +131,11 @@ pub fn dyad3_pivot(
 ///
 /// # Returns
 /// The unique dyad (pivot = circumcentre), or `Err(Degenerate)` when the three positions of
-/// the point are collinear or two of them coincide (e.g. the point is a pole).
+/// the point are collinear or two of them coincide (e.g. the point is a pole);
+/// `Err(InvalidInput)` for non-finite data or data so large that the centre, `W` or the
+/// positions of the point would overflow. The circumcentre is computed on the triangle
+/// translated to `C_0` and scaled by its largest coordinate, so any representable centre
+/// is found (no cube of a coordinate is ever formed).
 ///
 /// # Examples
 /// ```
@@ -148,25 +161,51 @@ pub fn dyad3_circle_point(
     let pos = |j: usize| motion.p0 + motion.delta[j] - z * crate::complex::cis(motion.alpha[j]);
     let (c1, c2) = (pos(0), pos(1));
     let (u, v) = (c1 - c0, c2 - c0);
-    let (nu, nv, nw) = (u.norm(), v.norm(), (v - u).norm());
-    let scale = nu.max(nv).max(nw).max(z.norm()).max(c0.norm());
+    if ![z, u, v].all_finite() {
+        return Err(not_representable());
+    }
+    // Everything below works on the triangle translated to C_0 and scaled by its largest
+    // coordinate, so no product (|u|², cross products) can overflow or underflow; lengths
+    // and the centre are unscaled at the end.
+    let s = [u.re, u.im, v.re, v.im]
+        .iter()
+        .fold(0.0f64, |m, x| m.max(x.abs()));
+    if s == 0.0 {
+        return Err(ModuleError::Degenerate(
+            "two positions of the circle point coincide",
+        ));
+    }
+    let (us, vs) = (u / s, v / s);
+    let (nu, nv, nw) = (us.norm(), vs.norm(), (vs - us).norm());
+    let scale = nu.max(nv).max(nw).max(z.norm() / s).max(c0.norm() / s);
     if nu.min(nv).min(nw) <= tol.geometric * scale {
         return Err(ModuleError::Degenerate(
             "two positions of the circle point coincide",
         ));
     }
-    let k = cross(u, v);
-    if k.abs() <= tol.geometric * nu * nv {
+    let k = cross(us, vs);
+    if k.abs() <= tol.geometric * nu * nv || k == 0.0 {
         return Err(ModuleError::Degenerate(
             "the three positions of the circle point are collinear",
         ));
     }
-    // Centre offset o from C_0: 2 Re(conj(o) u) = |u|², 2 Re(conj(o) v) = |v|².
-    let o = Complex::new(0.0, 1.0) * (u * v.norm_sqr() - v * u.norm_sqr()) / (2.0 * k);
+    // Centre offset o from C_0: 2 Re(conj(o) u) = |u|², 2 Re(conj(o) v) = |v|²; in scaled
+    // units (|us|, |vs| ≤ √2) and then unscaled.
+    let os = Complex::new(0.0, 1.0) * (us * vs.norm_sqr() - vs * us.norm_sqr()) / (2.0 * k);
+    let o = os * s;
+    if !o.all_finite() {
+        return Err(not_representable());
+    }
     let g = c0 + o;
     let w = -o;
-    let beta = vec![((c1 - g) / w).arg(), ((c2 - g) / w).arg()];
-    Ok(Dyad {
+    // β_j = arg((C_j − G) / W) = arg(conj(W) (C_j − G)), from unit vectors in scaled units,
+    // so no division by a huge |W| (num-complex squares the divisor) can give NaN.
+    let unit = |x: Complex| x / x.norm();
+    let w_dir = -unit(os);
+    let beta = [u, v]
+        .map(|d| (unit(d / s - os) * w_dir.conj()).arg())
+        .to_vec();
+    representable(Dyad {
         w,
         z,
         beta,
