@@ -160,6 +160,7 @@ const SCRIPT: &str = r#"
         }
       }
       scrub.value = String(f);
+      fig.setAttribute('data-frame', String(f));
       if (label) { label.textContent = data.labels[f] || ''; }
     }
     var timer = null, current = 0;
@@ -181,7 +182,14 @@ const SCRIPT: &str = r#"
       show(current);
     });
     show(0);
+    // For tests and demos: the figure says it is ready; `#autoplay` starts every animation.
+    fig.setAttribute('data-ready', String(frames.length));
+    if (location.hash === '#autoplay') { play.click(); }
   }
+  // Script errors are recorded on the page, so a headless test can read them from the DOM.
+  window.addEventListener('error', function (e) {
+    document.body.setAttribute('data-js-errors', (Number(document.body.getAttribute('data-js-errors')) || 0) + 1);
+  });
   var figs = document.querySelectorAll('figure.animation');
   for (var i = 0; i < figs.length; i++) { setup(figs[i]); }
 })();
