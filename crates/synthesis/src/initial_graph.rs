@@ -150,7 +150,9 @@ impl InitialGraph {
                 .collect(),
             forbidden: problem.constraints.forbidden_joints.clone(),
             max_links,
-            next_id: problem.max_id() + 1,
+            // A parsed problem has ids ≤ MAX_ID, so this cannot saturate; saturating keeps a
+            // hand-built `Problem` from panicking.
+            next_id: problem.max_id().saturating_add(1),
             labels,
         }
     }

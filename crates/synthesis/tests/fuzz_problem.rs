@@ -359,8 +359,8 @@ fn examples_parse() {
 // (c) structurally valid files from a strategy
 // ---------------------------------------------------------------------------------------
 
-/// A number as written in the file. Magnitudes stay below 1e200 so that sums and
-/// differences of coordinates are finite (beyond that see the ignored tests at the end).
+/// A number as written in the file, up to 1e200: beyond the coordinate limit
+/// `MAX_COORDINATE` (1e9), so arbitrary files also exercise that error.
 fn num() -> impl Strategy<Value = String> {
     prop_oneof![
         8 => (-50.0..50.0f64).prop_map(|x| format!("{x:?}")),
@@ -376,10 +376,34 @@ fn point() -> impl Strategy<Value = String> {
     (num(), num()).prop_map(|(x, y)| format!("[{x}, {y}]"))
 }
 
-/// An id: mostly small (collisions are frequent), sometimes invalid. (u32::MAX is left out:
-/// see `bug_max_id_overflows_*`.)
+/// A number valid in any field: like [`num`], with the large magnitudes at the documented
+/// coordinate limit `MAX_COORDINATE` = 1e9 (inclusive) instead of 1e154 and 1e200, which
+/// are rejected since the coordinate-overflow fix (`bug_characteristic_length_overflows*`).
+fn valid_num() -> impl Strategy<Value = String> {
+    prop_oneof![
+        8 => (-50.0..50.0f64).prop_map(|x| format!("{x:?}")),
+        2 => (-20i64..20).prop_map(|x| x.to_string()),
+        1 => prop::sample::select(vec![
+            "0.0", "-0.0", "1e-320", "5e-324", "1e9", "-1e9", "999999999.5", "-1e8",
+        ])
+        .prop_map(str::to_string),
+    ]
+}
+
+fn valid_point() -> impl Strategy<Value = String> {
+    (valid_num(), valid_num()).prop_map(|(x, y)| format!("[{x}, {y}]"))
+}
+
+/// An id: mostly small (collisions are frequent), sometimes invalid: beyond `u32`, negative,
+/// `u32::MAX` and the first id above `MAX_ID` (see `bug_max_id_overflows_*`).
 fn id() -> impl Strategy<Value = i64> {
-    prop_oneof![8 => 0i64..10, 1 => Just(4294967296i64), 1 => Just(-1i64)]
+    prop_oneof![
+        8 => 0i64..10,
+        1 => Just(4294967296i64),
+        1 => Just(-1i64),
+        1 => Just(4294967295i64),
+        1 => Just(linksyn_synthesis::problem::MAX_ID as i64 + 1),
+    ]
 }
 
 #[derive(Clone, Debug)]
@@ -559,18 +583,18 @@ fn valid_problem_file() -> impl Strategy<Value = String> {
     (
         2usize..=5,
         prop::collection::vec(
-            (point(), any::<bool>()),
+            (valid_point(), any::<bool>()),
             0..3,
         ),
-        point(),
+        valid_point(),
         prop::option::of(Just(())),
     )
         .prop_flat_map(|(npp, guided, loc, space)| {
             let k = guided.len();
             (
                 Just((npp, guided, loc, space)),
-                prop::collection::vec(prop::collection::vec(point(), npp), k),
-                prop::collection::vec(prop::collection::vec(num(), npp), k),
+                prop::collection::vec(prop::collection::vec(valid_point(), npp), k),
+                prop::collection::vec(prop::collection::vec(valid_num(), npp), k),
             )
         })
         .prop_map(|((npp, guided, loc, space), disps, rots)| {
@@ -612,8 +636,7 @@ proptest! {
     #[test]
     fn generated_valid_files(src in valid_problem_file()) {
         let p = check(&src)?;
-        // Valid by construction unless a number overflowed (1e308 ± ...), which the parser
-        // rejects only when it is not finite.
+        // Valid by construction: every number is within the documented limits.
         if p.is_none() {
             let e = parse(&src, FILE).unwrap_err();
             prop_assert!(false, "valid file rejected: {}\n{}", e, src);
@@ -622,7 +645,7 @@ proptest! {
 }
 
 // ---------------------------------------------------------------------------------------
-// Bugs found (kept failing, ignored until fixed in the library)
+// Bugs found by the fuzzing (fixed in the library; kept as regression tests)
 // ---------------------------------------------------------------------------------------
 
 /// The id u32::MAX = 4294967295 is accepted, but `Problem::max_id() + 1` overflows: in
@@ -630,7 +653,6 @@ proptest! {
 /// panics with "attempt to add with overflow" in debug builds (and suggests id 0 in
 /// release builds).
 #[test]
-#[ignore = "bug: parse panics (add overflow, validate.rs ids()) on a duplicate id when an id is 4294967295"]
 fn bug_max_id_overflows_in_duplicate_id_hint() {
     let src = "[problem]\nname = \"x\"\nprecision_positions = 2\n\n\
                [[bodies]]\nid = 4294967295\nname = \"a\"\nrole = \"ground\"\n\n\
@@ -640,25 +662,38 @@ fn bug_max_id_overflows_in_duplicate_id_hint() {
     assert!(e.to_string().contains("duplicate id"), "{e}");
 }
 
-/// The same overflow in `InitialGraph::new` (`next_id: problem.max_id() + 1`) for a valid
-/// problem whose ground has id 4294967295: panics in debug builds, `next_id = 0` (an id in
-/// use... or not, but not "the largest + 1") in release builds.
+/// The same overflow in `InitialGraph::new` (`next_id: problem.max_id() + 1`) for a
+/// problem whose ground has id 4294967295: panicked in debug builds, `next_id = 0` in
+/// release builds. Such an id leaves no room for the synthesised links (`next_id` is a
+/// `u32`, so `next_id > max_id()` cannot hold for it), so the parser now rejects ids above
+/// `MAX_ID` with a located error, and for every accepted id `next_id > max_id()` holds.
 #[test]
-#[ignore = "bug: InitialGraph::new panics (add overflow, next_id) for a valid problem with id 4294967295"]
 fn bug_max_id_overflows_in_initial_graph() {
-    let src = "[problem]\nname = \"x\"\nprecision_positions = 2\n\n\
-               [[bodies]]\nid = 4294967295\nname = \"a\"\nrole = \"ground\"\n\n\
-               [atlas]\nname = \"RigidOneDofR\"\nmax_links = 4\n";
-    let (p, _) = parse(src, FILE).unwrap();
-    let g = InitialGraph::new(&p);
-    assert!(g.next_id > p.max_id());
+    let src = |id: u64| {
+        format!(
+            "[problem]\nname = \"x\"\nprecision_positions = 2\n\n\
+             [[bodies]]\nid = {id}\nname = \"a\"\nrole = \"ground\"\n\n\
+             [atlas]\nname = \"RigidOneDofR\"\nmax_links = 4\n"
+        )
+    };
+    let max = linksyn_synthesis::problem::MAX_ID as u64;
+    for id in [0, max] {
+        let (p, _) = parse(&src(id), FILE).unwrap();
+        let g = InitialGraph::new(&p);
+        assert!(g.next_id > p.max_id());
+    }
+    for id in [max + 1, 4294967295] {
+        let e = parse(&src(id), FILE).unwrap_err();
+        let s = e.to_string();
+        assert!(s.starts_with(&format!("{FILE}:6:6: ")), "{s}");
+        assert!(s.contains("id too large"), "{s}");
+    }
 }
 
 /// Every number is finite, but the guided node's position `reference + displacement`
 /// (and the bounding box of the nodes) overflows: `characteristic_length()` and `l_min()`
 /// are infinite, `guided_positions` holds infinities.
 #[test]
-#[ignore = "bug: characteristic_length() is inf for finite coordinates 1e308 (reference + displacement overflows)"]
 fn bug_characteristic_length_overflows() {
     let src = "[problem]\nname = \"x\"\nprecision_positions = 2\n\n\
                [[bodies]]\nid = 0\nname = \"ground\"\nrole = \"ground\"\n\n\
@@ -678,7 +713,6 @@ fn bug_characteristic_length_overflows() {
 
 /// The same through a polygon and a joint at ±1e308: the bounding-box diagonal overflows.
 #[test]
-#[ignore = "bug: characteristic_length() is inf for an allowed space with vertices at +-1e308"]
 fn bug_characteristic_length_overflows_polygon() {
     let src = "[problem]\nname = \"x\"\nprecision_positions = 2\n\n\
                [[bodies]]\nid = 0\nname = \"ground\"\nrole = \"ground\"\n\n\
@@ -690,5 +724,102 @@ fn bug_characteristic_length_overflows_polygon() {
             assert!(ch.is_finite(), "characteristic length {ch}");
         }
         Err(e) => assert!(e.line() >= 1, "{e}"),
+    }
+}
+
+#[test]
+fn regression_ids_leave_room_for_synthesised_links() {
+    // Guards bug 5 (add overflow on `max_id() + 1` in the duplicate-id hint and in
+    // `InitialGraph::new`): ids above `MAX_ID` are a located "id too large" error naming the
+    // field, a duplicate of u32::MAX is still reported as a duplicate (with a usable hint),
+    // and `MAX_ID` itself is accepted with room after it.
+    use linksyn_synthesis::problem::MAX_ID;
+    let body = |id: u64, name: &str, role: &str| {
+        format!("[[bodies]]\nid = {id}\nname = \"{name}\"\nrole = \"{role}\"\n\n")
+    };
+    let head = "[problem]\nname = \"x\"\nprecision_positions = 2\n\n";
+    let atlas = "[atlas]\nname = \"RigidOneDofR\"\nmax_links = 4\n";
+    let src = format!(
+        "{head}{}{}{atlas}",
+        body(0, "a", "ground"),
+        body(MAX_ID as u64 + 1, "b", "part")
+    );
+    let e = parse(&src, FILE).unwrap_err();
+    let s = e.to_string();
+    assert!(s.starts_with(&format!("{FILE}:11:6: ")), "{s}");
+    assert!(
+        s.contains("bodies[1].id") && s.contains("id too large"),
+        "{s}"
+    );
+    let src = format!(
+        "{head}{}{}{atlas}",
+        body(u32::MAX as u64, "a", "ground"),
+        body(u32::MAX as u64, "b", "part")
+    );
+    let e = parse(&src, FILE).unwrap_err();
+    let s = format!("{e:#}");
+    assert!(s.contains("duplicate id"), "{s}");
+    let src = format!("{head}{}{atlas}", body(MAX_ID as u64, "a", "ground"));
+    let (p, _) = parse(&src, FILE).unwrap();
+    let g = InitialGraph::new(&p);
+    assert_eq!(g.next_id, MAX_ID + 1);
+}
+
+#[test]
+fn regression_coordinates_are_bounded() {
+    // Guards bug 6 (characteristic_length()/l_min() infinite for finite but huge
+    // coordinates): a coordinate beyond `MAX_COORDINATE` in any point field is a located
+    // error naming the field; at the limit every derived length is finite.
+    use linksyn_synthesis::problem::MAX_COORDINATE;
+    let file = |reference: &str, disp: &str, poly: &str| {
+        format!(
+            "[problem]\nname = \"x\"\nprecision_positions = 2\n\n\
+             [[bodies]]\nid = 0\nname = \"ground\"\nrole = \"ground\"\n\n\
+             [[bodies]]\nid = 1\nname = \"g\"\nrole = \"guided\"\nnode = \"N\"\n\
+             reference = {reference}\ndisplacements = [[0, 0], {disp}]\n\n\
+             [allowed_space]\npolygon = {poly}\n\n\
+             [atlas]\nname = \"RigidOneDofR\"\nmax_links = 4\n"
+        )
+    };
+    let m = MAX_COORDINATE;
+    let square = format!(
+        "[[{}, {}], [{m}, {}], [{m}, {m}], [{}, {m}]]",
+        -m, -m, -m, -m
+    );
+    let (p, _) = parse(
+        &file(
+            &format!("[{m}, {}]", -m),
+            &format!("[{}, {m}]", -m),
+            &square,
+        ),
+        FILE,
+    )
+    .unwrap();
+    assert!(p.characteristic_length().is_finite() && p.characteristic_length() > 0.0);
+    assert!(p.l_min().is_finite());
+    for (src, field) in [
+        (
+            file("[1e308, 0]", "[0, 0]", &square),
+            "bodies[1].reference[0]",
+        ),
+        (
+            file("[0, 0]", "[0, -1.5e9]", &square),
+            "bodies[1].displacements[1][1]",
+        ),
+        (
+            file("[0, 0]", "[0, 0]", "[[0, 0], [1e10, 0], [0, 1]]"),
+            "allowed_space.polygon[1][0]",
+        ),
+    ] {
+        let e = parse(&src, FILE).unwrap_err();
+        let s = e.to_string();
+        assert!(
+            e.line() >= 1 && s.starts_with(&format!("{FILE}:{}:", e.line())),
+            "{s}"
+        );
+        assert!(
+            s.contains(field) && s.contains("coordinate too large"),
+            "{s}"
+        );
     }
 }

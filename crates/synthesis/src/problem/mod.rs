@@ -129,6 +129,17 @@ pub const MIN_PRECISION_POSITIONS: usize = 2;
 /// Most precision positions (the dyad and triad modules solve up to five).
 pub const MAX_PRECISION_POSITIONS: usize = 5;
 
+/// Largest element id accepted (bodies and joints). Synthesised links are numbered from
+/// `max_id() + 1` on (at most [`MAX_LINKS`] of them), so ids above this are rejected with a
+/// located "id too large" error: the numbering can never overflow `u32`.
+pub const MAX_ID: u32 = 1_000_000;
+/// Largest coordinate magnitude accepted, in problem units, for every point of the file
+/// (references, displacements, joint locations, the allowed-space polygon, the sizing
+/// boxes and bounds). A number beyond it is rejected with a located error naming the field,
+/// so every derived length (positions `reference + displacement`, the bounding-box diagonal
+/// `characteristic_length()`, `l_min()`) is finite.
+pub const MAX_COORDINATE: f64 = 1e9;
+
 /// Parses and validates a problem given as text; `file_name` is used in messages only.
 pub fn parse(source: &str, file_name: &str) -> Result<(Problem, Vec<Warning>), ProblemError> {
     let ctx = reader::Ctx {

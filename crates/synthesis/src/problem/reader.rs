@@ -372,7 +372,24 @@ impl<'a, 's> Field<'a, 's> {
                 ),
             ));
         }
-        Ok([el[0].number()?, el[1].number()?])
+        Ok([el[0].coordinate()?, el[1].coordinate()?])
+    }
+
+    /// A finite number of magnitude at most [`super::MAX_COORDINATE`] (a point's coordinate).
+    pub fn coordinate(&self) -> Result<f64, ProblemError> {
+        let x = self.number()?;
+        if x.abs() > super::MAX_COORDINATE {
+            return Err(self
+                .error(
+                    ErrorKind::OutOfRange,
+                    format!(
+                        "coordinate too large: {x:e} exceeds the limit of {:e} problem units",
+                        super::MAX_COORDINATE
+                    ),
+                )
+                .with_help("use a unit in which the mechanism measures less than 1e9"));
+        }
+        Ok(x)
     }
 
     /// A list of points.

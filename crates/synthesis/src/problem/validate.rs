@@ -52,12 +52,49 @@ fn ids(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
                 )
                 .with_help(format!(
                     "give {what} an id not in use, e.g. {}",
-                    p.max_id() + 1
+                    unused_id(p)
                 )));
         }
         seen.insert(id, (path, what));
     }
+    for (id, path) in p
+        .bodies
+        .iter()
+        .enumerate()
+        .map(|(i, b)| (b.id, format!("bodies[{i}].id")))
+        .chain(
+            p.joints
+                .iter()
+                .enumerate()
+                .map(|(i, j)| (j.id, format!("joints[{i}].id"))),
+        )
+    {
+        if id > super::MAX_ID {
+            return Err(ctx
+                .err_at(
+                    &path,
+                    ErrorKind::OutOfRange,
+                    format!(
+                        "id too large: {id} (ids must be at most {}, so that the links a \
+                         synthesis adds can be numbered after them)",
+                        super::MAX_ID
+                    ),
+                )
+                .with_help(format!("renumber it, e.g. {}", unused_id(p))));
+        }
+    }
     Ok(())
+}
+
+/// An id not in use and within [`super::MAX_ID`], for hints: the largest id + 1 when that
+/// is allowed (checked arithmetic: ids may be as large as `u32::MAX` here), otherwise the
+/// smallest free id.
+fn unused_id(p: &Problem) -> u32 {
+    let used = |id: u32| p.bodies.iter().any(|b| b.id == id) || p.joints.iter().any(|j| j.id == id);
+    match p.max_id().checked_add(1) {
+        Some(next) if next <= super::MAX_ID => next,
+        _ => (0..=super::MAX_ID).find(|&i| !used(i)).unwrap_or(0),
+    }
 }
 
 fn ground(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
