@@ -58,8 +58,12 @@ pub fn distances(rows: &[u64], source: usize) -> Vec<usize> {
 }
 
 /// Calls `found(map)` for every embedding of `pattern` in `host` satisfying the pattern's
-/// constraints, where `map[i]` is the host vertex of pattern vertex `i`. Embeddings are
-/// produced in lexicographic order of `map`, so the order is deterministic.
+/// constraints, where `map[i]` is the host vertex of pattern vertex `i`. The order is
+/// deterministic: the search places the root first, so embeddings come in lexicographic
+/// order of the key `(map[root], map[0], …, map[k−1] without map[root])`, that is by the
+/// root's image first, then by the images of the other pattern vertices in index order.
+/// This is lexicographic order of `map` itself only when `root == 0`; e.g. with `root = 1`
+/// the map `[5, 2]` comes before `[2, 5]`. (Callers rely on this order; it is not changed.)
 pub fn for_each_embedding(pattern: &Pattern, host: &TypeMatrix, mut found: impl FnMut(&[usize])) {
     let k = pattern.matrix.order();
     let n = host.order();

@@ -665,9 +665,8 @@ fn check_embeddings(p: &Pattern, host: &TypeMatrix) -> Result<(), TestCaseError>
             prop_assert!(false, "invalid embedding {:?}: {}", m, e);
         }
     }
-    // The order is deterministic: lexicographic in (map[root], the others by index). (The
-    // doc says "lexicographic order of map", true only for root = 0; see
-    // `bug_embedding_order_is_not_lexicographic_for_root_not_0`.)
+    // The order is deterministic and documented: lexicographic in (map[root], the others
+    // by index) (see `bug_embedding_order_is_not_lexicographic_for_root_not_0`).
     let key = |m: &Vec<usize>| {
         let mut k = vec![m[p.root]];
         k.extend((0..m.len()).filter(|&i| i != p.root).map(|i| m[i]));
@@ -824,12 +823,14 @@ proptest! {
     }
 }
 
-/// `for_each_embedding` documents "Embeddings are produced in lexicographic order of
+/// `for_each_embedding` documented "Embeddings are produced in lexicographic order of
 /// `map`", but the search places the root first, so with `root != 0` the order is by
-/// `map[root]` first: here `[5, 2]` comes before `[2, 5]`. Deterministic, so harmless for
-/// the number synthesis, but the documentation is wrong (or the order should be fixed).
+/// `map[root]` first: here `[5, 2]` comes before `[2, 5]`. The order is deterministic and
+/// the number synthesis relies on it, so the documentation was corrected (lexicographic in
+/// `(map[root], the others by index)`) rather than the order; this test now checks the
+/// documented order exactly (the old assertion, plain lexicographic order of `map`, is
+/// what the documentation no longer claims).
 #[test]
-#[ignore = "bug: for_each_embedding order is not lexicographic in map when root != 0 (doc says it is)"]
 fn bug_embedding_order_is_not_lexicographic_for_root_not_0() {
     let p = Pattern {
         matrix: TypeMatrix::new(2),
@@ -845,6 +846,55 @@ fn bug_embedding_order_is_not_lexicographic_for_root_not_0() {
     let mut maps = Vec::new();
     for_each_embedding(&p, &host, |m| maps.push(m.to_vec()));
     let mut sorted = maps.clone();
-    sorted.sort();
+    sorted.sort_by_key(|m| [m[1], m[0]]);
     assert_eq!(maps, sorted);
+    // Vertices of degree ≤ 1 are 0, 2, 4, 5: by the root's image, then by map[0].
+    let expected: Vec<Vec<usize>> = [0, 2, 4, 5]
+        .iter()
+        .flat_map(|&r| {
+            [0, 2, 4, 5]
+                .iter()
+                .filter(move |&&o| o != r)
+                .map(move |&o| vec![o, r])
+        })
+        .collect();
+    assert_eq!(maps, expected);
+    let pos = |m: &[usize]| maps.iter().position(|x| x == m).unwrap();
+    assert!(pos(&[5, 2]) < pos(&[2, 5]));
+}
+
+#[test]
+fn regression_embedding_order_matches_its_documentation() {
+    // Guards bug 7 (the documented order of `for_each_embedding` was wrong for root != 0):
+    // for every root of a small pattern, the maps come in lexicographic order of
+    // (map[root], the other images by index), as the documentation now states.
+    let mut host = TypeMatrix::new(5);
+    host.add_joint(0, 1, JointType::Revolute);
+    host.add_joint(1, 2, JointType::Revolute);
+    host.add_joint(2, 3, JointType::Revolute);
+    host.add_joint(3, 4, JointType::Revolute);
+    host.add_joint(4, 0, JointType::Revolute);
+    for root in 0..3 {
+        let mut m = TypeMatrix::new(3);
+        m.add_joint(0, 1, JointType::Revolute);
+        let p = Pattern {
+            matrix: m,
+            degree: vec![(0, usize::MAX); 3],
+            distance: vec![None; 3],
+            root,
+            forbidden: vec![],
+        };
+        let mut maps: Vec<Vec<usize>> = Vec::new();
+        for_each_embedding(&p, &host, |m| maps.push(m.to_vec()));
+        assert!(!maps.is_empty());
+        let key = |m: &Vec<usize>| {
+            let mut k = vec![m[root]];
+            k.extend((0..3).filter(|&i| i != root).map(|i| m[i]));
+            k
+        };
+        let mut sorted = maps.clone();
+        sorted.sort_by_key(key);
+        sorted.dedup();
+        assert_eq!(maps, sorted, "root {root}");
+    }
 }
