@@ -43,11 +43,11 @@ pub fn read_results(path: &std::path::Path) -> anyhow::Result<Results> {
 }
 
 /// The alternative and solution asked for.
-pub fn find<'a>(
-    results: &'a Results,
+pub fn find(
+    results: &Results,
     alternative: usize,
     rank: usize,
-) -> anyhow::Result<(&'a Alternative, &'a Solution)> {
+) -> anyhow::Result<(&Alternative, &Solution)> {
     let alt = results
         .alternatives
         .iter()

@@ -8,10 +8,14 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 fn chromium() -> Option<PathBuf> {
-    ["/usr/bin/chromium", "/usr/bin/chromium-browser", "/usr/bin/google-chrome"]
-        .iter()
-        .map(PathBuf::from)
-        .find(|p| p.exists())
+    [
+        "/usr/bin/chromium",
+        "/usr/bin/chromium-browser",
+        "/usr/bin/google-chrome",
+    ]
+    .iter()
+    .map(PathBuf::from)
+    .find(|p| p.exists())
 }
 
 fn headless(browser: &Path, profile: &Path) -> Command {
@@ -40,31 +44,69 @@ fn flap_tab_report_in_headless_chromium() {
     };
     let dir = std::env::temp_dir().join(format!("linksyn-chromium-{}", std::process::id()));
     let out = dir.join("flap-tab");
-    let problem = format!("{}/../../examples/flap-tab.toml", env!("CARGO_MANIFEST_DIR"));
+    let problem = format!(
+        "{}/../../examples/flap-tab.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
     let run = Command::new(env!("CARGO_BIN_EXE_linksyn"))
         // The first 30 occurrences hold the first decomposable ones (22 and 23).
-        .args(["synth", &problem, "--limit", "30", "--out", out.to_str().unwrap()])
+        .args([
+            "synth",
+            &problem,
+            "--limit",
+            "30",
+            "--out",
+            out.to_str().unwrap(),
+        ])
         .output()
         .unwrap();
-    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
     let report = out.join("report.html");
     let url = format!("file://{}#autoplay", report.display());
     let dom = headless(&browser, &dir.join("profile-dom"))
         .args(["--virtual-time-budget=3000", "--dump-dom", &url])
         .output()
         .unwrap();
-    assert!(dom.status.success(), "chromium failed: {}", String::from_utf8_lossy(&dom.stderr));
-    let html = String::from_utf8_lossy(&dom.stdout);
-    assert!(html.contains("<table id=\"alternatives\""), "the ranked table");
-    assert!(html.contains("<svg class=\"mechanism-animation\""), "an animated mechanism");
-    let body = html.find("<body").map(|i| &html[i..i + html[i..].find('>').unwrap_or(0)]).unwrap_or("");
-    assert!(!body.contains("data-js-errors"), "the page recorded a script error: {body}");
-    // Every animation initialised, and at least one advanced past its first frame.
-    let figures: Vec<&str> = html.match_indices("<figure class=\"animation\"").map(|(i, _)| &html[i..i + 200]).collect();
-    assert!(!figures.is_empty());
-    assert!(figures.iter().all(|f| f.contains("data-ready=")), "every animation set up");
     assert!(
-        figures.iter().any(|f| f.contains("data-frame=") && !f.contains("data-frame=\"0\"")),
+        dom.status.success(),
+        "chromium failed: {}",
+        String::from_utf8_lossy(&dom.stderr)
+    );
+    let html = String::from_utf8_lossy(&dom.stdout);
+    assert!(
+        html.contains("<table id=\"alternatives\""),
+        "the ranked table"
+    );
+    assert!(
+        html.contains("<svg class=\"mechanism-animation\""),
+        "an animated mechanism"
+    );
+    let body = html
+        .find("<body")
+        .map(|i| &html[i..i + html[i..].find('>').unwrap_or(0)])
+        .unwrap_or("");
+    assert!(
+        !body.contains("data-js-errors"),
+        "the page recorded a script error: {body}"
+    );
+    // Every animation initialised, and at least one advanced past its first frame.
+    let figures: Vec<&str> = html
+        .match_indices("<figure class=\"animation\"")
+        .map(|(i, _)| &html[i..i + 200])
+        .collect();
+    assert!(!figures.is_empty());
+    assert!(
+        figures.iter().all(|f| f.contains("data-ready=")),
+        "every animation set up"
+    );
+    assert!(
+        figures
+            .iter()
+            .any(|f| f.contains("data-frame=") && !f.contains("data-frame=\"0\"")),
         "the animation advances when played"
     );
     let shot = out.join("report-screenshot.png");

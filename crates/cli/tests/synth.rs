@@ -1,0 +1,588 @@
+//! `linksyn synth` end to end, checked from the files alone: every solution of
+//! results.json is recomputed by code written here (not the library's), against the problem
+//! file read with a plain TOML parser. Also: determinism across --jobs, resume after an
+//! interruption, and the V1 four-bar task solved with every violation zero.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+
+use serde_json::Value;
+
+fn example(name: &str) -> PathBuf {
+    PathBuf::from(format!(
+        "{}/../../examples/{name}",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("linksyn-synth-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+fn synth(problem: &Path, out: &Path, extra: &[&str]) -> std::process::Output {
+    let o = Command::new(env!("CARGO_BIN_EXE_linksyn"))
+        .arg("synth")
+        .arg(problem)
+        .arg("--out")
+        .arg(out)
+        .args(extra)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    o
+}
+
+/// The full flap-tab run, shared by the tests that read it.
+fn flap_tab_results() -> &'static Value {
+    static R: OnceLock<Value> = OnceLock::new();
+    R.get_or_init(|| {
+        let out = scratch("flap-tab-full");
+        synth(&example("flap-tab.toml"), &out, &[]);
+        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap()
+    })
+}
+
+type P = (f64, f64);
+
+fn pt(v: &Value) -> P {
+    (v[0].as_f64().unwrap(), v[1].as_f64().unwrap())
+}
+fn sub(a: P, b: P) -> P {
+    (a.0 - b.0, a.1 - b.1)
+}
+fn norm(a: P) -> f64 {
+    a.0.hypot(a.1)
+}
+fn angle(a: P) -> f64 {
+    a.1.atan2(a.0)
+}
+fn wrap(a: f64) -> f64 {
+    let t = std::f64::consts::TAU;
+    let r = a.rem_euclid(t);
+    if r > std::f64::consts::PI { r - t } else { r }
+}
+
+/// Distance from p to segment ab.
+fn seg_dist(p: P, a: P, b: P) -> f64 {
+    let ab = sub(b, a);
+    let t =
+        (((p.0 - a.0) * ab.0 + (p.1 - a.1) * ab.1) / (ab.0 * ab.0 + ab.1 * ab.1)).clamp(0.0, 1.0);
+    norm(sub(p, (a.0 + t * ab.0, a.1 + t * ab.1)))
+}
+
+/// Outer distance to a polygon: 0 inside (even-odd), else distance to the boundary.
+fn outer(poly: &[P], p: P) -> f64 {
+    let mut inside = false;
+    let n = poly.len();
+    for i in 0..n {
+        let (a, b) = (poly[i], poly[(i + 1) % n]);
+        if (a.1 > p.1) != (b.1 > p.1) && p.0 < a.0 + (p.1 - a.1) * (b.0 - a.0) / (b.1 - a.1) {
+            inside = !inside;
+        }
+    }
+    let d = (0..n)
+        .map(|i| seg_dist(p, poly[i], poly[(i + 1) % n]))
+        .fold(f64::INFINITY, f64::min);
+    if inside || d < 1e-12 { 0.0 } else { d }
+}
+
+fn mst(points: &[P]) -> f64 {
+    let n = points.len();
+    let mut in_tree = vec![false; n];
+    let mut best = vec![f64::INFINITY; n];
+    if n == 0 {
+        return 0.0;
+    }
+    best[0] = 0.0;
+    let mut total = 0.0;
+    for _ in 0..n {
+        let u = (0..n)
+            .filter(|&i| !in_tree[i])
+            .min_by(|&a, &b| best[a].total_cmp(&best[b]))
+            .unwrap();
+        in_tree[u] = true;
+        total += best[u];
+        for v in 0..n {
+            if !in_tree[v] {
+                best[v] = best[v].min(norm(sub(points[u], points[v])));
+            }
+        }
+    }
+    total
+}
+
+/// The problem read with the toml crate, independently of linksyn's parser.
+struct Task {
+    guided: Vec<(u32, String, Vec<P>, Vec<f64>)>,
+    polygon: Vec<P>,
+    input_body: u32,
+    c_h: f64,
+    lambda_max: f64,
+    delta: f64,
+}
+
+fn task(path: &Path) -> Task {
+    let t: toml::Value = std::fs::read_to_string(path).unwrap().parse().unwrap();
+    let mut guided = Vec::new();
+    let mut all: Vec<P> = Vec::new();
+    for b in t["bodies"].as_array().unwrap() {
+        if b["role"].as_str() == Some("guided") {
+            let r = (
+                b["reference"][0].as_float().unwrap(),
+                b["reference"][1].as_float().unwrap(),
+            );
+            let pos: Vec<P> = b["displacements"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|d| {
+                    (
+                        r.0 + d[0].as_float().unwrap(),
+                        r.1 + d[1].as_float().unwrap(),
+                    )
+                })
+                .collect();
+            let rot = b["rotations_deg"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|x| x.as_float().unwrap().to_radians())
+                .collect();
+            all.extend(&pos);
+            guided.push((
+                b["id"].as_integer().unwrap() as u32,
+                b["node"].as_str().unwrap().to_string(),
+                pos,
+                rot,
+            ));
+        }
+    }
+    let mut input_body = 0;
+    for j in t["joints"].as_array().unwrap() {
+        all.push((
+            j["location"][0].as_float().unwrap(),
+            j["location"][1].as_float().unwrap(),
+        ));
+        if j.get("input").and_then(|v| v.as_bool()) == Some(true) {
+            input_body = j["bodies"][1].as_integer().unwrap() as u32;
+        }
+    }
+    let polygon: Vec<P> = t["allowed_space"]["polygon"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| (v[0].as_float().unwrap(), v[1].as_float().unwrap()))
+        .collect();
+    all.extend(&polygon);
+    let (x0, x1) = all
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.0), b.max(p.0)));
+    let (y0, y1) = all
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.1), b.max(p.1)));
+    Task {
+        guided,
+        polygon,
+        input_body,
+        c_h: (x1 - x0).hypot(y1 - y0),
+        lambda_max: 1000.0,
+        delta: 15f64.to_radians(),
+    }
+}
+
+/// Checks one solution; returns a description of the first failure.
+fn check_solution(task: &Task, alt: &Value, s: &Value, l_min: f64) -> Result<(), String> {
+    let nodes: std::collections::HashMap<&str, Vec<P>> = s["nodes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|n| {
+            (
+                n["name"].as_str().unwrap(),
+                n["positions"].as_array().unwrap().iter().map(pt).collect(),
+            )
+        })
+        .collect();
+    let npos = task.guided[0].2.len();
+    let tol = 1e-8;
+    // Rigid bodies: every node pair keeps its length and turns by the body's rotation.
+    let mut rotation_of: std::collections::HashMap<u32, Vec<f64>> = Default::default();
+    for b in s["bodies"].as_array().unwrap() {
+        let id = b["id"].as_u64().unwrap() as u32;
+        let names: Vec<&str> = b["nodes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|n| n.as_str().unwrap())
+            .collect();
+        if names.len() < 2 {
+            return Err(format!("body {id} lists fewer than two nodes"));
+        }
+        let mut rot: Option<Vec<f64>> = None;
+        for (i, a) in names.iter().enumerate() {
+            for bname in &names[i + 1..] {
+                let (pa, pb) = (&nodes[a], &nodes[bname]);
+                let d0 = sub(pb[0], pa[0]);
+                let r: Vec<f64> = (0..npos)
+                    .map(|j| wrap(angle(sub(pb[j], pa[j])) - angle(d0)))
+                    .collect();
+                for j in 0..npos {
+                    if (norm(sub(pb[j], pa[j])) - norm(d0)).abs() > tol * (1.0 + norm(d0)) {
+                        return Err(format!(
+                            "body {id}: {a}-{bname} changes length at position {j}"
+                        ));
+                    }
+                }
+                match &rot {
+                    None => rot = Some(r),
+                    Some(r0) => {
+                        if r0.iter().zip(&r).any(|(x, y)| wrap(x - y).abs() > 1e-7) {
+                            return Err(format!("body {id} does not turn rigidly ({a}-{bname})"));
+                        }
+                    }
+                }
+            }
+        }
+        if b["role"].as_str() == Some("ground") {
+            for n in &names {
+                if nodes[n].iter().any(|p| norm(sub(*p, nodes[n][0])) > 1e-9) {
+                    return Err(format!("ground node {n} moves"));
+                }
+            }
+        }
+        rotation_of.insert(id, rot.unwrap());
+    }
+    // The task: guided points and body rotations.
+    for (id, node, pos, rot) in &task.guided {
+        for j in 0..npos {
+            if norm(sub(nodes[node.as_str()][j], pos[j])) > 1e-9 {
+                return Err(format!("guided point {node} misses position {j}"));
+            }
+            if wrap(rotation_of[id][j] - rot[j]).abs() > 1e-7 {
+                return Err(format!("body {id} misses its rotation at position {j}"));
+            }
+        }
+    }
+    // Joints: a node each, on both its bodies, no node shared by two joints.
+    let mut seen = std::collections::HashSet::new();
+    for j in s["joints"].as_array().unwrap() {
+        let node = j["node"].as_str().unwrap();
+        if !seen.insert(node) {
+            return Err(format!("two joints share node {node}"));
+        }
+        for b in j["bodies"].as_array().unwrap() {
+            let body = s["bodies"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .find(|x| x["id"] == *b)
+                .unwrap();
+            if !body["nodes"].as_array().unwrap().iter().any(|n| n == node) {
+                return Err(format!("joint {node} is not a node of body {b}"));
+            }
+        }
+    }
+    // The violations it reports.
+    let v = &s["violations"];
+    let mut q_l = 0.0;
+    let mut size = 0.0;
+    for b in s["bodies"].as_array().unwrap() {
+        let names: Vec<&str> = b["nodes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|n| n.as_str().unwrap())
+            .collect();
+        for (i, a) in names.iter().enumerate() {
+            for c in &names[i + 1..] {
+                q_l += (l_min - norm(sub(nodes[c][0], nodes[a][0]))).max(0.0);
+            }
+        }
+        if b["role"].as_str() != Some("ground") {
+            size += mst(&names.iter().map(|n| nodes[n][0]).collect::<Vec<_>>());
+        }
+    }
+    let q_a = s["joints"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .flat_map(|j| {
+            nodes[j["node"].as_str().unwrap()]
+                .iter()
+                .map(|p| outer(&task.polygon, *p))
+        })
+        .fold(0.0, f64::max);
+    let input_nodes: Vec<&str> = s["bodies"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|b| b["id"] == task.input_body)
+        .unwrap()["nodes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|n| n.as_str().unwrap())
+        .collect();
+    let joints: Vec<&str> = s["joints"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|j| j["node"].as_str().unwrap())
+        .collect();
+    let mut q_t = 0.0;
+    let pi = std::f64::consts::PI;
+    for soc in alt["socs"].as_array().unwrap() {
+        let ns: Vec<&str> = soc["nodes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|n| n.as_str().unwrap())
+            .collect();
+        for w in ns.windows(3) {
+            if !joints.contains(&w[1]) || input_nodes.contains(&w[1]) {
+                continue;
+            }
+            let psi = |j: usize| {
+                wrap(
+                    angle(sub(nodes[w[0]][j], nodes[w[1]][j]))
+                        - angle(sub(nodes[w[2]][j], nodes[w[1]][j])),
+                )
+            };
+            let (lo, hi) = if psi(0) >= 0.0 {
+                (task.delta, pi - task.delta)
+            } else {
+                (-pi + task.delta, -task.delta)
+            };
+            for j in 0..npos {
+                let p = psi(j);
+                q_t += (lo - p).max(0.0) + (p - hi).max(0.0);
+            }
+        }
+    }
+    let close = |a: f64, b: f64, what: &str| {
+        if (a - b).abs() > 1e-7 * (1.0 + b.abs()) {
+            Err(format!("{what}: file says {a}, recomputed {b}"))
+        } else {
+            Ok(())
+        }
+    };
+    close(v["min_length"].as_f64().unwrap(), q_l, "min_length")?;
+    close(v["space"].as_f64().unwrap(), q_a, "space")?;
+    close(v["transmission"].as_f64().unwrap(), q_t, "transmission")?;
+    close(s["size"].as_f64().unwrap(), size, "size")?;
+    let f = size
+        + task.lambda_max / (2.0 * task.c_h) * q_l
+        + task.lambda_max / 2.0 * q_t
+        + task.lambda_max / task.c_h * q_a;
+    close(s["fitness"].as_f64().unwrap(), f, "fitness")?;
+    // Bounds are lower bounds of what any solution reaches.
+    for k in ["min_length", "transmission", "space"] {
+        if alt["bounds"][k].as_f64().unwrap() > v[k].as_f64().unwrap() + 1e-9 {
+            return Err(format!("bound of {k} above the solution's value"));
+        }
+    }
+    // Input angles start at 0.
+    if s["input"]["angles_deg"][0].as_f64() != Some(0.0) {
+        return Err("input.angles_deg[0] is not 0".into());
+    }
+    Ok(())
+}
+
+#[test]
+fn every_flap_tab_solution_recomputes_from_the_files() {
+    let r = flap_tab_results();
+    let t = task(&example("flap-tab.toml"));
+    assert_eq!(r["schema"], "linksyn.results/1");
+    assert!(
+        (r["l_min"].as_f64().unwrap() - t.c_h / 10.0).abs() < 1e-12,
+        "l_min = C_H/10"
+    );
+    let alts = r["alternatives"].as_array().unwrap();
+    assert_eq!(alts.len(), 100, "every occurrence listed");
+    let mut solutions = 0;
+    for a in alts {
+        let st = a["status"].as_str().unwrap();
+        assert!(["sized", "not-decomposable", "no-real-solution"].contains(&st));
+        if st == "sized" {
+            assert!(!a["solutions"].as_array().unwrap().is_empty());
+        }
+        // A defective solution never ranks above a defect-free one.
+        let free: Vec<bool> = a["solutions"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| s["defects"].as_array().unwrap().is_empty())
+            .collect();
+        assert!(
+            free.windows(2).all(|w| w[0] || !w[1]),
+            "alternative {}",
+            a["id"]
+        );
+        for s in a["solutions"].as_array().unwrap() {
+            check_solution(&t, a, s, r["l_min"].as_f64().unwrap())
+                .unwrap_or_else(|e| panic!("alternative {} rank {}: {e}", a["id"], s["rank"]));
+            solutions += 1;
+        }
+    }
+    assert!(solutions >= 10, "the flap-tab has sized alternatives");
+    // Every decomposable occurrence is sized (the eq. (5) eight-bar among them).
+    assert!(alts.iter().any(|a| a["id"] == 22 && a["status"] == "sized"));
+    // Alternatives with a defect-free best solution come first.
+    let firsts: Vec<bool> = alts
+        .iter()
+        .filter_map(|a| a["solutions"].as_array().unwrap().first())
+        .map(|s| s["defects"].as_array().unwrap().is_empty())
+        .collect();
+    assert!(firsts.windows(2).all(|w| w[0] || !w[1]));
+}
+
+/// The V1 four-bar task with an allowed space around the linkage: all three violations 0.
+#[test]
+fn four_bar_task_is_solved_with_zero_violation() {
+    let out = scratch("fourbar");
+    synth(&example("fourbar-v1.toml"), &out, &[]);
+    let r: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    let a = &r["alternatives"][0];
+    assert_eq!(a["status"], "sized");
+    let s = &a["solutions"][0];
+    for k in ["min_length", "transmission", "space"] {
+        assert_eq!(s["violations"][k].as_f64(), Some(0.0), "{k}");
+    }
+    assert!(
+        s["defects"].as_array().unwrap().is_empty(),
+        "{:?}",
+        s["defects"]
+    );
+    check_solution(
+        &task(&example("fourbar-v1.toml")),
+        a,
+        s,
+        r["l_min"].as_f64().unwrap(),
+    )
+    .unwrap();
+}
+
+/// The same seed gives byte-identical results.json whatever --jobs.
+#[test]
+fn results_do_not_depend_on_jobs() {
+    let (a, b) = (scratch("jobs1"), scratch("jobs2"));
+    synth(
+        &example("flap-tab.toml"),
+        &a,
+        &["--limit", "30", "--jobs", "1"],
+    );
+    synth(
+        &example("flap-tab.toml"),
+        &b,
+        &["--limit", "30", "--jobs", "2"],
+    );
+    assert_eq!(
+        std::fs::read(a.join("results.json")).unwrap(),
+        std::fs::read(b.join("results.json")).unwrap()
+    );
+}
+
+/// An interrupted run (its journal cut after a few alternatives, the last line half
+/// written) resumed with --resume ends with the same results.json as an uninterrupted run.
+#[test]
+fn resume_after_an_interruption_gives_the_same_results() {
+    let full = scratch("resume-full");
+    synth(&example("flap-tab.toml"), &full, &["--limit", "30"]);
+    let cut = scratch("resume-cut");
+    std::fs::create_dir_all(&cut).unwrap();
+    let journal = std::fs::read_to_string(full.join("journal.jsonl")).unwrap();
+    let lines: Vec<&str> = journal.lines().collect();
+    let mut partial = lines[..12].join("\n");
+    partial.push('\n');
+    partial.push_str(&lines[12][..lines[12].len() / 2]);
+    std::fs::write(cut.join("journal.jsonl"), partial).unwrap();
+    let o = synth(
+        &example("flap-tab.toml"),
+        &cut,
+        &["--limit", "30", "--resume"],
+    );
+    assert!(String::from_utf8_lossy(&o.stderr).contains("incomplete and is redone"));
+    assert_eq!(
+        std::fs::read(full.join("results.json")).unwrap(),
+        std::fs::read(cut.join("results.json")).unwrap()
+    );
+    // A journal of another run is refused.
+    let other = Command::new(env!("CARGO_BIN_EXE_linksyn"))
+        .args([
+            "synth",
+            example("flap-tab.toml").to_str().unwrap(),
+            "--out",
+            cut.to_str().unwrap(),
+            "--limit",
+            "30",
+            "--seed",
+            "7",
+            "--resume",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(other.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&other.stderr).contains("belongs to another run"));
+}
+
+/// simulate and export work from results.json alone.
+#[test]
+fn simulate_and_export_a_solution() {
+    let r = flap_tab_results();
+    let dir = scratch("sim");
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("results.json");
+    std::fs::write(&path, serde_json::to_string(r).unwrap()).unwrap();
+    let a = &r["alternatives"][0];
+    let id = a["id"].to_string();
+    let csv = dir.join("motion.csv");
+    let o = Command::new(env!("CARGO_BIN_EXE_linksyn"))
+        .args([
+            "simulate",
+            path.to_str().unwrap(),
+            "--alternative",
+            &id,
+            "--solution",
+            "1",
+            "--csv",
+            csv.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = String::from_utf8_lossy(&o.stdout);
+    let free = a["solutions"][0]["defects"].as_array().unwrap().is_empty();
+    assert_eq!(
+        text.contains("defects: none"),
+        free,
+        "the same verdict as the file: {text}"
+    );
+    let header = std::fs::read_to_string(&csv).unwrap();
+    assert!(header.starts_with("input_deg,") && header.lines().count() > 10);
+    let dxf = dir.join("m.dxf");
+    let o = Command::new(env!("CARGO_BIN_EXE_linksyn"))
+        .args([
+            "export",
+            path.to_str().unwrap(),
+            "--alternative",
+            &id,
+            "--dxf",
+            dxf.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let d = std::fs::read_to_string(&dxf).unwrap();
+    assert!(d.contains("CIRCLE") && d.contains("LINE") && d.trim_end().ends_with("EOF"));
+    // Errors: an unknown alternative.
+    let o = Command::new(env!("CARGO_BIN_EXE_linksyn"))
+        .args(["simulate", path.to_str().unwrap(), "--alternative", "9999"])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("no alternative 9999"));
+}
