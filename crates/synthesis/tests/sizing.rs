@@ -1,0 +1,173 @@
+//! The sizing's optimisers on the flap-tab: the GA beats random sampling of the same
+//! budget, and linksyn's default (DE + polish) reaches a fitness no worse than a random
+//! search of ten times the budget, on every decomposable alternative.
+
+use linksyn_synthesis::chain_solver::ChainSolver;
+use linksyn_synthesis::decomposition::{Decomposition, decompose};
+use linksyn_synthesis::nodes::NodeModel;
+use linksyn_synthesis::number_synthesis::Occurrence;
+use linksyn_synthesis::optimize::{
+    DeSettings, GaSettings, Objective, PolishSettings, differential_evolution, genetic_algorithm,
+    random_search, same_budget,
+};
+use linksyn_synthesis::pipeline::occurrences;
+use linksyn_synthesis::problem::{Optimizer, Problem};
+use linksyn_synthesis::sizing::{
+    FitnessModel, SizingObjective, derive_seed, ga_settings, size_alternative,
+};
+
+fn flap_tab() -> Problem {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/flap-tab.toml"
+    ))
+    .unwrap();
+    linksyn_synthesis::parse(&text, "flap-tab.toml").unwrap().0
+}
+
+fn decomposable(p: &Problem) -> Vec<(Occurrence, Decomposition)> {
+    occurrences(p, None)
+        .unwrap()
+        .into_iter()
+        .filter_map(|o| decompose(p, &o).best.map(|d| (o, d)))
+        .collect()
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+#[test]
+fn ga_improves_on_random_sampling_of_the_same_budget() {
+    let p = flap_tab();
+    let mut better = 0;
+    let mut cases = 0;
+    for (o, d) in decomposable(&p).iter().take(4) {
+        let solver = ChainSolver::new(&p, o, d);
+        let model = NodeModel::new(&p, o);
+        let fitness = FitnessModel::new(&p, &model, d);
+        let obj = SizingObjective::new(&p, &solver, &fitness, vec![0; d.socs.len()]);
+        let (mut ga, mut rs) = (Vec::new(), Vec::new());
+        for seed in 1..=3 {
+            let settings = ga_settings(&p, seed);
+            let budget = same_budget(&obj, &settings);
+            ga.push(
+                genetic_algorithm(
+                    &obj,
+                    &GaSettings {
+                        max_evaluations: Some(budget),
+                        ..settings
+                    },
+                )
+                .f,
+            );
+            rs.push(random_search(&obj, budget, seed).f);
+        }
+        cases += 1;
+        better += usize::from(median(ga.clone()) < median(rs.clone()));
+        eprintln!(
+            "alternative {}: GA median {:.2}, random median {:.2}",
+            o.id,
+            median(ga),
+            median(rs)
+        );
+    }
+    assert_eq!(
+        better, cases,
+        "the GA's median beats random sampling on every alternative tried"
+    );
+}
+
+/// The bar: linksyn's best fitness per alternative (the real sizing, default
+/// seed) is no worse than a random search of ten times the budget on the same objective.
+#[test]
+fn default_sizing_is_no_worse_than_ten_times_random_search() {
+    let p = flap_tab();
+    for (o, d) in decomposable(&p) {
+        let sized = size_alternative(&p, &o, &d, p.sizing.seed);
+        let best = sized
+            .solutions
+            .iter()
+            .map(|s| s.evaluation.fitness)
+            .fold(f64::INFINITY, f64::min);
+        let solver = ChainSolver::new(&p, &o, &d);
+        let model = NodeModel::new(&p, &o);
+        let fitness = FitnessModel::new(&p, &model, &d);
+        let obj = SizingObjective::new(&p, &solver, &fitness, vec![0; d.socs.len()]);
+        let budget = same_budget(&obj, &ga_settings(&p, 0));
+        let random = random_search(&obj, 10 * budget, derive_seed(99, o.id, 0)).f;
+        assert!(
+            best <= random,
+            "alternative {}: linksyn {best:.3} vs random x10 {random:.3}",
+            o.id
+        );
+    }
+}
+
+/// The comparison recorded in BENCHMARKS.md: GA + polish against DE + polish on the same
+/// budget, and both against random search of the same and of ten times the budget, over
+/// every decomposable flap-tab alternative and five seeds. Run with
+/// `cargo test --release -p linksyn-synthesis --test sizing -- --ignored --nocapture`.
+#[test]
+#[ignore = "a measurement, not a check: run it to refresh BENCHMARKS.md"]
+fn optimiser_comparison() {
+    let p = flap_tab();
+    let (mut ga_wins, mut runs, mut ga_ok, mut de_ok) = (0, 0, 0, 0);
+    let (mut ga_all, mut de_all, mut rs_all, mut rs10_all) = (vec![], vec![], vec![], vec![]);
+    for (o, d) in decomposable(&p) {
+        let solver = ChainSolver::new(&p, &o, &d);
+        let model = NodeModel::new(&p, &o);
+        let fitness = FitnessModel::new(&p, &model, &d);
+        let obj = SizingObjective::new(&p, &solver, &fitness, vec![0; d.socs.len()]);
+        for seed in 1..=5u64 {
+            let settings = ga_settings(&p, seed);
+            let budget = same_budget(&obj, &settings);
+            let polish_budget = 100 * (obj.bounds().len() + 1);
+            let ps = PolishSettings {
+                max_evaluations: Some(polish_budget),
+                ..PolishSettings::default()
+            };
+            let ga = genetic_algorithm(
+                &obj,
+                &GaSettings {
+                    max_evaluations: Some(budget - polish_budget),
+                    ..settings
+                },
+            )
+            .polished(&obj, &ps)
+            .f;
+            let de = differential_evolution(
+                &obj,
+                &DeSettings {
+                    max_evaluations: Some(budget - polish_budget),
+                    ..DeSettings::with_seed(seed)
+                },
+            )
+            .polished(&obj, &ps)
+            .f;
+            let rs = random_search(&obj, budget, seed).f;
+            let rs10 = random_search(&obj, 10 * budget, seed + 1000).f;
+            runs += 1;
+            ga_wins += usize::from(ga < de);
+            ga_ok += usize::from(ga <= rs10);
+            de_ok += usize::from(de <= rs10);
+            ga_all.push(ga);
+            de_all.push(de);
+            rs_all.push(rs);
+            rs10_all.push(rs10);
+        }
+    }
+    println!(
+        "runs {runs}: GA+polish better in {ga_wins}, DE+polish better in {}; no worse than random x10: GA {ga_ok}, DE {de_ok}",
+        runs - ga_wins
+    );
+    println!(
+        "median fitness: GA+polish {:.2}, DE+polish {:.2}, random (same budget) {:.2}, random x10 {:.2}",
+        median(ga_all),
+        median(de_all),
+        median(rs_all),
+        median(rs10_all)
+    );
+    let _ = Optimizer::Genetic;
+}
