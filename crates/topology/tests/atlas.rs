@@ -211,3 +211,15 @@ fn four_bar_typed_atlas() {
     assert_eq!(count(2) - count(1), 4);
     assert_eq!(count(4), count(2));
 }
+
+/// Planar chains: the counts networkx's `check_planarity` gives on our graph6 output
+/// (`linksyn atlas --links N --graph6`), an independent planarity test: 8 links 16 of 16,
+/// 10 links 219 of 230, 12 links 5918 of 6856.
+#[test]
+fn planar_counts_match_networkx() {
+    for (n, planar) in [(8, 16), (10, 219), (12, 5918)] {
+        let mut spec = ChainSpec::new(1, n);
+        spec.planar_only = true;
+        assert_eq!(chains(spec).unwrap().len(), planar, "{n} links");
+    }
+}
