@@ -326,3 +326,191 @@ fn solved_flap_tab_mechanisms_are_rigid_and_meet_the_task() {
         "the flap-tab has at least ten decomposable topologies among its first 100"
     );
 }
+
+/// Round trip through independent forward kinematics, for every decomposable flap-tab
+/// topology: take a mechanism of that topology (any sized individual, at its reference
+/// position), drive its input with the position solver to two other angles, pose the flap
+/// and tab as found there, decompose that new task, solve it with the mechanism's own pivot
+/// and rotations as the variables, and recover every joint at every position.
+#[test]
+fn every_decomposable_flap_tab_topology_round_trips_through_forward_kinematics() {
+    use linksyn_kinematics::position::{PositionSolver, SolverOptions};
+    use linksyn_synthesis::decomposition::VariableKind;
+    use linksyn_synthesis::problem::BodyRole;
+    let p = load("flap-tab.toml");
+    let mut state = 777u64;
+    let mut rnd = move || {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut checked = 0;
+    for o in occurrences(&p) {
+        let Some(best) = decompose(&p, &o).best else {
+            continue;
+        };
+        let model = NodeModel::new(&p, &o);
+        let vars = variables_of(&p, &best);
+        let solver = ChainSolver::new(&p, &o, &best);
+        // A mechanism of this topology.
+        let reference: Vec<Complex> = (0..500)
+            .find_map(|_| {
+                let values: Vec<f64> = vars
+                    .iter()
+                    .map(|v| v.lower + rnd() * (v.upper - v.lower))
+                    .collect();
+                solver.solve(&values, &vec![0; best.socs.len()]).ok()
+            })
+            .expect("a sized individual")
+            .positions
+            .iter()
+            .map(|p| p[0])
+            .collect();
+        let linkage = linksyn_synthesis::motion::linkage(&p, &o, &model).unwrap();
+        let fk = PositionSolver::new(&linkage, &reference, SolverOptions::default()).unwrap();
+        let start = fk.reference_configuration();
+        let Some(configs) = [(0.08, 0.16), (-0.08, -0.16), (0.04, 0.08), (-0.04, -0.08)]
+            .iter()
+            .find_map(|&(a, b)| {
+                let c1 = fk.drive(&start, a).ok()?;
+                let c2 = fk.drive(&c1, b).ok()?;
+                Some(vec![start.clone(), c1, c2])
+            })
+        else {
+            continue;
+        };
+        let at: Vec<Vec<Complex>> = configs.iter().map(|c| fk.node_positions(c)).collect();
+        // The new task: the flap and tab as the forward kinematics put them.
+        let mut q = p.clone();
+        for b in &mut q.bodies {
+            let v = o.vertex(b.id).unwrap();
+            if let BodyRole::Guided(t) = &mut b.role {
+                let k = model.index(&t.node).unwrap();
+                t.reference = [at[0][k].re, at[0][k].im];
+                t.displacements = (0..3)
+                    .map(|j| [at[j][k].re - at[0][k].re, at[j][k].im - at[0][k].im])
+                    .collect();
+                t.rotations = Some((0..3).map(|j| configs[j].poses[v].phi).collect());
+            }
+        }
+        let Some(d) = decompose(&q, &o).best else {
+            panic!("occurrence {}: the new task no longer decomposes", o.id)
+        };
+        let truth: Vec<f64> = variables_of(&q, &d)
+            .iter()
+            .map(|v| match &v.kind {
+                VariableKind::PivotX(n) => at[0][model.index(n).unwrap()].re,
+                VariableKind::PivotY(n) => at[0][model.index(n).unwrap()].im,
+                VariableKind::Rotation { link, position } => {
+                    configs[*position].poses[o.vertex(*link).unwrap()].phi
+                }
+            })
+            .collect();
+        let s = ChainSolver::new(&q, &o, &d);
+        let found = linksyn_synthesis::sizing::branch_combinations(&s.branch_counts(), None)
+            .into_iter()
+            .any(|b| {
+                s.solve(&truth, &b).is_ok_and(|m| {
+                    (0..model.nodes.len())
+                        .all(|k| (0..3).all(|j| (m.positions[k][j] - at[j][k]).norm() < 1e-7))
+                })
+            });
+        assert!(found, "occurrence {}: the mechanism is not recovered", o.id);
+        checked += 1;
+    }
+    assert!(checked >= 10, "round trips on {checked} topologies");
+}
+
+/// Hand-checked decomposition of a Watt six-bar (one guided body, the problem of the
+/// number-synthesis tests): ground A ternary, joined to the crank c (at the input joint),
+/// to B and to e; the coupler d between c and B; f between e and B. Loop A-c-d-B: E4 → J
+/// (crank, coupler) → N is a dyad with both ends known (the crank turns about the known
+/// pivot), N → J(coupler, B) → P_B a dyad to a new pivot; loop A-e-f-B: P_B → J(B, f) →
+/// J(e, f) → P_e a triad to a new pivot. Three SOCs: dyad, dyad, triad.
+#[test]
+fn watt_and_stephenson_six_bar_decompositions_checked_by_hand() {
+    let text = r#"
+[problem]
+name = "one-guided"
+precision_positions = 3
+[[bodies]]
+id = 0
+name = "ground"
+role = "ground"
+[[bodies]]
+id = 1
+name = "coupler"
+role = "guided"
+node = "P"
+reference = [0.0, 0.0]
+displacements = [[0.0, 0.0], [1.0, 0.2], [1.5, 0.6]]
+rotations_deg = [0.0, 10.0, 25.0]
+[[bodies]]
+id = 2
+name = "crank"
+role = "actuator"
+[[joints]]
+id = 3
+name = "O"
+kind = "revolute"
+bodies = [0, 2]
+location = [-1.0, -1.0]
+input = true
+[atlas]
+name = "RigidOneDofR"
+max_links = 6
+[constraints]
+pseudo_isomorphism = false
+"#;
+    let p = parse(text, "watt.toml").unwrap().0;
+    // Ground 0 ternary (joined to 2, 4, 5); crank 2 – coupler 1 – B = 5 – ground; e = 4,
+    // f = 6 between them (linksyn numbers links nearest the ground first).
+    let watt: Vec<(u32, u32)> = vec![(0, 2), (0, 4), (0, 5), (1, 2), (1, 5), (4, 6), (5, 6)];
+    let o = occurrences(&p)
+        .into_iter()
+        .find(|o| o.edges() == watt)
+        .expect("the Watt I occurrence");
+    let best = decompose(&p, &o).best.expect("decomposable");
+    let shapes: Vec<(String, Module)> = best
+        .socs
+        .iter()
+        .map(|s| (s.kind(), s.choice.module))
+        .collect();
+    assert_eq!(
+        shapes,
+        vec![
+            ("dyad".to_string(), Module::DyadKnownEnds),
+            ("dyad".to_string(), Module::DyadChosenPivot),
+            ("triad".to_string(), Module::TriadChosenPivot),
+        ]
+    );
+    assert_eq!(best.socs[0].node_names, vec!["O", "J1_2", "P"]);
+    assert_eq!(best.socs[1].node_names, vec!["P", "J1_5", "P5"]);
+    assert_eq!(best.socs[2].node_names, vec!["P5", "J5_6", "J4_6", "P4"]);
+    // Variables: two pivots and the rotations of links 6 and 4 in the triad.
+    let names: Vec<String> = variables_of(&p, &best)
+        .into_iter()
+        .map(|v| v.name)
+        .collect();
+    assert_eq!(names.len(), 8, "{names:?}");
+
+    // A Stephenson six-bar checked by hand: ternaries A = 2 (the crank) and B = 4 not
+    // joined, ground 0 the binary between them, the coupler 1 the other binary between
+    // them, and the chain A-6-5-B. Loop 0-2-1-4 gives the crank dyad (E → J1_2 → P) and the
+    // dyad to the new pivot P4; every other loop then leaves one chain of four links with
+    // both ends known (J1_2 or O → 6 → 5 → 4 → J1_4 or P4): four unknown link vectors for
+    // three complex equations, which no module solves. Not decomposable.
+    let stephenson: Vec<(u32, u32)> = vec![(0, 2), (0, 4), (1, 2), (1, 4), (2, 6), (4, 5), (5, 6)];
+    let o = occurrences(&p)
+        .into_iter()
+        .find(|o| o.edges() == stephenson)
+        .expect("the Stephenson occurrence");
+    let d = decompose(&p, &o);
+    assert!(d.best.is_none());
+    assert!(
+        d.reason.as_deref().unwrap().contains("4-link chain"),
+        "{:?}",
+        d.reason
+    );
+}
