@@ -142,6 +142,7 @@ pub fn run(args: &SynthArgs) -> anyhow::Result<()> {
     );
     bar.inc(done.len() as u64);
     let start = Instant::now();
+    let times: Mutex<BTreeMap<usize, f64>> = Mutex::new(BTreeMap::new());
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.jobs.unwrap_or(0))
         .build()?;
@@ -151,7 +152,12 @@ pub fn run(args: &SynthArgs) -> anyhow::Result<()> {
                 if stop.load(Ordering::SeqCst) {
                     return None;
                 }
+                let t = Instant::now();
                 let a = process(&problem, o, seed);
+                times
+                    .lock()
+                    .expect("times lock")
+                    .insert(a.id, t.elapsed().as_secs_f64());
                 let line = serde_json::to_string(&a).expect("alternatives serialise");
                 let mut j = journal.lock().expect("journal lock");
                 // One line per alternative, flushed: an interruption loses at most this line.
@@ -175,7 +181,7 @@ pub fn run(args: &SynthArgs) -> anyhow::Result<()> {
     )?;
     linksyn_report::write_report(&args.out, &problem, &results)
         .with_context(|| format!("cannot write the report into {}", args.out.display()))?;
-    print_summary(&results);
+    print_summary(&results, &times.into_inner().expect("times lock"));
     eprintln!(
         "{} alternatives ({} sized) in {:.2} s; wrote {} and report.html",
         results.alternatives.len(),
@@ -195,26 +201,33 @@ pub fn run(args: &SynthArgs) -> anyhow::Result<()> {
 }
 
 /// The summary table: per alternative its status, best fitness and the three terms with
-/// the bounds the positions force beside them.
-pub fn print_summary(results: &Results) {
+/// the bounds the positions force beside them, and the time it took (this run's
+/// alternatives; resumed ones show none).
+pub fn print_summary(results: &Results, times: &BTreeMap<usize, f64>) {
     println!(
-        "{:>5} {:>5}  {:<17} {:>10} {:>9}  {:>21}  {:>21}  {:>21}",
+        "{:>5} {:>5}  {:<17} {:>7} {:>10} {:>9}  {:>21}  {:>21}  {:>21}  {:>8}",
         "alt",
         "links",
         "status",
+        "defects",
         "fitness",
         "size",
         "min_length (bound)",
         "transmission (bound)",
-        "space (bound)"
+        "space (bound)",
+        "time (s)"
     );
     for a in &results.alternatives {
+        let time = times
+            .get(&a.id)
+            .map_or(String::new(), |t| format!("{t:.3}"));
         match a.solutions.first() {
             Some(s) => println!(
-                "{:>5} {:>5}  {:<17} {:>10.4} {:>9.4}  {:>10.4} ({:>8.4})  {:>10.4} ({:>8.4})  {:>10.4} ({:>8.4})",
+                "{:>5} {:>5}  {:<17} {:>7} {:>10.4} {:>9.4}  {:>10.4} ({:>8.4})  {:>10.4} ({:>8.4})  {:>10.4} ({:>8.4})  {:>8}",
                 a.id,
                 a.links,
                 a.status,
+                if s.defects.is_empty() { "none" } else { "yes" },
                 s.fitness,
                 s.size,
                 s.violations.min_length,
@@ -222,9 +235,13 @@ pub fn print_summary(results: &Results) {
                 s.violations.transmission,
                 a.bounds.transmission,
                 s.violations.space,
-                a.bounds.space
+                a.bounds.space,
+                time
             ),
-            None => println!("{:>5} {:>5}  {:<17}", a.id, a.links, a.status),
+            None => println!(
+                "{:>5} {:>5}  {:<17} {:>7} {:>10} {:>9}  {:>21}  {:>21}  {:>21}  {:>8}",
+                a.id, a.links, a.status, "", "", "", "", "", "", time
+            ),
         }
     }
 }
