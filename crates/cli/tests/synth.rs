@@ -586,3 +586,156 @@ fn simulate_and_export_a_solution() {
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("no alternative 9999"));
 }
+
+/// Ctrl-C (SIGINT) during a run: the process stops cleanly (exit 130) with a valid partial
+/// results.json (`"complete": false`), and `--resume` finishes it with the results of an
+/// uninterrupted run.
+#[cfg(unix)]
+#[test]
+fn ctrl_c_leaves_valid_partial_results_and_resume_finishes() {
+    let out = scratch("ctrl-c");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_linksyn"))
+        .args([
+            "synth",
+            example("flap-tab.toml").to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--jobs",
+            "1",
+        ])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Wait until some alternatives are in the journal, then interrupt.
+    let journal = out.join("journal.jsonl");
+    let t = std::time::Instant::now();
+    while std::fs::read_to_string(&journal).map_or(0, |j| j.lines().count()) < 20
+        && t.elapsed().as_secs() < 60
+    {
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    let kill = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(kill.success());
+    let status = child.wait().unwrap();
+    let partial: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    if status.code() == Some(130) {
+        assert_eq!(partial["complete"], false);
+        assert!(partial["alternatives"].as_array().unwrap().len() < 100);
+    } else {
+        assert!(
+            status.success(),
+            "the run either finished or was interrupted: {status:?}"
+        );
+    }
+    synth(&example("flap-tab.toml"), &out, &["--resume"]);
+    let resumed: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    assert_eq!(&resumed, flap_tab_results(), "resumed = uninterrupted");
+}
+
+/// No solution reported defect-free is found defective by a second simulation with other
+/// settings: Newton's method only (no closed forms), a four times finer step, built here
+/// from the file's bodies, nodes and input joint.
+#[test]
+fn defect_free_solutions_stay_defect_free_under_a_finer_newton_simulation() {
+    use linksyn_kinematics::Complex;
+    use linksyn_kinematics::position::{
+        BodyDef, InputJoint, Linkage, Method, SimOptions, SolverOptions, Target, simulate,
+    };
+    let r = flap_tab_results();
+    let mut checked = 0;
+    for a in r["alternatives"].as_array().unwrap() {
+        for s in a["solutions"].as_array().unwrap() {
+            if !s["defects"].as_array().unwrap().is_empty() {
+                continue;
+            }
+            let names: Vec<&str> = s["nodes"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|n| n["name"].as_str().unwrap())
+                .collect();
+            let idx = |n: &str| names.iter().position(|m| *m == n).unwrap();
+            let bodies: Vec<BodyDef> = s["bodies"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|b| {
+                    BodyDef::new(
+                        &b["nodes"]
+                            .as_array()
+                            .unwrap()
+                            .iter()
+                            .map(|n| idx(n.as_str().unwrap()))
+                            .collect::<Vec<_>>(),
+                    )
+                })
+                .collect();
+            let body = |id: &Value| {
+                s["bodies"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .position(|b| b["id"] == *id)
+                    .unwrap()
+            };
+            let input = s["input"]["joint"].as_str().unwrap();
+            let joint = s["joints"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .find(|j| j["node"] == input)
+                .unwrap();
+            let linkage = Linkage {
+                bodies,
+                nodes: names.len(),
+                ground: s["bodies"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .position(|b| b["role"] == "ground")
+                    .unwrap(),
+                input: InputJoint {
+                    node: idx(input),
+                    body_a: body(&joint["bodies"][0]),
+                    body_b: body(&joint["bodies"][1]),
+                },
+            };
+            let pos = |k: usize, j: usize| {
+                let p = &s["nodes"][k]["positions"][j];
+                Complex::new(p[0].as_f64().unwrap(), p[1].as_f64().unwrap())
+            };
+            let reference: Vec<Complex> = (0..names.len()).map(|k| pos(k, 0)).collect();
+            let angles = s["input"]["angles_deg"].as_array().unwrap();
+            let targets: Vec<Target> = (1..angles.len())
+                .map(|j| Target {
+                    input: angles[j].as_f64().unwrap().to_radians(),
+                    expected: (0..names.len()).map(|k| (k, pos(k, j))).collect(),
+                })
+                .collect();
+            let options = SimOptions {
+                step: 0.5f64.to_radians(),
+                solver: SolverOptions {
+                    method: Method::Newton,
+                    ..SolverOptions::default()
+                },
+                ..SimOptions::default()
+            };
+            let report = simulate(&linkage, &reference, &targets, &options).unwrap();
+            assert!(
+                report.defect_free(),
+                "alternative {} rank {}: {:?}",
+                a["id"],
+                s["rank"],
+                report.defects
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked > 0, "some flap-tab solution is defect-free");
+}
