@@ -430,39 +430,7 @@ fn every_decomposable_flap_tab_topology_round_trips_through_forward_kinematics()
 /// J(e, f) → P_e a triad to a new pivot. Three SOCs: dyad, dyad, triad.
 #[test]
 fn watt_and_stephenson_six_bar_decompositions_checked_by_hand() {
-    let text = r#"
-[problem]
-name = "one-guided"
-precision_positions = 3
-[[bodies]]
-id = 0
-name = "ground"
-role = "ground"
-[[bodies]]
-id = 1
-name = "coupler"
-role = "guided"
-node = "P"
-reference = [0.0, 0.0]
-displacements = [[0.0, 0.0], [1.0, 0.2], [1.5, 0.6]]
-rotations_deg = [0.0, 10.0, 25.0]
-[[bodies]]
-id = 2
-name = "crank"
-role = "actuator"
-[[joints]]
-id = 3
-name = "O"
-kind = "revolute"
-bodies = [0, 2]
-location = [-1.0, -1.0]
-input = true
-[atlas]
-name = "RigidOneDofR"
-max_links = 6
-[constraints]
-pseudo_isomorphism = false
-"#;
+    let text = include_str!("fixtures/one-guided.toml");
     let p = parse(text, "watt.toml").unwrap().0;
     // Ground 0 ternary (joined to 2, 4, 5); crank 2 – coupler 1 – B = 5 – ground; e = 4,
     // f = 6 between them (linksyn numbers links nearest the ground first).

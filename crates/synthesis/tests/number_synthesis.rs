@@ -224,46 +224,7 @@ fn labelled_isomorphic(a: &Occurrence, b: &Occurrence) -> bool {
 /// automorphisms fixing the ground:
 /// four-bar 1; Watt I (ground A) 3; Watt II (ground c) 4; Stephenson ground A 4, ground c 3,
 /// ground e 4. Total 19.
-const ONE_GUIDED: &str = r#"
-[problem]
-name = "one-guided"
-units = "m"
-precision_positions = 3
-
-[[bodies]]
-id = 0
-name = "ground"
-role = "ground"
-
-[[bodies]]
-id = 1
-name = "coupler"
-role = "guided"
-node = "P"
-reference = [0.0, 0.0]
-displacements = [[0.0, 0.0], [1.0, 0.2], [1.5, 0.6]]
-rotations_deg = [0.0, 10.0, 25.0]
-
-[[bodies]]
-id = 2
-name = "crank"
-role = "actuator"
-
-[[joints]]
-id = 3
-name = "O"
-kind = "revolute"
-bodies = [0, 2]
-location = [-1.0, -1.0]
-input = true
-
-[atlas]
-name = "RigidOneDofR"
-max_links = 6
-
-[constraints]
-pseudo_isomorphism = false
-"#;
+const ONE_GUIDED: &str = include_str!("fixtures/one-guided.toml");
 
 #[test]
 fn one_guided_body_six_bar_atlas_counted_by_hand() {

@@ -43,6 +43,19 @@ pub fn low_mask(n: usize) -> u64 {
     if n >= 64 { u64::MAX } else { (1u64 << n) - 1 }
 }
 
+/// Bitset adjacency rows of a graph on `n` vertices from its edge list.
+///
+/// # Panics
+/// If an edge names a vertex `>= n`.
+pub fn rows_from_edges(n: usize, edges: &[(usize, usize)]) -> Vec<u64> {
+    let mut rows = vec![0u64; n];
+    for &(a, b) in edges {
+        rows[a] |= bit(b);
+        rows[b] |= bit(a);
+    }
+    rows
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -241,14 +241,7 @@ fn search_bases(
 mod tests {
     use super::*;
 
-    fn rows_of(n: usize, edges: &[(usize, usize)]) -> Vec<u64> {
-        let mut r = vec![0u64; n];
-        for &(a, b) in edges {
-            r[a] |= bit(b);
-            r[b] |= bit(a);
-        }
-        r
-    }
+    use crate::bits::rows_from_edges as rows_of;
 
     #[test]
     fn cycles_of_k4() {

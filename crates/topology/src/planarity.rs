@@ -412,14 +412,7 @@ fn split_face(face: &[u8], p: &[u8]) -> (Vec<u8>, Vec<u8>) {
 mod tests {
     use super::*;
 
-    fn rows_of(n: usize, edges: &[(usize, usize)]) -> Vec<u64> {
-        let mut r = vec![0u64; n];
-        for &(a, b) in edges {
-            r[a] |= bit(b);
-            r[b] |= bit(a);
-        }
-        r
-    }
+    use crate::bits::rows_from_edges as rows_of;
 
     #[test]
     fn reduction_keeps_the_core() {

@@ -207,14 +207,7 @@ pub fn mobility(links: usize, joints: usize) -> i64 {
 mod tests {
     use super::*;
 
-    fn rows_of(n: usize, edges: &[(usize, usize)]) -> Vec<u64> {
-        let mut r = vec![0u64; n];
-        for &(a, b) in edges {
-            r[a] |= bit(b);
-            r[b] |= bit(a);
-        }
-        r
-    }
+    use crate::bits::rows_from_edges as rows_of;
 
     /// Brute force over all subsets, the definition itself.
     fn brute_no_rigid_proper(rows: &[u64]) -> bool {

@@ -5,14 +5,7 @@
 use linksyn_topology::bits::bit;
 use linksyn_topology::graph6::{Graph6Error, HEADER, decode, encode};
 
-fn rows_of(n: usize, edges: &[(usize, usize)]) -> Vec<u64> {
-    let mut r = vec![0u64; n];
-    for &(a, b) in edges {
-        r[a] |= bit(b);
-        r[b] |= bit(a);
-    }
-    r
-}
+use linksyn_topology::bits::rows_from_edges as rows_of;
 
 fn complete(n: usize) -> Vec<(usize, usize)> {
     (0..n)

@@ -6,15 +6,7 @@
 use linksyn_topology::bits::bit;
 use linksyn_topology::planarity::is_planar;
 
-fn rows_of(n: usize, edges: &[(usize, usize)]) -> Vec<u64> {
-    let mut r = vec![0u64; n];
-    for &(a, b) in edges {
-        assert!(a != b && a < n && b < n);
-        r[a] |= bit(b);
-        r[b] |= bit(a);
-    }
-    r
-}
+use linksyn_topology::bits::rows_from_edges as rows_of;
 
 fn edges_of(rows: &[u64]) -> Vec<(usize, usize)> {
     let mut e = Vec::new();
