@@ -7,11 +7,11 @@ use std::time::Instant;
 use clap::Args;
 use linksyn_synthesis::InitialGraph;
 use linksyn_synthesis::decomposition::{DecompositionOutcome, decompose, variables_of};
-use linksyn_synthesis::number_synthesis::{SearchSettings, search};
+use linksyn_synthesis::number_synthesis::search;
 use rayon::prelude::*;
 use serde_json::json;
 
-use crate::problem_input::load_problem;
+use crate::problem_input::{load_problem, search_settings};
 
 #[derive(Args, Debug)]
 pub struct DecomposeArgs {
@@ -31,10 +31,7 @@ pub struct DecomposeArgs {
 pub fn run(args: &DecomposeArgs) -> anyhow::Result<()> {
     let problem = load_problem(&args.problem)?;
     let ini = InitialGraph::new(&problem);
-    let mut settings = SearchSettings::from_problem(&problem);
-    if let Some(l) = args.limit {
-        settings.max_occurrences = (l > 0).then_some(l);
-    }
+    let settings = search_settings(&problem, args.limit)?;
     let result = search(&ini, &settings)?;
     let start = Instant::now();
     let outcomes: Vec<DecompositionOutcome> = result

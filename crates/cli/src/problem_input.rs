@@ -4,6 +4,18 @@
 use std::path::Path;
 
 use linksyn_synthesis::Problem;
+use linksyn_synthesis::number_synthesis::{SearchSettings, check_size};
+
+/// The problem's search settings with the command line's `--limit` (0: no limit), refused
+/// when the search would not finish (see `number_synthesis::check_size`).
+pub fn search_settings(problem: &Problem, limit: Option<usize>) -> anyhow::Result<SearchSettings> {
+    let mut settings = SearchSettings::from_problem(problem);
+    if let Some(l) = limit {
+        settings.max_occurrences = (l > 0).then_some(l);
+    }
+    check_size(&settings, problem.bodies.len())?;
+    Ok(settings)
+}
 
 /// Loads and validates the problem, printing its warnings.
 pub fn load_problem(path: &Path) -> anyhow::Result<Problem> {

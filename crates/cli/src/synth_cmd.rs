@@ -22,7 +22,7 @@ use rayon::prelude::*;
 use serde_json::json;
 
 use crate::output::write_atomic;
-use crate::problem_input::load_problem;
+use crate::problem_input::{load_problem, search_settings};
 
 #[derive(Args, Debug)]
 pub struct SynthArgs {
@@ -100,9 +100,9 @@ pub fn run(args: &SynthArgs) -> anyhow::Result<()> {
     let problem = load_problem(&args.problem)?;
     let text = fs::read_to_string(&args.problem)?;
     let seed = args.seed.unwrap_or(problem.sizing.seed);
-    let limit = args.limit.map(|l| (l > 0).then_some(l));
-    let effective_limit = limit.unwrap_or(problem.constraints.max_occurrences);
-    let occ = occurrences(&problem, limit)?;
+    let settings = search_settings(&problem, args.limit)?;
+    let effective_limit = settings.max_occurrences;
+    let occ = occurrences(&problem, &settings)?;
     fs::create_dir_all(&args.out)
         .with_context(|| format!("cannot create {}", args.out.display()))?;
     let journal_path = args.out.join(JOURNAL);

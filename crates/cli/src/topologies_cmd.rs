@@ -6,11 +6,11 @@ use std::time::Instant;
 
 use clap::Args;
 use linksyn_synthesis::InitialGraph;
-use linksyn_synthesis::number_synthesis::{NumberSynthesis, Occurrence, SearchSettings, search};
+use linksyn_synthesis::number_synthesis::{NumberSynthesis, Occurrence, search};
 use linksyn_synthesis::problem::BodyRole;
 use serde_json::json;
 
-use crate::problem_input::load_problem;
+use crate::problem_input::{load_problem, search_settings};
 
 #[derive(Args, Debug)]
 pub struct TopologiesArgs {
@@ -55,10 +55,7 @@ pub fn actuator_links(o: &Occurrence, actuators: &[u32], ground: u32) -> Vec<u32
 pub fn run(args: &TopologiesArgs) -> anyhow::Result<()> {
     let problem = load_problem(&args.problem)?;
     let ini = InitialGraph::new(&problem);
-    let mut settings = SearchSettings::from_problem(&problem);
-    if let Some(l) = args.limit {
-        settings.max_occurrences = (l > 0).then_some(l);
-    }
+    let settings = search_settings(&problem, args.limit)?;
     if args.explain && !args.json {
         println!("{}", ini.explain());
     }

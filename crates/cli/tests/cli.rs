@@ -272,3 +272,29 @@ fn decompose_json_contract() {
     assert_eq!(v["decomposable"], feasible);
     assert!(feasible > 0);
 }
+
+/// A request too large to finish is refused at once, with the estimate.
+#[test]
+fn too_large_searches_are_refused_with_the_estimate() {
+    let dir = scratch("too-large");
+    let f = dir.join("ft12.toml");
+    let text = std::fs::read_to_string(example("flap-tab.toml"))
+        .unwrap()
+        .replace("max_links = 8 ", "max_links = 12 ");
+    std::fs::write(&f, text).unwrap();
+    let out = linksyn(&["topologies", f.to_str().unwrap(), "--limit", "0"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        err.contains("too large")
+            && err.contains("estimated")
+            && err.contains("77308 atlas mechanisms"),
+        "{err}"
+    );
+    // With the problem's own limit of 100 it runs.
+    assert!(
+        linksyn(&["topologies", f.to_str().unwrap(), "--json"])
+            .status
+            .success()
+    );
+}

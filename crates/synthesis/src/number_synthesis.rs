@@ -181,6 +181,68 @@ impl SearchSettings {
     }
 }
 
+/// Largest number of occurrences the search is allowed to aim at: the pseudo-isomorphism
+/// test compares every new occurrence with the kept ones, so the work grows with the square
+/// of this number (7468 occurrences of the 10-link flap-tab take about a second).
+pub const MAX_ESTIMATED_OCCURRENCES: usize = 50_000;
+
+/// Candidate occurrences per atlas mechanism used by the estimate: measured on the flap-tab
+/// (17 516 embeddings in the 1911 mechanisms of up to 10 links, about 9).
+const OCCURRENCES_PER_MECHANISM: usize = 10;
+
+/// A search refused before it starts, with the estimate that made it too large.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error(
+    "the search is too large to finish in useful time: {mechanisms} atlas mechanisms of up to {max_links} links give an estimated {estimate} occurrences to compare{limit}; set [constraints] max_occurrences (or --limit N) to at most {max}, or lower [atlas] max_links"
+)]
+pub struct TooLarge {
+    /// Mechanisms in the atlas.
+    pub mechanisms: usize,
+    /// Largest link count.
+    pub max_links: usize,
+    /// Estimated occurrences to keep.
+    pub estimate: usize,
+    /// The limit asked for, in words.
+    pub limit: String,
+    /// The largest accepted estimate.
+    pub max: usize,
+}
+
+/// Refuses searches that would not finish: estimates the occurrences from the size of
+/// the atlas (enumerated, which takes under a second even for 12 links) and the limit.
+pub fn check_size(settings: &SearchSettings, min_links: usize) -> Result<(), TooLarge> {
+    let typing = if settings.max_prismatic > 0 {
+        JointTyping::RevolutePrismatic {
+            max_prismatic: settings.max_prismatic,
+        }
+    } else {
+        JointTyping::RevoluteOnly
+    };
+    let mechanisms: usize = link_counts(settings.dof, settings.max_links, min_links)
+        .into_iter()
+        .filter_map(|n| chains(ChainSpec::new(settings.dof, n)).ok())
+        .map(|c| mechanisms(&c, typing).len())
+        .sum();
+    let estimate = mechanisms.saturating_mul(OCCURRENCES_PER_MECHANISM);
+    let aimed = settings
+        .max_occurrences
+        .map_or(estimate, |m| m.min(estimate));
+    if aimed <= MAX_ESTIMATED_OCCURRENCES {
+        return Ok(());
+    }
+    Err(TooLarge {
+        mechanisms,
+        max_links: settings.max_links,
+        estimate,
+        limit: settings
+            .max_occurrences
+            .map_or(" with no occurrence limit".into(), |m| {
+                format!(" (limit {m})")
+            }),
+        max: MAX_ESTIMATED_OCCURRENCES,
+    })
+}
+
 /// The pattern of G_ini with its constraints, for the subgraph search.
 pub fn pattern(ini: &InitialGraph) -> Pattern {
     let n = ini.order();

@@ -33,14 +33,9 @@ pub mod status {
 /// The occurrences of the problem's number synthesis.
 pub fn occurrences(
     problem: &Problem,
-    limit: Option<Option<usize>>,
+    settings: &SearchSettings,
 ) -> Result<Vec<Occurrence>, AtlasError> {
-    let ini = InitialGraph::new(problem);
-    let mut settings = SearchSettings::from_problem(problem);
-    if let Some(l) = limit {
-        settings.max_occurrences = l;
-    }
-    Ok(search(&ini, &settings)?.occurrences)
+    Ok(search(&InitialGraph::new(problem), settings)?.occurrences)
 }
 
 /// Decomposes and sizes one occurrence, giving its `results.json` entry.

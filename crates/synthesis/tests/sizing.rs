@@ -26,11 +26,14 @@ fn flap_tab() -> Problem {
 }
 
 fn decomposable(p: &Problem) -> Vec<(Occurrence, Decomposition)> {
-    occurrences(p, None)
-        .unwrap()
-        .into_iter()
-        .filter_map(|o| decompose(p, &o).best.map(|d| (o, d)))
-        .collect()
+    occurrences(
+        p,
+        &linksyn_synthesis::number_synthesis::SearchSettings::from_problem(p),
+    )
+    .unwrap()
+    .into_iter()
+    .filter_map(|o| decompose(p, &o).best.map(|d| (o, d)))
+    .collect()
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
