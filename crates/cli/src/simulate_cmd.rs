@@ -202,9 +202,12 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<()> {
             println!("  - {d}");
         }
     }
-    match f.min_transmission_deg {
-        Some(t) => println!("smallest transmission angle along the motion: {t:.3} deg"),
-        None => println!("no transmission angle watched"),
+    match (f.min_transmission_deg, f.min_transmission_at) {
+        (Some(t), Some((at, node))) => println!(
+            "smallest transmission angle along the motion: {t:.3} deg, at joint {} with the input at {at:.2} deg",
+            sol.nodes[node].name
+        ),
+        _ => println!("no transmission angle watched"),
     }
     if args.problem.is_some() {
         println!(

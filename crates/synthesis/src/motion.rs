@@ -37,6 +37,9 @@ pub struct MotionFindings {
     /// the two SOC vectors meeting at the joint, as its distance from alignment
     /// min(|ψ|, 180° − |ψ|). `None` when no joint is watched.
     pub min_transmission_deg: Option<f64>,
+    /// Where the smallest transmission angle occurs: the input angle (degrees from
+    /// position 0) and the joint's node name index.
+    pub min_transmission_at: Option<(f64, usize)>,
     /// Largest outer distance of a joint to the allowed space over every sample.
     pub space_violation_continuous: f64,
     /// Sampled motion of every node.
@@ -120,8 +123,12 @@ fn describe(d: &Defect) -> String {
     }
 }
 
-/// The smallest distance from alignment of the watched angles over the samples, degrees.
-fn min_transmission(report: &MotionReport, watched: &[TransmissionJoint]) -> Option<f64> {
+/// The smallest distance from alignment of the watched angles over the samples, degrees,
+/// with where it occurs (input angle in degrees, joint node).
+fn min_transmission(
+    report: &MotionReport,
+    watched: &[TransmissionJoint],
+) -> Option<(f64, f64, usize)> {
     let pi = std::f64::consts::PI;
     watched
         .iter()
@@ -129,12 +136,12 @@ fn min_transmission(report: &MotionReport, watched: &[TransmissionJoint]) -> Opt
             report.samples.iter().map(move |s| {
                 let (o, a, b) = (s.nodes[t.node], s.nodes[t.a], s.nodes[t.b]);
                 let psi = ((a - o) / (b - o)).arg().abs();
-                psi.min(pi - psi)
+                (psi.min(pi - psi), s.input, t.node)
             })
         })
-        .filter(|x| x.is_finite())
-        .reduce(f64::min)
-        .map(f64::to_degrees)
+        .filter(|x| x.0.is_finite())
+        .min_by(|x, y| x.0.total_cmp(&y.0))
+        .map(|(m, at, node)| (m.to_degrees(), at.to_degrees(), node))
 }
 
 /// A mechanism ready for the motion analysis, independent of where it comes from (the
@@ -240,10 +247,12 @@ pub fn analyse_input(input: &MotionInput) -> Option<MotionFindings> {
             })
             .collect(),
     };
+    let worst = min_transmission(&report, &input.watched);
     Some(MotionFindings {
         input_angles: angles,
         defects: report.defects.iter().map(describe).collect(),
-        min_transmission_deg: min_transmission(&report, &input.watched),
+        min_transmission_deg: worst.map(|w| w.0),
+        min_transmission_at: worst.map(|w| (w.1, w.2)),
         space_violation_continuous: space,
         trajectories,
     })

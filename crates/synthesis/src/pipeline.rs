@@ -13,6 +13,7 @@ use crate::motion::MotionFindings;
 use crate::nodes::{NodeKind, NodeModel};
 use crate::number_synthesis::{Occurrence, SearchSettings, search};
 use crate::problem::{BodyRole, Problem};
+use crate::results::TransmissionAt;
 use crate::results::{
     Alternative, BodyOut, InputOut, JointOut, NodeOut, Results, SCHEMA, SocSummary, Solution,
     Violations,
@@ -112,6 +113,10 @@ fn apply_motion(s: &mut Solution, findings: Option<MotionFindings>) {
             s.input.angles_deg = f.input_angles.iter().map(|a| a.to_degrees()).collect();
             s.defects = f.defects;
             s.min_transmission_deg = f.min_transmission_deg;
+            s.min_transmission_at = f.min_transmission_at.map(|(input_deg, node)| TransmissionAt {
+                joint: s.nodes[node].name.clone(),
+                input_deg,
+            });
             s.space_violation_continuous = Some(f.space_violation_continuous);
             s.trajectories = Some(f.trajectories);
         }
@@ -221,6 +226,7 @@ pub fn solution_out(
             .collect(),
         defects: Vec::new(),
         min_transmission_deg: None,
+        min_transmission_at: None,
         space_violation_continuous: None,
         trajectories: None,
     }

@@ -133,6 +133,10 @@ pub struct Solution {
     /// *Extension*: the smallest transmission angle along the motion, degrees.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub min_transmission_deg: Option<f64>,
+    /// *Extension*: where the smallest transmission angle occurs: the joint's node and the
+    /// input angle (degrees from position 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub min_transmission_at: Option<TransmissionAt>,
     /// *Extension*: the largest outer distance of any joint to the allowed space along the
     /// whole motion (not only at the precision positions).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -184,6 +188,15 @@ pub struct InputOut {
     /// Rotation of the second body relative to the first, degrees, from position 0,
     /// unwrapped along the motion.
     pub angles_deg: Vec<f64>,
+}
+
+/// *Extension*: where along the motion a transmission angle is smallest.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TransmissionAt {
+    /// The joint's node name.
+    pub joint: String,
+    /// Input angle, degrees from position 0.
+    pub input_deg: f64,
 }
 
 /// *Extension*: the motion sampled between the precision positions.

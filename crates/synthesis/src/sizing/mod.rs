@@ -33,7 +33,7 @@ pub use fitness::{Evaluation, FitnessModel};
 
 /// How many archived individuals are driven through their positions, at most, in search
 /// of a defect-free solution.
-pub const MOTION_CANDIDATES: usize = 40;
+pub const MOTION_CANDIDATES: usize = 100;
 /// Evaluations (each with a motion analysis) of the polish of the defect-free solution.
 pub const MOTION_POLISH: usize = 60;
 /// Size of the archive of distinct good individuals.
