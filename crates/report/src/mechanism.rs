@@ -812,17 +812,7 @@ pub(crate) fn problem_svg_ids(problem: &Problem, ids: &str) -> String {
     for j in &problem.joints {
         let (x, y) = view.map(j.location);
         if j.bodies.contains(&ground) {
-            svg.polygon(
-                &[(x, y), (x - 8.0, y + 12.0), (x + 8.0, y + 12.0)],
-                r#"fill="white" stroke="black" stroke-width="1.2""#,
-            );
-            svg.rect(
-                x - 11.0,
-                y + 12.0,
-                22.0,
-                6.0,
-                &format!(r#"fill="url(#{ids}hatch)" stroke="none""#),
-            );
+            svg.ground_pivot(x, y, &format!("{ids}hatch"));
         }
         svg.circle(
             x,

@@ -200,17 +200,7 @@ pub fn sketch_svg(
     for (i, nd) in nodes.iter().enumerate() {
         let (x, y) = map(positions[i]);
         if nd.ground_pivot {
-            svg.polygon(
-                &[(x, y), (x - 8.0, y + 12.0), (x + 8.0, y + 12.0)],
-                r#"fill="white" stroke="black" stroke-width="1.2""#,
-            );
-            svg.rect(
-                x - 11.0,
-                y + 12.0,
-                22.0,
-                6.0,
-                r#"fill="url(#hatch)" stroke="none""#,
-            );
+            svg.ground_pivot(x, y, "hatch");
         }
         if nd.guided_point {
             svg.polygon(

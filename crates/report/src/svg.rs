@@ -103,6 +103,22 @@ impl Svg {
         );
     }
 
+    /// A ground pivot at (x, y): a triangle on a hatched base, the hatch being the pattern
+    /// with id `hatch_id` (a `<pattern>` the document defines).
+    pub fn ground_pivot(&mut self, x: f64, y: f64, hatch_id: &str) {
+        self.polygon(
+            &[(x, y), (x - 8.0, y + 12.0), (x + 8.0, y + 12.0)],
+            r#"fill="white" stroke="black" stroke-width="1.2""#,
+        );
+        self.rect(
+            x - 11.0,
+            y + 12.0,
+            22.0,
+            6.0,
+            &format!(r#"fill="url(#{hatch_id})" stroke="none""#),
+        );
+    }
+
     /// Raw markup (for groups, titles, definitions).
     pub fn raw(&mut self, markup: &str) {
         self.body.push_str(markup);

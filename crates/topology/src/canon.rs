@@ -550,6 +550,17 @@ impl<'g> Search<'g> {
         }
     }
 
+    /// Orbits of the found automorphisms that fix the current path pointwise (a subgroup of
+    /// the path's stabiliser, the whole of it once the path's children are explored).
+    fn stabiliser_orbits(&self) -> Orbits {
+        let path = &self.path;
+        let stabiliser = self
+            .generators
+            .iter()
+            .filter(|g| path.iter().all(|&u| g[u] == u));
+        Orbits::from_generators(self.n, stabiliser)
+    }
+
     /// Explores the subtree of `p`. Returns `Some(d)` when the search must return to depth
     /// `d` (a subtree found equivalent to an explored one).
     fn search(&mut self, p: &Partition, on_first_path: bool) -> Option<usize> {
@@ -573,13 +584,7 @@ impl<'g> Search<'g> {
         let mut tried: Vec<usize> = Vec::new();
         let mut first_child: Option<usize> = None;
         for &v in &cell {
-            // Orbits of the found automorphisms that fix the current path pointwise.
-            let path = &self.path;
-            let stabiliser = self
-                .generators
-                .iter()
-                .filter(|g| path.iter().all(|&u| g[u] == u));
-            let mut orbits = Orbits::from_generators(n, stabiliser);
+            let mut orbits = self.stabiliser_orbits();
             let rv = orbits.find(v);
             if tried.iter().any(|&u| orbits.find(u) == rv) {
                 continue;
@@ -599,12 +604,7 @@ impl<'g> Search<'g> {
         }
         if on_first_path {
             // All children explored: the stabiliser found is complete at this level.
-            let path = &self.path;
-            let stabiliser = self
-                .generators
-                .iter()
-                .filter(|g| path.iter().all(|&u| g[u] == u));
-            let mut orbits = Orbits::from_generators(n, stabiliser);
+            let mut orbits = self.stabiliser_orbits();
             let f = orbits.find(first_child.expect("a non-singleton cell has a vertex"));
             let size = cell.iter().filter(|&&v| orbits.find(v) == f).count();
             self.first_path_orbit_sizes.push(size);
