@@ -36,27 +36,17 @@ fn permutation(n: usize) -> impl Strategy<Value = Vec<usize>> {
     Just((0..n).collect::<Vec<_>>()).prop_shuffle()
 }
 
-/// Isomorphism by trying every permutation.
-fn brute_isomorphic(a: &ColouredGraph, b: &ColouredGraph) -> bool {
-    let n = a.order();
-    if n != b.order() {
-        return false;
-    }
+/// Every permutation of `0..n`, in lexicographic order.
+fn permutations(n: usize) -> Vec<Vec<usize>> {
+    let mut out = Vec::new();
     let mut perm: Vec<usize> = (0..n).collect();
     loop {
-        let ok = (0..n).all(|v| a.vertex_colour(v) == b.vertex_colour(perm[v]))
-            && (0..n).all(|u| {
-                (0..n).all(|v| u == v || a.edge_colour(u, v) == b.edge_colour(perm[u], perm[v]))
-            });
-        if ok {
-            return true;
-        }
-        // Next permutation in lexicographic order.
+        out.push(perm.clone());
         let Some(i) = (0..n.saturating_sub(1))
             .rev()
             .find(|&i| perm[i] < perm[i + 1])
         else {
-            return false;
+            return out;
         };
         let j = (i + 1..n)
             .rev()
@@ -67,30 +57,26 @@ fn brute_isomorphic(a: &ColouredGraph, b: &ColouredGraph) -> bool {
     }
 }
 
+/// Whether `perm` maps `a` onto `b` with colours kept.
+fn maps_onto(a: &ColouredGraph, b: &ColouredGraph, perm: &[usize]) -> bool {
+    let n = a.order();
+    (0..n).all(|v| a.vertex_colour(v) == b.vertex_colour(perm[v]))
+        && (0..n).all(|u| {
+            (0..n).all(|v| u == v || a.edge_colour(u, v) == b.edge_colour(perm[u], perm[v]))
+        })
+}
+
+/// Isomorphism by trying every permutation.
+fn brute_isomorphic(a: &ColouredGraph, b: &ColouredGraph) -> bool {
+    a.order() == b.order() && permutations(a.order()).iter().any(|p| maps_onto(a, b, p))
+}
+
 /// Number of automorphisms by brute force.
 fn brute_group_order(a: &ColouredGraph) -> usize {
-    let n = a.order();
-    let mut perm: Vec<usize> = (0..n).collect();
-    let mut count = 0;
-    loop {
-        let ok = (0..n).all(|v| a.vertex_colour(v) == a.vertex_colour(perm[v]))
-            && (0..n).all(|u| {
-                (0..n).all(|v| u == v || a.edge_colour(u, v) == a.edge_colour(perm[u], perm[v]))
-            });
-        count += ok as usize;
-        let Some(i) = (0..n.saturating_sub(1))
-            .rev()
-            .find(|&i| perm[i] < perm[i + 1])
-        else {
-            return count;
-        };
-        let j = (i + 1..n)
-            .rev()
-            .find(|&j| perm[j] > perm[i])
-            .expect("exists");
-        perm.swap(i, j);
-        perm[i + 1..].reverse();
-    }
+    permutations(a.order())
+        .iter()
+        .filter(|p| maps_onto(a, a, p))
+        .count()
 }
 
 proptest! {
