@@ -57,6 +57,10 @@ pub enum SolveError {
         /// SOC index.
         soc: usize,
     },
+    /// Two different joints coincide at every precision position: their links overlap
+    /// (e.g. the same Burmester dyad chosen twice), so this is no mechanism of the topology.
+    #[error("joints {0} and {1} coincide at every position")]
+    CoincidentJoints(String, String),
 }
 
 /// Where each SOC finds its chosen values in the variable vector.
@@ -84,6 +88,8 @@ pub struct ChainSolver {
     initial_rotations: Vec<Option<Vec<f64>>>,
     positions: usize,
     tol: Tolerance,
+    /// Joint nodes with their names, for the coincidence check.
+    joints: Vec<(usize, String)>,
 }
 
 impl ChainSolver {
@@ -191,6 +197,13 @@ impl ChainSolver {
             initial_rotations,
             positions: n,
             tol: Tolerance::default(),
+            joints: model
+                .nodes
+                .iter()
+                .enumerate()
+                .filter(|(_, nd)| matches!(nd.kind, NodeKind::Joint { .. }))
+                .map(|(i, nd)| (i, nd.name.clone()))
+                .collect(),
         }
     }
 
@@ -401,11 +414,24 @@ impl ChainSolver {
                 return Err(SolveError::NotFinite { soc: si });
             }
         }
+        let positions: Vec<Vec<Complex>> = pos
+            .into_iter()
+            .map(|p| p.expect("a feasible decomposition determines every node"))
+            .collect();
+        let scale = positions
+            .iter()
+            .flatten()
+            .map(|c| c.norm())
+            .fold(1.0, f64::max);
+        for (x, (a, na)) in self.joints.iter().enumerate() {
+            for (b, nb) in &self.joints[x + 1..] {
+                if (0..n).all(|j| (positions[*a][j] - positions[*b][j]).norm() <= 1e-9 * scale) {
+                    return Err(SolveError::CoincidentJoints(na.clone(), nb.clone()));
+                }
+            }
+        }
         Ok(SizedMechanism {
-            positions: pos
-                .into_iter()
-                .map(|p| p.expect("a feasible decomposition determines every node"))
-                .collect(),
+            positions,
             rotations: rot
                 .into_iter()
                 .map(|r| r.expect("a feasible decomposition determines every rotation"))

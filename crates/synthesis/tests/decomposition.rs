@@ -482,3 +482,43 @@ fn watt_and_stephenson_six_bar_decompositions_checked_by_hand() {
         d.reason
     );
 }
+
+/// Five precision positions through the whole pipeline: both dyads of the four-bar are
+/// Burmester modules (four pairs each); the original V1 linkage (pivots (0, 0) and (4, 0))
+/// is among the solutions, and no solution uses the same Burmester pair twice (that makes
+/// two coincident dyads, which the chain solver rejects).
+#[test]
+fn five_position_four_bar_finds_the_v1_pivots() {
+    let p = parse(
+        include_str!("fixtures/fourbar-v1-five-positions.toml"),
+        "v1-5.toml",
+    )
+    .unwrap()
+    .0;
+    let occ = occurrences(&p);
+    assert_eq!(occ.len(), 1);
+    let best = decompose(&p, &occ[0]).best.unwrap();
+    assert!(
+        best.socs
+            .iter()
+            .all(|s| s.choice.module == Module::Burmester5)
+    );
+    let alt = linksyn_synthesis::pipeline::process(&p, &occ[0], 1);
+    assert_eq!(alt.status, "sized");
+    let pivot = |s: &linksyn_synthesis::results::Solution, n: &str| {
+        let q = s.nodes.iter().find(|x| x.name == n).unwrap().positions[0];
+        Complex::new(q[0], q[1])
+    };
+    let original = alt.solutions.iter().any(|s| {
+        let (a, b) = (pivot(s, "P2"), pivot(s, "P3"));
+        let o = [Complex::new(0.0, 0.0), Complex::new(4.0, 0.0)];
+        ((a - o[0]).norm() < 1e-6 && (b - o[1]).norm() < 1e-6)
+            || ((a - o[1]).norm() < 1e-6 && (b - o[0]).norm() < 1e-6)
+    });
+    assert!(original, "the V1 pivots are among the solutions");
+    assert!(
+        alt.solutions
+            .iter()
+            .all(|s| (pivot(s, "P2") - pivot(s, "P3")).norm() > 1e-6)
+    );
+}
