@@ -9,7 +9,7 @@ use rayon::prelude::*;
 
 use crate::decomposition::{DecompositionOutcome, decompose, variables_of};
 use crate::initial_graph::InitialGraph;
-use crate::motion::MotionFindings;
+use crate::motion::{MotionFindings, input_joint};
 use crate::nodes::{NodeKind, NodeModel};
 use crate::number_synthesis::{Occurrence, SearchSettings, search};
 use crate::problem::{BodyRole, Problem};
@@ -217,7 +217,7 @@ pub fn solution_out(
         bodies,
         nodes,
         joints,
-        input: input_out(problem, occurrence, s),
+        input: input_out(problem, occurrence, model, s),
         branches: s.branches.clone(),
         variables: variable_names
             .iter()
@@ -235,17 +235,19 @@ pub fn solution_out(
 /// The input joint's angles: rotation of its second body relative to its first, degrees,
 /// from position 0, unwrapped position by position (the smallest turn between consecutive
 /// positions; the motion analysis refines this along the continuous motion).
-fn input_out(problem: &Problem, occurrence: &Occurrence, s: &SizedSolution) -> InputOut {
-    let Some(joint) = problem.input_joints().first().copied() else {
+fn input_out(
+    problem: &Problem,
+    occurrence: &Occurrence,
+    model: &NodeModel,
+    s: &SizedSolution,
+) -> InputOut {
+    let Some(joint) = input_joint(problem, occurrence, model) else {
         return InputOut {
             joint: String::new(),
             angles_deg: Vec::new(),
         };
     };
-    let (va, vb) = (
-        occurrence.vertex(joint.bodies[0]).expect("body"),
-        occurrence.vertex(joint.bodies[1]).expect("body"),
-    );
+    let (va, vb) = (joint.body_a, joint.body_b);
     let rel: Vec<f64> = (0..problem.precision_positions)
         .map(|j| s.mechanism.rotations[vb][j] - s.mechanism.rotations[va][j])
         .collect();
@@ -255,7 +257,7 @@ fn input_out(problem: &Problem, occurrence: &Occurrence, s: &SizedSolution) -> I
         angles.push(angles[j - 1] + step);
     }
     InputOut {
-        joint: joint.name.clone(),
+        joint: model.nodes[joint.node].name.clone(),
         angles_deg: angles.iter().map(|a| a.to_degrees()).collect(),
     }
 }

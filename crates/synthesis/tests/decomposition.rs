@@ -521,4 +521,26 @@ fn five_position_four_bar_finds_the_v1_pivots() {
             .iter()
             .all(|s| (pivot(s, "P2") - pivot(s, "P3")).norm() > 1e-6)
     );
+    // The best is the V1 crank-rocker itself: no violation, no defect, and driven at its
+    // first ground joint (the problem names no input) the crank turns by the vectors file's
+    // crank angles 30, 60, 100, 140, 190 less the first.
+    let best = &alt.solutions[0];
+    assert_eq!(
+        (
+            best.violations.min_length,
+            best.violations.transmission,
+            best.violations.space
+        ),
+        (0.0, 0.0, 0.0)
+    );
+    assert!(best.defects.is_empty(), "{:?}", best.defects);
+    assert_eq!(best.input.joint, "P2");
+    for (got, want) in best
+        .input
+        .angles_deg
+        .iter()
+        .zip([0.0, 30.0, 70.0, 110.0, 160.0])
+    {
+        assert!((got - want).abs() < 1e-6, "{:?}", best.input.angles_deg);
+    }
 }

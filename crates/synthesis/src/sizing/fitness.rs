@@ -89,8 +89,8 @@ impl FitnessModel {
         let ground = problem.ground().id;
         let bodies: Vec<Vec<usize>> = model.bodies.iter().map(|(_, n)| n.clone()).collect();
         let is_joint = |i: usize| matches!(model.nodes[i].kind, NodeKind::Joint { .. });
-        let input_links: Vec<u32> = problem.input_joints().iter().map(|j| j.bodies[1]).collect();
-        let on_input_link = |i: usize| input_links.iter().any(|&b| model.nodes[i].is_on(b));
+        let driven = crate::motion::input_node(problem, model).map(|(_, _, b)| b);
+        let on_input_link = |i: usize| driven.is_some_and(|b| model.nodes[i].is_on(b));
         let transmission = decomposition
             .socs
             .iter()
