@@ -5,7 +5,7 @@ use std::time::Instant;
 
 use anyhow::bail;
 use clap::Args;
-use linksyn_topology::atlas::AtlasSummary;
+use linksyn_topology::atlas::{AtlasSummary, NAMED_ATLASES, named_atlas};
 use linksyn_topology::{ChainSpec, JointTyping, chains, graph6, mechanisms};
 
 use crate::output::write_atomic;
@@ -16,8 +16,12 @@ const MAX_SVG_ITEMS: usize = 5000;
 #[derive(Args, Debug)]
 pub struct AtlasArgs {
     /// Degrees of freedom F of the chains.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, conflicts_with = "atlas")]
     dof: u32,
+    /// A named atlas instead of --dof: RigidOneDofR, RigidTwoDofR, RigidThreeDofR,
+    /// RigidOneDofRP, RigidTwoDofRP (the RP ones need --prismatic K).
+    #[arg(long, value_name = "NAME")]
+    atlas: Option<String>,
     /// Number of links N (the joints follow: J = (3(N-1) - F)/2).
     #[arg(long)]
     links: usize,
@@ -46,8 +50,30 @@ pub struct AtlasArgs {
 }
 
 pub fn run(args: &AtlasArgs) -> anyhow::Result<()> {
+    let dof = match &args.atlas {
+        None => args.dof,
+        Some(name) => {
+            let Some((dof, types)) = named_atlas(name) else {
+                let names: Vec<&str> = NAMED_ATLASES.iter().map(|a| a.0).collect();
+                bail!(
+                    "unknown atlas {name:?}; the named atlases are {}",
+                    names.join(", ")
+                );
+            };
+            let prismatic = types.contains(&linksyn_topology::JointType::Prismatic);
+            if prismatic && args.prismatic == 0 {
+                bail!(
+                    "{name} assigns prismatic joints: give --prismatic K, the most prismatic joints per mechanism"
+                );
+            }
+            if !prismatic && args.prismatic > 0 {
+                bail!("{name} has revolute joints only: drop --prismatic, or use the RP atlas");
+            }
+            dof
+        }
+    };
     let spec = ChainSpec {
-        dof: args.dof,
+        dof,
         links: args.links,
         fractionated: args.fractionated,
         planar_only: args.planar,

@@ -298,3 +298,31 @@ fn too_large_searches_are_refused_with_the_estimate() {
             .success()
     );
 }
+
+/// Named atlases: RigidOneDofR is the 1-DOF revolute atlas; the RP one needs --prismatic.
+#[test]
+fn named_atlases() {
+    let out = linksyn(&["atlas", "--atlas", "RigidOneDofR", "--links", "8", "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(
+        (v["dof"].as_u64(), v["mechanisms"].as_u64()),
+        (Some(1), Some(71))
+    );
+    let rp = linksyn(&[
+        "atlas",
+        "--atlas",
+        "RigidOneDofRP",
+        "--links",
+        "4",
+        "--prismatic",
+        "2",
+        "--json",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&rp.stdout).unwrap();
+    assert_eq!(v["mechanisms"], 7, "RRRR 1 + one slider 2 + two sliders 4");
+    let bad = linksyn(&["atlas", "--atlas", "RigidOneDofRP", "--links", "4"]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--prismatic"));
+    let unknown = linksyn(&["atlas", "--atlas", "RigidOneDoffR", "--links", "4"]);
+    assert!(String::from_utf8_lossy(&unknown.stderr).contains("the named atlases are"));
+}

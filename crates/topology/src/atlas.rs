@@ -52,6 +52,34 @@ pub struct ChainSpec {
 /// synthesis (12-link 1-DOF chains: 6856; 14: hundreds of thousands).
 pub const MAX_ATLAS_LINKS: usize = 16;
 
+/// The named atlases: name, DOF, joint types; all with rigid links. The paper's atlas
+/// RigidOneDofR (section 3.1.3) "is composed of single-DOF mechanisms with four, six, or
+/// eight rigid links, and joints of the revolute type"; here the link count is chosen
+/// separately and the others follow the same naming.
+pub const NAMED_ATLASES: &[(&str, u32, &[JointType])] = &[
+    ("RigidOneDofR", 1, &[JointType::Revolute]),
+    ("RigidTwoDofR", 2, &[JointType::Revolute]),
+    ("RigidThreeDofR", 3, &[JointType::Revolute]),
+    (
+        "RigidOneDofRP",
+        1,
+        &[JointType::Revolute, JointType::Prismatic],
+    ),
+    (
+        "RigidTwoDofRP",
+        2,
+        &[JointType::Revolute, JointType::Prismatic],
+    ),
+];
+
+/// The DOF and joint types of a named atlas.
+pub fn named_atlas(name: &str) -> Option<(u32, &'static [JointType])> {
+    NAMED_ATLASES
+        .iter()
+        .find(|(n, _, _)| *n == name)
+        .map(|&(_, dof, types)| (dof, types))
+}
+
 /// Why an atlas request cannot be served.
 #[derive(Debug, thiserror::Error, PartialEq, Eq)]
 pub enum AtlasError {

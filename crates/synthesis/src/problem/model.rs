@@ -160,22 +160,8 @@ pub struct AtlasSettings {
     pub joint_types: Vec<JointType>,
 }
 
-/// The named atlases the file may ask for: name, DOF, joint types. All have rigid links.
-pub const NAMED_ATLASES: &[(&str, u32, &[JointType])] = &[
-    ("RigidOneDofR", 1, &[JointType::Revolute]),
-    ("RigidTwoDofR", 2, &[JointType::Revolute]),
-    ("RigidThreeDofR", 3, &[JointType::Revolute]),
-    (
-        "RigidOneDofRP",
-        1,
-        &[JointType::Revolute, JointType::Prismatic],
-    ),
-    (
-        "RigidTwoDofRP",
-        2,
-        &[JointType::Revolute, JointType::Prismatic],
-    ),
-];
+/// The named atlases the file may ask for (defined with the atlas, in the topology crate).
+pub use linksyn_topology::atlas::NAMED_ATLASES;
 
 /// Constraints of the number synthesis beyond the degree and distance bounds.
 #[derive(Clone, Debug, PartialEq)]
