@@ -1,8 +1,8 @@
 //! The nodes of a mechanism: its joints and guided points, named as in `results.json`.
 //!
 //! Every joint is a node: a prescribed joint keeps its name from the problem file ("E4"), a
-//! synthesized joint to the ground is the pivot "P<k>" of link k, any other joint between
-//! links a < b is "J<a>_<b>". Every guided body adds its guided point ("N1") as a node of
+//! synthesized joint to the ground is the pivot `P<k>` of link k, any other joint between
+//! links a < b is `J<a>_<b>`. Every guided body adds its guided point ("N1") as a node of
 //! its own, even where it would coincide with a joint. A body's nodes are its joints and,
 //! for a guided body, its guided point.
 

@@ -199,7 +199,7 @@ impl TypeMatrix {
         e
     }
 
-    /// The entry T[i][j]: link code on the diagonal, joint code (0 for none) off it.
+    /// The entry `T[i][j]`: link code on the diagonal, joint code (0 for none) off it.
     pub fn entry(&self, i: usize, j: usize) -> u8 {
         if i == j {
             self.links[i].code()
