@@ -34,6 +34,10 @@ pub struct ExportArgs {
     /// The problem file (for drawings: the allowed space and the prescribed poses).
     #[arg(long)]
     problem: Option<PathBuf>,
+    /// Draw the continuous trajectories of the motion (as the paper's Fig. 13) instead of
+    /// the mechanism at one position, for --svg and --png.
+    #[arg(long)]
+    trajectories: bool,
 }
 
 pub fn run(args: &ExportArgs) -> anyhow::Result<()> {
@@ -64,7 +68,11 @@ pub fn run(args: &ExportArgs) -> anyhow::Result<()> {
             );
         };
         let problem = load_problem(problem_path)?;
-        let svg = linksyn_report::mechanism_svg(&problem, sol, args.position);
+        let svg = if args.trajectories {
+            linksyn_report::trajectories_svg(&problem, sol)
+        } else {
+            linksyn_report::mechanism_svg(&problem, sol, args.position)
+        };
         if let Some(path) = &args.svg {
             write_atomic(path, svg.as_bytes())?;
             eprintln!("wrote {}", path.display());
