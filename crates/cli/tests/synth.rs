@@ -578,6 +578,24 @@ fn simulate_and_export_a_solution() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let d = std::fs::read_to_string(&dxf).unwrap();
     assert!(d.contains("CIRCLE") && d.contains("LINE") && d.trim_end().ends_with("EOF"));
+    // PNG of the continuous trajectories, with the bundled font.
+    let png = dir.join("t.png");
+    let o = Command::new(env!("CARGO_BIN_EXE_linksyn"))
+        .args([
+            "export",
+            path.to_str().unwrap(),
+            "--alternative",
+            &id,
+            "--trajectories",
+            "--png",
+            png.to_str().unwrap(),
+        ])
+        .arg("--problem")
+        .arg(example("flap-tab.toml"))
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(&std::fs::read(&png).unwrap()[..8], b"\x89PNG\r\n\x1a\n");
     // Errors: an unknown alternative.
     let o = Command::new(env!("CARGO_BIN_EXE_linksyn"))
         .args(["simulate", path.to_str().unwrap(), "--alternative", "9999"])
