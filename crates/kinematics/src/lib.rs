@@ -19,6 +19,10 @@
 //! Nonlinear modules return an [`Outcome`] with every real solution and the rejected
 //! (trivial) roots; failures are typed [`ModuleError`]s, never NaN. Thresholds follow
 //! [`Tolerance`].
+//!
+//! [`position`] is the other half: position analysis of a whole linkage (closed forms for
+//! a crank followed by RRR dyads, Newton continuation otherwise), the motion through the
+//! precision positions, branch, order and dead-point defects, and transmission angles.
 
 mod compat;
 pub mod complex;
