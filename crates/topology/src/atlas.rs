@@ -48,9 +48,11 @@ pub struct ChainSpec {
     pub planar_only: bool,
 }
 
-/// Largest link count the atlas accepts: beyond it the counts grow past what is useful for
-/// synthesis (12-link 1-DOF chains: 6856; 14: hundreds of thousands).
-pub const MAX_ATLAS_LINKS: usize = 16;
+/// Largest link count the atlas accepts. The 1-DOF counts grow about 46-fold every two
+/// links (230, 6856, 318 162 chains for 10, 12, 14 links; 14 takes 18 s and 3.3 GB with
+/// its 4.3 million mechanisms), so 16 links would be some 15 million chains and 200
+/// million mechanisms, past this machine's memory.
+pub const MAX_ATLAS_LINKS: usize = 14;
 
 /// The named atlases: name, DOF, joint types; all with rigid links. The paper's atlas
 /// RigidOneDofR (section 3.1.3) "is composed of single-DOF mechanisms with four, six, or
@@ -102,7 +104,7 @@ pub enum AtlasError {
     },
     /// Beyond the supported size.
     #[error(
-        "{links} links is more than the atlas supports ({max}); the enumeration would not finish in useful time"
+        "{links} links is more than the atlas supports ({max}): the counts grow about 46-fold every two links (318 162 one-DOF chains and 4.3 million mechanisms at 14 links), so {links} links would not finish in useful time or memory"
     )]
     TooManyLinks {
         /// Links asked for.
