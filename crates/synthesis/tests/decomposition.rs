@@ -544,3 +544,70 @@ fn five_position_four_bar_finds_the_v1_pivots() {
         assert!((got - want).abs() < 1e-6, "{:?}", best.input.angles_deg);
     }
 }
+
+/// Numerical trouble in the pipeline: degenerate variable values (a link that does not turn,
+/// a new pivot on a prescribed node, zero and extreme values) give "no solution" for that
+/// individual, never NaN or infinity: the chain solver errs or returns finite positions,
+/// and the sizing objective is always finite.
+#[test]
+fn degenerate_individuals_give_no_solution_never_nan() {
+    use linksyn_synthesis::optimize::Objective;
+    use linksyn_synthesis::sizing::{FitnessModel, SizingObjective};
+    let p = load("flap-tab.toml");
+    let eq5: Vec<(u32, u32)> = vec![
+        (0, 3),
+        (0, 5),
+        (1, 5),
+        (1, 7),
+        (1, 8),
+        (2, 3),
+        (2, 7),
+        (2, 8),
+        (3, 6),
+        (5, 6),
+    ];
+    let o = occurrences(&p)
+        .into_iter()
+        .find(|o| o.edges() == eq5)
+        .unwrap();
+    let d = decompose(&p, &o).best.unwrap();
+    let vars = variables_of(&p, &d);
+    let solver = ChainSolver::new(&p, &o, &d);
+    let model = NodeModel::new(&p, &o);
+    let fitness = FitnessModel::new(&p, &model, &d);
+    let objective = SizingObjective::new(&p, &solver, &fitness, vec![0; d.socs.len()]);
+    let n1 = [20.0481, 2.5553];
+    let mut cases: Vec<Vec<f64>> = vec![
+        vec![0.0; vars.len()],
+        vars.iter().map(|v| v.lower).collect(),
+        vars.iter().map(|v| v.upper).collect(),
+    ];
+    // Every rotation zero but the pivot inside the box; the pivot on N1; rotations equal.
+    let mid: Vec<f64> = vars.iter().map(|v| (v.lower + v.upper) / 2.0).collect();
+    let mut on_n1 = mid.clone();
+    let mut zero_rot = mid.clone();
+    let mut equal = mid.clone();
+    for (i, v) in vars.iter().enumerate() {
+        match v.name.as_str() {
+            "P5.x" => on_n1[i] = n1[0],
+            "P5.y" => on_n1[i] = n1[1],
+            _ => {
+                zero_rot[i] = 0.0;
+                equal[i] = 0.3;
+            }
+        }
+    }
+    cases.extend([on_n1, zero_rot, equal]);
+    for x in &cases {
+        if let Ok(m) = solver.solve(x, &vec![0; d.socs.len()]) {
+            assert!(
+                m.positions
+                    .iter()
+                    .flatten()
+                    .all(|c| c.re.is_finite() && c.im.is_finite())
+            );
+        }
+        let f = objective.evaluate(x);
+        assert!(f.is_finite(), "fitness {f} for {x:?}");
+    }
+}
