@@ -47,6 +47,15 @@ fn flap_tab_results() -> &'static Value {
 
 type P = (f64, f64);
 
+/// A JSON array of strings (node names).
+fn strs(v: &Value) -> Vec<&str> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|n| n.as_str().unwrap())
+        .collect()
+}
+
 fn pt(v: &Value) -> P {
     (v[0].as_f64().unwrap(), v[1].as_f64().unwrap())
 }
@@ -212,12 +221,7 @@ fn check_solution(task: &Task, alt: &Value, s: &Value, l_min: f64) -> Result<(),
     let mut rotation_of: std::collections::HashMap<u32, Vec<f64>> = Default::default();
     for b in s["bodies"].as_array().unwrap() {
         let id = b["id"].as_u64().unwrap() as u32;
-        let names: Vec<&str> = b["nodes"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|n| n.as_str().unwrap())
-            .collect();
+        let names: Vec<&str> = strs(&b["nodes"]);
         if names.len() < 2 {
             return Err(format!("body {id} lists fewer than two nodes"));
         }
@@ -290,12 +294,7 @@ fn check_solution(task: &Task, alt: &Value, s: &Value, l_min: f64) -> Result<(),
     let mut q_l = 0.0;
     let mut size = 0.0;
     for b in s["bodies"].as_array().unwrap() {
-        let names: Vec<&str> = b["nodes"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|n| n.as_str().unwrap())
-            .collect();
+        let names: Vec<&str> = strs(&b["nodes"]);
         for (i, a) in names.iter().enumerate() {
             for c in &names[i + 1..] {
                 q_l += (l_min - norm(sub(nodes[c][0], nodes[a][0]))).max(0.0);
@@ -315,17 +314,13 @@ fn check_solution(task: &Task, alt: &Value, s: &Value, l_min: f64) -> Result<(),
                 .map(|p| outer(&task.polygon, *p))
         })
         .fold(0.0, f64::max);
-    let input_nodes: Vec<&str> = s["bodies"]
+    let input_body = s["bodies"]
         .as_array()
         .unwrap()
         .iter()
         .find(|b| b["id"] == task.input_body)
-        .unwrap()["nodes"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|n| n.as_str().unwrap())
-        .collect();
+        .unwrap();
+    let input_nodes: Vec<&str> = strs(&input_body["nodes"]);
     let joints: Vec<&str> = s["joints"]
         .as_array()
         .unwrap()
@@ -335,12 +330,7 @@ fn check_solution(task: &Task, alt: &Value, s: &Value, l_min: f64) -> Result<(),
     let mut q_t = 0.0;
     let pi = std::f64::consts::PI;
     for soc in alt["socs"].as_array().unwrap() {
-        let ns: Vec<&str> = soc["nodes"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|n| n.as_str().unwrap())
-            .collect();
+        let ns: Vec<&str> = strs(&soc["nodes"]);
         for w in ns.windows(3) {
             if !joints.contains(&w[1]) || input_nodes.contains(&w[1]) {
                 continue;

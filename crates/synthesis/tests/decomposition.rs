@@ -17,6 +17,31 @@ fn load(name: &str) -> Problem {
     parse(&text, name).unwrap().0
 }
 
+/// The paper's eq. (5) eight-bar, as edges between link ids.
+const EQ5: [(u32, u32); 10] = [
+    (0, 3),
+    (0, 5),
+    (1, 5),
+    (1, 7),
+    (1, 8),
+    (2, 3),
+    (2, 7),
+    (2, 8),
+    (3, 6),
+    (5, 6),
+];
+
+/// A seeded stream of uniform numbers in [0, 1) (a 64-bit LCG: reproducible, no crate).
+fn uniform(seed: u64) -> impl FnMut() -> f64 {
+    let mut state = seed;
+    move || {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
 fn occurrences(p: &Problem) -> Vec<Occurrence> {
     let ini = InitialGraph::new(p);
     search(&ini, &SearchSettings::from_problem(p))
@@ -40,18 +65,7 @@ fn flap_tab_decompositions_follow_the_paper() {
         );
         assert!(d.reason.as_deref().unwrap().contains("no decomposition"));
     }
-    let eq5: Vec<(u32, u32)> = vec![
-        (0, 3),
-        (0, 5),
-        (1, 5),
-        (1, 7),
-        (1, 8),
-        (2, 3),
-        (2, 7),
-        (2, 8),
-        (3, 6),
-        (5, 6),
-    ];
+    let eq5: Vec<(u32, u32)> = EQ5.to_vec();
     let o = occ
         .iter()
         .find(|o| o.edges() == eq5)
@@ -252,13 +266,7 @@ max_links = 4
 #[test]
 fn solved_flap_tab_mechanisms_are_rigid_and_meet_the_task() {
     let p = load("flap-tab.toml");
-    let mut state = 12345u64;
-    let mut rnd = move || {
-        state = state
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rnd = uniform(12345);
     let mut solved = 0;
     for o in occurrences(&p) {
         let Some(best) = decompose(&p, &o).best else {
@@ -338,13 +346,7 @@ fn every_decomposable_flap_tab_topology_round_trips_through_forward_kinematics()
     use linksyn_synthesis::decomposition::VariableKind;
     use linksyn_synthesis::problem::BodyRole;
     let p = load("flap-tab.toml");
-    let mut state = 777u64;
-    let mut rnd = move || {
-        state = state
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rnd = uniform(777);
     let mut checked = 0;
     for o in occurrences(&p) {
         let Some(best) = decompose(&p, &o).best else {
@@ -554,18 +556,7 @@ fn degenerate_individuals_give_no_solution_never_nan() {
     use linksyn_synthesis::optimize::Objective;
     use linksyn_synthesis::sizing::{FitnessModel, SizingObjective};
     let p = load("flap-tab.toml");
-    let eq5: Vec<(u32, u32)> = vec![
-        (0, 3),
-        (0, 5),
-        (1, 5),
-        (1, 7),
-        (1, 8),
-        (2, 3),
-        (2, 7),
-        (2, 8),
-        (3, 6),
-        (5, 6),
-    ];
+    let eq5: Vec<(u32, u32)> = EQ5.to_vec();
     let o = occurrences(&p)
         .into_iter()
         .find(|o| o.edges() == eq5)
