@@ -12,10 +12,10 @@ use linksyn_kinematics::{
     solve_soc,
 };
 
-use crate::decomposition::{Decomposition, Module, VariableKind, variables_of};
+use crate::decomposition::{Decomposition, Module, Variable, VariableKind};
+use crate::initial_state::InitialState;
 use crate::nodes::{NodeKind, NodeModel};
 use crate::number_synthesis::Occurrence;
-use crate::problem::{BodyRole, Problem};
 
 /// A sized mechanism: positions of every node at every precision position, rotations of
 /// every link.
@@ -93,66 +93,19 @@ pub struct ChainSolver {
 }
 
 impl ChainSolver {
-    /// Prepares the decomposition of `occurrence` for solving.
-    pub fn new(problem: &Problem, occurrence: &Occurrence, decomposition: &Decomposition) -> Self {
-        let model = NodeModel::new(problem, occurrence);
-        let n = problem.precision_positions;
-        let ground_id = problem.ground().id;
-        let nv = occurrence.links();
-        let mut initial_rotations: Vec<Option<Vec<f64>>> = vec![None; nv];
-        for (v, rot) in initial_rotations.iter_mut().enumerate() {
-            let id = occurrence.link_ids[v];
-            *rot = match problem.body(id).map(|b| &b.role) {
-                Some(BodyRole::Ground) => Some(vec![0.0; n]),
-                Some(BodyRole::Guided(t)) => t.rotations.clone(),
-                Some(BodyRole::Actuator { rotations }) => rotations.clone(),
-                _ => None,
-            };
-        }
-        let mut initial_positions = vec![None; model.nodes.len()];
-        let mut fixed_unplaced = vec![false; model.nodes.len()];
-        for (i, node) in model.nodes.iter().enumerate() {
-            match &node.kind {
-                NodeKind::GuidedPoint { body } => {
-                    let b = problem.body(*body).expect("guided body");
-                    initial_positions[i] = Some(
-                        problem
-                            .guided_positions(b)
-                            .iter()
-                            .map(|p| Complex::new(p[0], p[1]))
-                            .collect(),
-                    );
-                }
-                NodeKind::Joint { bodies, .. } => {
-                    let Some(r) = node.reference else {
-                        fixed_unplaced[i] = bodies.contains(&ground_id);
-                        continue;
-                    };
-                    let p0 = Complex::new(r[0], r[1]);
-                    if bodies.contains(&ground_id) {
-                        initial_positions[i] = Some(vec![p0; n]);
-                        continue;
-                    }
-                    // A prescribed joint on a body with prescribed motion follows the body.
-                    for &b in bodies {
-                        let body = problem.body(b).expect("body");
-                        if let (Some(task), Some(rot)) =
-                            (body.task(), body.task().and_then(|t| t.rotations.clone()))
-                        {
-                            let g: Vec<Complex> = task
-                                .positions()
-                                .iter()
-                                .map(|p| Complex::new(p[0], p[1]))
-                                .collect();
-                            initial_positions[i] =
-                                Some((0..n).map(|j| g[j] + (p0 - g[0]) * cis(rot[j])).collect());
-                            break;
-                        }
-                    }
-                }
-            }
-        }
-        let vars = variables_of(problem, decomposition);
+    /// Prepares the decomposition of `occurrence` for solving: `variables` are the
+    /// decomposition's (in the order of [`variables_of`](crate::decomposition::variables_of)),
+    /// `initial` what the problem fixes, `positions` the number of precision positions.
+    pub fn new(
+        occurrence: &Occurrence,
+        model: &NodeModel,
+        decomposition: &Decomposition,
+        variables: &[Variable],
+        initial: &InitialState,
+        positions: usize,
+    ) -> Self {
+        let n = positions;
+        let vars = variables;
         let mut slots: Vec<Slots> = decomposition
             .socs
             .iter()
@@ -192,9 +145,9 @@ impl ChainSolver {
             decomposition: decomposition.clone(),
             soc_vertices,
             slots,
-            initial_positions,
-            fixed_unplaced,
-            initial_rotations,
+            initial_positions: initial.positions.clone(),
+            fixed_unplaced: initial.fixed_unplaced.clone(),
+            initial_rotations: initial.rotations.clone(),
             positions: n,
             tol: Tolerance::default(),
             joints: model
@@ -252,7 +205,7 @@ impl ChainSolver {
     }
 
     /// Solves every SOC in order with the variable `values` (in the order of
-    /// [`variables_of`]) and the solution `branches` (one index per SOC).
+    /// [`variables_of`](crate::decomposition::variables_of)) and the solution `branches` (one index per SOC).
     pub fn solve(&self, values: &[f64], branches: &[usize]) -> Result<SizedMechanism, SolveError> {
         let n = self.positions;
         let mut pos: Vec<Option<Vec<Complex>>> = self.initial_positions.clone();

@@ -8,17 +8,21 @@
 //! Pipeline position: atlas → **problem → initial graph** → number synthesis → decomposition
 //! → sizing → motion → report.
 
+pub mod alternative;
 pub mod chain_solver;
 pub mod decomposition;
 pub mod initial_graph;
+pub mod initial_state;
 pub mod motion;
 pub mod nodes;
 pub mod number_synthesis;
 pub mod optimize;
 pub mod pipeline;
 pub mod problem;
+pub mod readback;
 pub mod results;
 pub mod sizing;
+pub mod watched;
 
 pub use initial_graph::InitialGraph;
 pub use problem::{Problem, ProblemError, Warning, load, parse};

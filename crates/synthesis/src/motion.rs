@@ -14,15 +14,12 @@
 
 use linksyn_kinematics::Complex;
 use linksyn_kinematics::position::{
-    BodyDef, Defect, InputJoint, Linkage, MotionReport, SimOptions, Target, simulate,
+    Defect, Linkage, MotionReport, SimOptions, Target, TransmissionJoint, simulate,
 };
 
-use crate::chain_solver::SizedMechanism;
-use crate::nodes::{NodeKind, NodeModel};
-use crate::number_synthesis::Occurrence;
-use crate::problem::{Problem, outer_distance};
+use crate::problem::outer_distance;
 use crate::results::Trajectories;
-use crate::sizing::fitness::TransmissionJoint;
+use crate::watched::soc_angle;
 
 /// What the motion analysis found for one solution.
 #[derive(Clone, Debug, PartialEq)]
@@ -48,66 +45,6 @@ pub struct MotionFindings {
 
 /// Degrees between samples of the motion.
 pub const SAMPLE_STEP_DEG: f64 = 2.0;
-
-/// The mechanism of a sized solution as a linkage for the position solver.
-pub fn linkage(problem: &Problem, occurrence: &Occurrence, model: &NodeModel) -> Option<Linkage> {
-    let ground = occurrence.vertex(problem.ground().id)?;
-    Some(Linkage {
-        bodies: model.bodies.iter().map(|(_, n)| BodyDef::new(n)).collect(),
-        nodes: model.nodes.len(),
-        ground,
-        input: input_joint(problem, occurrence, model)?,
-    })
-}
-
-/// The driven joint: the problem's (first) input joint, the rotation of its second body
-/// relative to its first; a problem without one is driven at its first joint on the ground
-/// (in node order), the moving link relative to the ground, so its motion can still be
-/// analysed and reported.
-pub fn input_joint(
-    problem: &Problem,
-    occurrence: &Occurrence,
-    model: &NodeModel,
-) -> Option<InputJoint> {
-    let (node, a, b) = input_node(problem, model)?;
-    Some(InputJoint {
-        node,
-        body_a: occurrence.vertex(a)?,
-        body_b: occurrence.vertex(b)?,
-    })
-}
-
-/// The driven joint as (node index, id of the body measured from, id of the driven body);
-/// see [`input_joint`].
-pub fn input_node(problem: &Problem, model: &NodeModel) -> Option<(usize, u32, u32)> {
-    if let Some(j) = problem.input_joints().first() {
-        return Some((model.index(&j.name)?, j.bodies[0], j.bodies[1]));
-    }
-    let ground_id = problem.ground().id;
-    model
-        .nodes
-        .iter()
-        .enumerate()
-        .find_map(|(i, n)| match &n.kind {
-            NodeKind::Joint { bodies, .. } if bodies.contains(&ground_id) => {
-                let other = if bodies[0] == ground_id {
-                    bodies[1]
-                } else {
-                    bodies[0]
-                };
-                Some((i, ground_id, other))
-            }
-            _ => None,
-        })
-}
-
-/// Input rotation (body b relative to body a) at each position, modulo a turn.
-fn relative_input(m: &SizedMechanism, linkage: &Linkage) -> Vec<f64> {
-    let (a, b) = (linkage.input.body_a, linkage.input.body_b);
-    (0..m.positions[0].len())
-        .map(|j| m.rotations[b][j] - m.rotations[a][j])
-        .collect()
-}
 
 /// Both unwrappings: turning on in the first step's direction, and smallest turns.
 fn unwrappings(rel: &[f64]) -> [Vec<f64>; 2] {
@@ -169,8 +106,7 @@ fn min_transmission(
         .iter()
         .flat_map(|t| {
             report.samples.iter().map(move |s| {
-                let (o, a, b) = (s.nodes[t.node], s.nodes[t.a], s.nodes[t.b]);
-                let psi = ((a - o) / (b - o)).arg().abs();
+                let psi = soc_angle(t, |k| s.nodes[k]).abs();
                 (psi.min(pi - psi), s.input, t.node)
             })
         })
@@ -195,38 +131,6 @@ pub struct MotionInput {
     pub joints: Vec<usize>,
     /// The allowed space, if any.
     pub polygon: Option<Vec<[f64; 2]>>,
-}
-
-/// The motion input of a sized mechanism of the pipeline.
-pub fn input_of(
-    problem: &Problem,
-    occurrence: &Occurrence,
-    model: &NodeModel,
-    watched: &[TransmissionJoint],
-    m: &SizedMechanism,
-) -> Option<MotionInput> {
-    let linkage = linkage(problem, occurrence, model)?;
-    Some(MotionInput {
-        input_rotation: relative_input(m, &linkage),
-        linkage,
-        positions: m.positions.clone(),
-        watched: watched.to_vec(),
-        joints: (0..model.nodes.len())
-            .filter(|&k| matches!(model.nodes[k].kind, NodeKind::Joint { .. }))
-            .collect(),
-        polygon: problem.allowed_space.clone(),
-    })
-}
-
-/// Drives a sized solution through its positions and reports what happens.
-pub fn analyse(
-    problem: &Problem,
-    occurrence: &Occurrence,
-    model: &NodeModel,
-    watched: &[TransmissionJoint],
-    m: &SizedMechanism,
-) -> Option<MotionFindings> {
-    analyse_input(&input_of(problem, occurrence, model, watched, m)?)
 }
 
 /// Drives a mechanism from position 0 through its precision positions in order.

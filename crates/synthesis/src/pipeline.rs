@@ -7,18 +7,11 @@
 
 use rayon::prelude::*;
 
-use crate::decomposition::{DecompositionOutcome, decompose, variables_of};
 use crate::initial_graph::InitialGraph;
-use crate::motion::{MotionFindings, input_joint};
-use crate::nodes::{NodeKind, NodeModel};
 use crate::number_synthesis::{Occurrence, SearchSettings, search};
-use crate::problem::{BodyRole, Problem};
-use crate::results::TransmissionAt;
-use crate::results::{
-    Alternative, BodyOut, InputOut, JointOut, NodeOut, Results, SCHEMA, SocSummary, Solution,
-    Violations,
-};
-use crate::sizing::{AlternativeSizing, SizedSolution, size_alternative};
+use crate::problem::Problem;
+use crate::results::{Alternative, Results, SCHEMA, SocSummary, Violations};
+use crate::sizing::{AlternativeSizing, size_alternative};
 use linksyn_topology::atlas::AtlasError;
 
 /// Status strings of the contract.
@@ -41,29 +34,29 @@ pub fn occurrences(
 
 /// Decomposes and sizes one occurrence, giving its `results.json` entry.
 pub fn process(problem: &Problem, occurrence: &Occurrence, seed: u64) -> Alternative {
-    let outcome = decompose(problem, occurrence);
     let edges = occurrence.edges().iter().map(|&(a, b)| [a, b]).collect();
-    let mut alt = Alternative {
+    let mut out = Alternative {
         id: occurrence.id,
         links: occurrence.links(),
         joints: occurrence.joints(),
         status: status::NOT_DECOMPOSABLE.into(),
         bounds: Violations::default(),
         solutions: Vec::new(),
-        reason: outcome.reason.clone(),
+        reason: None,
         edges,
         socs: Vec::new(),
         forced: Vec::new(),
         evaluations: 0,
     };
-    let DecompositionOutcome {
-        best: Some(decomposition),
-        ..
-    } = outcome
-    else {
-        return alt;
+    let alt = match crate::alternative::Alternative::decompose(problem, occurrence) {
+        Ok(alt) => alt,
+        Err(outcome) => {
+            out.reason = outcome.reason;
+            return out;
+        }
     };
-    alt.socs = decomposition
+    out.socs = alt
+        .decomposition
         .socs
         .iter()
         .map(|s| SocSummary {
@@ -73,55 +66,27 @@ pub fn process(problem: &Problem, occurrence: &Occurrence, seed: u64) -> Alterna
             module: s.choice.module.name().into(),
         })
         .collect();
-    let sizing: AlternativeSizing = size_alternative(problem, occurrence, &decomposition, seed);
-    alt.evaluations = sizing.evaluations;
-    alt.bounds = sizing.bounds;
+    let sizing: AlternativeSizing = size_alternative(&alt, seed);
+    out.evaluations = sizing.evaluations;
+    out.bounds = sizing.bounds;
     if sizing.solutions.is_empty() {
-        alt.status = status::NO_REAL_SOLUTION.into();
-        alt.reason = Some(format!(
+        out.status = status::NO_REAL_SOLUTION.into();
+        out.reason = Some(format!(
             "no variable values within the bounds gave a real solution in {} evaluations",
             sizing.evaluations
         ));
-        return alt;
+        return out;
     }
-    alt.status = status::SIZED.into();
-    alt.reason = None;
-    let model = NodeModel::new(problem, occurrence);
-    let names: Vec<String> = variables_of(problem, &decomposition)
-        .into_iter()
-        .map(|v| v.name)
-        .collect();
+    out.status = status::SIZED.into();
     // Sizing ranks defect-free solutions first: a defective one never ranks above them.
-    alt.solutions = sizing
+    out.solutions = sizing
         .solutions
         .iter()
         .enumerate()
-        .map(|(r, s)| {
-            let mut out = solution_out(problem, occurrence, &model, s, r + 1, &names);
-            apply_motion(&mut out, s.motion.clone());
-            out
-        })
+        .map(|(r, s)| alt.to_solution(s, r + 1))
         .collect();
-    alt.forced = forced_descriptions(&alt);
-    alt
-}
-
-/// Writes the motion analysis into a solution.
-fn apply_motion(s: &mut Solution, findings: Option<MotionFindings>) {
-    match findings {
-        Some(f) => {
-            s.input.angles_deg = f.input_angles.iter().map(|a| a.to_degrees()).collect();
-            s.defects = f.defects;
-            s.min_transmission_deg = f.min_transmission_deg;
-            s.min_transmission_at = f.min_transmission_at.map(|(input_deg, node)| TransmissionAt {
-                joint: s.nodes[node].name.clone(),
-                input_deg,
-            });
-            s.space_violation_continuous = Some(f.space_violation_continuous);
-            s.trajectories = Some(f.trajectories);
-        }
-        None => s.defects = vec!["the motion could not be analysed (no input joint, or the position solver refused the linkage)".into()],
-    }
+    out.forced = forced_descriptions(&out);
+    out
 }
 
 /// Words for the bounds: which constraint is forced and by how much.
@@ -147,119 +112,6 @@ fn forced_descriptions(alt: &Alternative) -> Vec<String> {
         ));
     }
     out
-}
-
-/// The role of a body in the contract's words.
-fn role(problem: &Problem, id: u32) -> (&'static str, Option<String>) {
-    match problem.body(id) {
-        None => ("synthesized", None),
-        Some(b) => (
-            match b.role {
-                BodyRole::Ground => "ground",
-                BodyRole::Guided(_) => "guided",
-                BodyRole::Actuator { .. } => "actuator",
-                BodyRole::Part => "prescribed",
-            },
-            Some(b.name.clone()),
-        ),
-    }
-}
-
-/// One solution as the contract describes it.
-pub fn solution_out(
-    problem: &Problem,
-    occurrence: &Occurrence,
-    model: &NodeModel,
-    s: &SizedSolution,
-    rank: usize,
-    variable_names: &[String],
-) -> Solution {
-    let m = &s.mechanism;
-    let bodies = model
-        .bodies
-        .iter()
-        .map(|(id, nodes)| {
-            let (role, name) = role(problem, *id);
-            BodyOut {
-                id: *id,
-                role: role.into(),
-                name,
-                nodes: nodes.iter().map(|&i| model.nodes[i].name.clone()).collect(),
-            }
-        })
-        .collect();
-    let nodes = model
-        .nodes
-        .iter()
-        .enumerate()
-        .map(|(i, n)| NodeOut {
-            name: n.name.clone(),
-            positions: m.positions[i].iter().map(|c| [c.re, c.im]).collect(),
-        })
-        .collect();
-    let joints = model
-        .nodes
-        .iter()
-        .filter_map(|n| match &n.kind {
-            NodeKind::Joint { bodies, kind, .. } => Some(JointOut {
-                node: n.name.clone(),
-                kind: kind.name().into(),
-                bodies: *bodies,
-            }),
-            NodeKind::GuidedPoint { .. } => None,
-        })
-        .collect();
-    Solution {
-        rank,
-        fitness: s.evaluation.fitness,
-        size: s.evaluation.size,
-        violations: s.evaluation.violations,
-        bodies,
-        nodes,
-        joints,
-        input: input_out(problem, occurrence, model, s),
-        branches: s.branches.clone(),
-        variables: variable_names
-            .iter()
-            .cloned()
-            .zip(s.values.iter().copied())
-            .collect(),
-        defects: Vec::new(),
-        min_transmission_deg: None,
-        min_transmission_at: None,
-        space_violation_continuous: None,
-        trajectories: None,
-    }
-}
-
-/// The input joint's angles: rotation of its second body relative to its first, degrees,
-/// from position 0, unwrapped position by position (the smallest turn between consecutive
-/// positions; the motion analysis refines this along the continuous motion).
-fn input_out(
-    problem: &Problem,
-    occurrence: &Occurrence,
-    model: &NodeModel,
-    s: &SizedSolution,
-) -> InputOut {
-    let Some(joint) = input_joint(problem, occurrence, model) else {
-        return InputOut {
-            joint: String::new(),
-            angles_deg: Vec::new(),
-        };
-    };
-    let (va, vb) = (joint.body_a, joint.body_b);
-    let rel: Vec<f64> = (0..problem.precision_positions)
-        .map(|j| s.mechanism.rotations[vb][j] - s.mechanism.rotations[va][j])
-        .collect();
-    let mut angles = vec![0.0];
-    for j in 1..rel.len() {
-        let step = linksyn_kinematics::wrap(rel[j] - rel[j - 1]);
-        angles.push(angles[j - 1] + step);
-    }
-    InputOut {
-        joint: model.nodes[joint.node].name.clone(),
-        angles_deg: angles.iter().map(|a| a.to_degrees()).collect(),
-    }
 }
 
 /// Orders alternatives as the contract asks, best solutions first: sized ones with a

@@ -146,6 +146,18 @@ pub struct Solution {
     pub trajectories: Option<Trajectories>,
 }
 
+impl Solution {
+    /// Index (in [`Solution::bodies`]) of the ground, if the solution has one.
+    pub fn ground_index(&self) -> Option<usize> {
+        self.bodies.iter().position(|b| b.role == "ground")
+    }
+
+    /// The ground body, if the solution has one.
+    pub fn ground(&self) -> Option<&BodyOut> {
+        self.ground_index().map(|i| &self.bodies[i])
+    }
+}
+
 /// A body of a solution.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct BodyOut {

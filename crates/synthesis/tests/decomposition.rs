@@ -2,7 +2,7 @@
 //! V1 four-bar of the vectors file, and round trips through a four-bar built by hand.
 
 use linksyn_kinematics::{Complex, cis};
-use linksyn_synthesis::chain_solver::ChainSolver;
+use linksyn_synthesis::alternative::Alternative;
 use linksyn_synthesis::decomposition::{Module, decompose, variables_of};
 use linksyn_synthesis::nodes::NodeModel;
 use linksyn_synthesis::number_synthesis::{Occurrence, SearchSettings, search};
@@ -112,7 +112,7 @@ fn v1_four_bar_is_recovered() {
         vars.iter().map(|v| v.name.as_str()).collect::<Vec<_>>(),
         vec!["P4.x", "P4.y"]
     );
-    let solver = ChainSolver::new(&p, &occ[0], &best);
+    let solver = Alternative::new(&p, &occ[0], NodeModel::new(&p, &occ[0]), best.clone());
     let m = solver.solve(&[4.0, 0.0], &[0, 0]).unwrap();
     let model = NodeModel::new(&p, &occ[0]);
     let at = |name: &str| m.positions[model.index(name).unwrap()][0];
@@ -242,7 +242,7 @@ max_links = 4
         let p = parse(&text, "round-trip.toml").unwrap().0;
         let occ = occurrences(&p);
         let best = decompose(&p, &occ[0]).best.unwrap();
-        let solver = ChainSolver::new(&p, &occ[0], &best);
+        let solver = Alternative::new(&p, &occ[0], NodeModel::new(&p, &occ[0]), best.clone());
         let m = solver.solve(&[fb.o4.re, fb.o4.im], &[0, 0]).unwrap();
         let model = NodeModel::new(&p, &occ[0]);
         for (j, (a, b, _)) in poses.iter().enumerate() {
@@ -273,7 +273,7 @@ fn solved_flap_tab_mechanisms_are_rigid_and_meet_the_task() {
             continue;
         };
         let vars = variables_of(&p, &best);
-        let solver = ChainSolver::new(&p, &o, &best);
+        let solver = Alternative::new(&p, &o, NodeModel::new(&p, &o), best.clone());
         let model = NodeModel::new(&p, &o);
         let mut found = false;
         for _ in 0..200 {
@@ -354,7 +354,7 @@ fn every_decomposable_flap_tab_topology_round_trips_through_forward_kinematics()
         };
         let model = NodeModel::new(&p, &o);
         let vars = variables_of(&p, &best);
-        let solver = ChainSolver::new(&p, &o, &best);
+        let solver = Alternative::new(&p, &o, NodeModel::new(&p, &o), best.clone());
         // A mechanism of this topology.
         let reference: Vec<Complex> = (0..500)
             .find_map(|_| {
@@ -369,7 +369,7 @@ fn every_decomposable_flap_tab_topology_round_trips_through_forward_kinematics()
             .iter()
             .map(|p| p[0])
             .collect();
-        let linkage = linksyn_synthesis::motion::linkage(&p, &o, &model).unwrap();
+        let linkage = solver.linkage.clone().unwrap();
         let fk = PositionSolver::new(&linkage, &reference, SolverOptions::default()).unwrap();
         let start = fk.reference_configuration();
         let Some(configs) = [(0.08, 0.16), (-0.08, -0.16), (0.04, 0.08), (-0.04, -0.08)]
@@ -409,7 +409,7 @@ fn every_decomposable_flap_tab_topology_round_trips_through_forward_kinematics()
                 }
             })
             .collect();
-        let s = ChainSolver::new(&q, &o, &d);
+        let s = Alternative::new(&q, &o, NodeModel::new(&q, &o), d.clone());
         let found = linksyn_synthesis::sizing::branch_combinations(&s.branch_counts(), None)
             .into_iter()
             .any(|b| {
@@ -554,7 +554,7 @@ fn five_position_four_bar_finds_the_v1_pivots() {
 #[test]
 fn degenerate_individuals_give_no_solution_never_nan() {
     use linksyn_synthesis::optimize::Objective;
-    use linksyn_synthesis::sizing::{FitnessModel, SizingObjective};
+    use linksyn_synthesis::sizing::SizingObjective;
     let p = load("flap-tab.toml");
     let eq5: Vec<(u32, u32)> = EQ5.to_vec();
     let o = occurrences(&p)
@@ -563,10 +563,8 @@ fn degenerate_individuals_give_no_solution_never_nan() {
         .unwrap();
     let d = decompose(&p, &o).best.unwrap();
     let vars = variables_of(&p, &d);
-    let solver = ChainSolver::new(&p, &o, &d);
-    let model = NodeModel::new(&p, &o);
-    let fitness = FitnessModel::new(&p, &model, &d);
-    let objective = SizingObjective::new(&p, &solver, &fitness, vec![0; d.socs.len()]);
+    let solver = Alternative::new(&p, &o, NodeModel::new(&p, &o), d.clone());
+    let objective = SizingObjective::new(&solver, vec![0; d.socs.len()]);
     let n1 = [20.0481, 2.5553];
     let mut cases: Vec<Vec<f64>> = vec![
         vec![0.0; vars.len()],

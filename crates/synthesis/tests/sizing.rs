@@ -2,9 +2,8 @@
 //! budget, and linksyn's default (DE + polish) reaches a fitness no worse than a random
 //! search of ten times the budget, on every decomposable alternative.
 
-use linksyn_synthesis::chain_solver::ChainSolver;
-use linksyn_synthesis::decomposition::{Decomposition, decompose};
-use linksyn_synthesis::nodes::NodeModel;
+use linksyn_synthesis::alternative::Alternative;
+use linksyn_synthesis::decomposition::decompose;
 use linksyn_synthesis::number_synthesis::Occurrence;
 use linksyn_synthesis::optimize::{
     DeSettings, GaSettings, Objective, PolishSettings, differential_evolution, genetic_algorithm,
@@ -12,9 +11,7 @@ use linksyn_synthesis::optimize::{
 };
 use linksyn_synthesis::pipeline::occurrences;
 use linksyn_synthesis::problem::{Optimizer, Problem};
-use linksyn_synthesis::sizing::{
-    FitnessModel, SizingObjective, derive_seed, ga_settings, size_alternative,
-};
+use linksyn_synthesis::sizing::{SizingObjective, derive_seed, ga_settings, size_alternative};
 
 fn flap_tab() -> Problem {
     let text = std::fs::read_to_string(concat!(
@@ -25,14 +22,15 @@ fn flap_tab() -> Problem {
     linksyn_synthesis::parse(&text, "flap-tab.toml").unwrap().0
 }
 
-fn decomposable(p: &Problem) -> Vec<(Occurrence, Decomposition)> {
+/// The decomposable occurrences.
+fn decomposable(p: &Problem) -> Vec<Occurrence> {
     occurrences(
         p,
         &linksyn_synthesis::number_synthesis::SearchSettings::from_problem(p),
     )
     .unwrap()
     .into_iter()
-    .filter_map(|o| decompose(p, &o).best.map(|d| (o, d)))
+    .filter(|o| decompose(p, o).best.is_some())
     .collect()
 }
 
@@ -46,11 +44,9 @@ fn ga_improves_on_random_sampling_of_the_same_budget() {
     let p = flap_tab();
     let mut better = 0;
     let mut cases = 0;
-    for (o, d) in decomposable(&p).iter().take(4) {
-        let solver = ChainSolver::new(&p, o, d);
-        let model = NodeModel::new(&p, o);
-        let fitness = FitnessModel::new(&p, &model, d);
-        let obj = SizingObjective::new(&p, &solver, &fitness, vec![0; d.socs.len()]);
+    for o in decomposable(&p).iter().take(4) {
+        let alt = Alternative::decompose(&p, o).expect("decomposable");
+        let obj = SizingObjective::new(&alt, vec![0; alt.decomposition.socs.len()]);
         let (mut ga, mut rs) = (Vec::new(), Vec::new());
         for seed in 1..=3 {
             let settings = ga_settings(&p, seed);
@@ -87,17 +83,16 @@ fn ga_improves_on_random_sampling_of_the_same_budget() {
 #[test]
 fn default_sizing_is_no_worse_than_ten_times_random_search() {
     let p = flap_tab();
-    for (o, d) in decomposable(&p) {
-        let sized = size_alternative(&p, &o, &d, p.sizing.seed);
+    for o in decomposable(&p) {
+        let alt = Alternative::decompose(&p, &o).expect("decomposable");
+        let sized = size_alternative(&alt, p.sizing.seed);
         let best = sized
             .solutions
             .iter()
             .map(|s| s.evaluation.fitness)
             .fold(f64::INFINITY, f64::min);
-        let solver = ChainSolver::new(&p, &o, &d);
-        let model = NodeModel::new(&p, &o);
-        let fitness = FitnessModel::new(&p, &model, &d);
-        let obj = SizingObjective::new(&p, &solver, &fitness, vec![0; d.socs.len()]);
+        let alt = Alternative::decompose(&p, &o).expect("decomposable");
+        let obj = SizingObjective::new(&alt, vec![0; alt.decomposition.socs.len()]);
         let budget = same_budget(&obj, &ga_settings(&p, 0));
         let random = random_search(&obj, 10 * budget, derive_seed(99, o.id, 0)).f;
         assert!(
@@ -118,11 +113,9 @@ fn optimiser_comparison() {
     let p = flap_tab();
     let (mut ga_wins, mut runs, mut ga_ok, mut de_ok) = (0, 0, 0, 0);
     let (mut ga_all, mut de_all, mut rs_all, mut rs10_all) = (vec![], vec![], vec![], vec![]);
-    for (o, d) in decomposable(&p) {
-        let solver = ChainSolver::new(&p, &o, &d);
-        let model = NodeModel::new(&p, &o);
-        let fitness = FitnessModel::new(&p, &model, &d);
-        let obj = SizingObjective::new(&p, &solver, &fitness, vec![0; d.socs.len()]);
+    for o in decomposable(&p) {
+        let alt = Alternative::decompose(&p, &o).expect("decomposable");
+        let obj = SizingObjective::new(&alt, vec![0; alt.decomposition.socs.len()]);
         for seed in 1..=5u64 {
             let settings = ga_settings(&p, seed);
             let budget = same_budget(&obj, &settings);

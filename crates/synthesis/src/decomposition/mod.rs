@@ -118,7 +118,7 @@ impl Knowledge {
 struct Topology<'a> {
     problem: &'a Problem,
     occurrence: &'a Occurrence,
-    model: NodeModel,
+    model: &'a NodeModel,
     /// Node index of the joint between vertices u and v.
     joint: Vec<Vec<Option<usize>>>,
     /// Guided point of each vertex, if it is a guided body.
@@ -134,8 +134,7 @@ struct Failure {
 }
 
 impl<'a> Topology<'a> {
-    fn new(problem: &'a Problem, occurrence: &'a Occurrence) -> Self {
-        let model = NodeModel::new(problem, occurrence);
+    fn new(problem: &'a Problem, occurrence: &'a Occurrence, model: &'a NodeModel) -> Self {
         let n = occurrence.links();
         let mut joint = vec![vec![None; n]; n];
         let mut guided_point = vec![None; n];
@@ -459,7 +458,16 @@ fn permutations(n: usize) -> Vec<Vec<usize>> {
 /// Decomposes one occurrence: tries every basis, loop order and orientation, and keeps the
 /// best feasible decomposition (see the module docs).
 pub fn decompose(problem: &Problem, occurrence: &Occurrence) -> DecompositionOutcome {
-    let topo = Topology::new(problem, occurrence);
+    decompose_on(problem, occurrence, &NodeModel::new(problem, occurrence))
+}
+
+/// [`decompose`] on the occurrence's node model, already built.
+pub fn decompose_on(
+    problem: &Problem,
+    occurrence: &Occurrence,
+    model: &NodeModel,
+) -> DecompositionOutcome {
+    let topo = Topology::new(problem, occurrence, model);
     let bases = minimum_cycle_bases(occurrence.matrix.rows(), MAX_BASES);
     let mut outcome = DecompositionOutcome {
         best: None,

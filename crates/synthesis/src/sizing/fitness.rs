@@ -30,12 +30,13 @@
 //!   link's joints, makes the definition independent of node numbering.
 
 use linksyn_kinematics::Complex;
+use linksyn_kinematics::position::TransmissionJoint;
 
 use crate::chain_solver::SizedMechanism;
-use crate::decomposition::Decomposition;
 use crate::nodes::{NodeKind, NodeModel};
 use crate::problem::{Problem, outer_distance};
 use crate::results::Violations;
+use crate::watched::soc_angle;
 
 /// The fitness terms of one mechanism.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -46,18 +47,6 @@ pub struct Evaluation {
     pub size: f64,
     /// q_L, q_T, q_A.
     pub violations: Violations,
-}
-
-/// A joint whose transmission angle is watched: the joint node and the nodes before and
-/// after it in its SOC (the ends of the two significant dimensions).
-#[derive(Clone, Debug, PartialEq)]
-pub struct TransmissionJoint {
-    /// The joint node.
-    pub node: usize,
-    /// Reference node on the first body.
-    pub a: usize,
-    /// Reference node on the second body.
-    pub b: usize,
 }
 
 /// Everything needed to evaluate mechanisms of one topology.
@@ -82,27 +71,15 @@ pub struct FitnessModel {
 }
 
 impl FitnessModel {
-    /// The model for an occurrence of a problem.
-    pub fn new(problem: &Problem, model: &NodeModel, decomposition: &Decomposition) -> Self {
+    /// The model for an occurrence of a problem, on its node model, with the joints the
+    /// transmission angle watches (see [`crate::watched`]).
+    pub fn new(problem: &Problem, model: &NodeModel, watched: &[TransmissionJoint]) -> Self {
         let c_h = problem.characteristic_length();
         let lambda_max = problem.sizing.lambda_max;
         let ground = problem.ground().id;
         let bodies: Vec<Vec<usize>> = model.bodies.iter().map(|(_, n)| n.clone()).collect();
         let is_joint = |i: usize| matches!(model.nodes[i].kind, NodeKind::Joint { .. });
-        let driven = crate::motion::input_node(problem, model).map(|(_, _, b)| b);
-        let on_input_link = |i: usize| driven.is_some_and(|b| model.nodes[i].is_on(b));
-        let transmission = decomposition
-            .socs
-            .iter()
-            .flat_map(|s| {
-                s.nodes.windows(3).map(|w| TransmissionJoint {
-                    node: w[1],
-                    a: w[0],
-                    b: w[2],
-                })
-            })
-            .filter(|t| is_joint(t.node) && !on_input_link(t.node))
-            .collect();
+        let transmission = watched.to_vec();
         FitnessModel {
             is_ground: model.bodies.iter().map(|(id, _)| *id == ground).collect(),
             joints: (0..model.nodes.len()).filter(|&i| is_joint(i)).collect(),
@@ -181,16 +158,9 @@ impl FitnessModel {
         for t in self
             .transmission
             .iter()
-            .filter(|t| keep(t.node) && keep(t.a) && keep(t.b))
+            .filter(|t| keep(t.node) && keep(t.through.0) && keep(t.through.1))
         {
-            let psi = |j: usize| {
-                let (o, a, b) = (
-                    m.positions[t.node][j],
-                    m.positions[t.a][j],
-                    m.positions[t.b][j],
-                );
-                ((a - o) / (b - o)).arg()
-            };
+            let psi = |j: usize| soc_angle(t, |k| m.positions[k][j]);
             let psi0 = psi(0);
             let (lo, hi) = if psi0 >= 0.0 {
                 (self.delta, std::f64::consts::PI - self.delta)

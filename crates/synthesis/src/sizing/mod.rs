@@ -10,7 +10,7 @@
 //! individual often cannot move from one position to the next without a dead point or a
 //! change of assembly (a branch defect). So the objective keeps an archive of the best
 //! distinct individuals it evaluated; after the optimisation they are driven through their
-//! positions ([`crate::motion::analyse`]) in order of fitness, and the first defect-free
+//! positions ([`Alternative::drive`]) in order of fitness, and the first defect-free
 //! one is kept beside the best overall (at most [`MOTION_CANDIDATES`] are tried).
 
 pub mod fitness;
@@ -18,11 +18,9 @@ pub mod fitness;
 use std::sync::Mutex;
 use std::time::Instant;
 
-use crate::chain_solver::{ChainSolver, SizedMechanism};
-use crate::decomposition::{Decomposition, variables_of};
-use crate::motion::{MotionFindings, analyse};
-use crate::nodes::NodeModel;
-use crate::number_synthesis::Occurrence;
+use crate::alternative::Alternative;
+pub use crate::alternative::SizedSolution;
+use crate::chain_solver::SizedMechanism;
 use crate::optimize::{
     DeSettings, FnObjective, GaSettings, Objective, OptimResult, PolishSettings,
     differential_evolution, genetic_algorithm, polish, same_budget,
@@ -40,28 +38,6 @@ pub const MOTION_POLISH: usize = 60;
 const ARCHIVE: usize = 200;
 /// Two archived individuals closer than this fraction of every variable's range are one.
 const ARCHIVE_SPACING: f64 = 0.02;
-
-/// One sized mechanism of an alternative.
-#[derive(Clone, Debug)]
-pub struct SizedSolution {
-    /// Branch chosen in each SOC.
-    pub branches: Vec<usize>,
-    /// Design variable values (in the order of [`variables_of`]).
-    pub values: Vec<f64>,
-    /// The mechanism.
-    pub mechanism: SizedMechanism,
-    /// Its fitness terms.
-    pub evaluation: Evaluation,
-    /// The motion analysis (`None` when the mechanism could not be analysed).
-    pub motion: Option<MotionFindings>,
-}
-
-impl SizedSolution {
-    /// Whether the motion analysis found no defect.
-    pub fn defect_free(&self) -> bool {
-        self.motion.as_ref().is_some_and(|m| m.defects.is_empty())
-    }
-}
 
 /// The best distinct individuals seen: `(fitness, x)`, ascending; two individuals closer
 /// than 1e-6 of every variable's range are one.
@@ -121,8 +97,7 @@ pub fn derive_seed(seed: u64, alternative: usize, combination: usize) -> u64 {
 
 /// The objective of one branch combination: the fitness, or λ_max without a solution.
 pub struct SizingObjective<'a> {
-    solver: &'a ChainSolver,
-    fitness: &'a FitnessModel,
+    alternative: &'a Alternative<'a>,
     branches: Vec<usize>,
     bounds: Vec<(f64, f64)>,
     lambda_max: f64,
@@ -130,31 +105,21 @@ pub struct SizingObjective<'a> {
 }
 
 impl<'a> SizingObjective<'a> {
-    /// The objective for `branches`.
-    pub fn new(
-        problem: &Problem,
-        solver: &'a ChainSolver,
-        fitness: &'a FitnessModel,
-        branches: Vec<usize>,
-    ) -> Self {
-        let bounds = variables_of(problem, solver.decomposition())
-            .iter()
-            .map(|v| (v.lower, v.upper))
-            .collect();
+    /// The objective for `branches` of `alternative`.
+    pub fn new(alternative: &'a Alternative<'a>, branches: Vec<usize>) -> Self {
         SizingObjective {
-            solver,
-            fitness,
+            alternative,
             branches,
-            bounds,
-            lambda_max: problem.sizing.lambda_max,
+            bounds: alternative.bounds(),
+            lambda_max: alternative.problem.sizing.lambda_max,
             archive: Mutex::default(),
         }
     }
 
     /// The mechanism and its evaluation, when the variables give one.
     pub fn solve(&self, x: &[f64]) -> Option<(SizedMechanism, Evaluation)> {
-        let m = self.solver.solve(x, &self.branches).ok()?;
-        let e = self.fitness.evaluate(&m);
+        let m = self.alternative.solve(x, &self.branches).ok()?;
+        let e = self.alternative.evaluate(&m);
         e.fitness.is_finite().then_some((m, e))
     }
 }
@@ -242,32 +207,27 @@ pub fn optimise(problem: &Problem, objective: &SizingObjective<'_>, seed: u64) -
 }
 
 /// Sizes one decomposable alternative.
-pub fn size_alternative(
-    problem: &Problem,
-    occurrence: &Occurrence,
-    decomposition: &Decomposition,
-    seed: u64,
-) -> AlternativeSizing {
+pub fn size_alternative(alt: &Alternative<'_>, seed: u64) -> AlternativeSizing {
     let start = Instant::now();
-    let model = NodeModel::new(problem, occurrence);
-    let solver = ChainSolver::new(problem, occurrence, decomposition);
-    let fitness = FitnessModel::new(problem, &model, decomposition);
-    let forced = solver.forced_nodes();
-    let dims = variables_of(problem, decomposition).len();
+    let problem = alt.problem;
+    let forced = alt.forced_nodes();
     let mut solutions = Vec::new();
     let mut evaluations = 0;
     let mut bounds: Option<Violations> = None;
-    for (ci, branches) in
-        branch_combinations(&solver.branch_counts(), problem.sizing.max_combinations)
-            .into_iter()
-            .enumerate()
+    for (ci, branches) in branch_combinations(&alt.branch_counts(), problem.sizing.max_combinations)
+        .into_iter()
+        .enumerate()
     {
-        let objective = SizingObjective::new(problem, &solver, &fitness, branches.clone());
-        let (values, found) = if dims == 0 {
+        let objective = SizingObjective::new(alt, branches.clone());
+        let (values, found) = if alt.variables.is_empty() {
             evaluations += 1;
             (Vec::new(), objective.solve(&[]))
         } else {
-            let r = optimise(problem, &objective, derive_seed(seed, occurrence.id, ci));
+            let r = optimise(
+                problem,
+                &objective,
+                derive_seed(seed, alt.occurrence.id, ci),
+            );
             evaluations += r.evaluations;
             let found = objective.solve(&r.x);
             (r.x, found)
@@ -275,18 +235,7 @@ pub fn size_alternative(
         let Some((mechanism, evaluation)) = found else {
             continue;
         };
-        let motion = analyse(
-            problem,
-            occurrence,
-            &model,
-            &fitness.transmission,
-            &mechanism,
-        );
-        let b = Violations {
-            min_length: fitness.min_length_term(&mechanism, |i| forced[i]),
-            transmission: fitness.transmission_term(&mechanism, |i| forced[i]),
-            space: fitness.space_term(&mechanism, |i| forced[i]),
-        };
+        let b = forced_violations(alt.fitness(), &mechanism, &forced);
         bounds = Some(match bounds {
             None => b,
             Some(o) => Violations {
@@ -298,48 +247,19 @@ pub fn size_alternative(
         let best = SizedSolution {
             branches: branches.clone(),
             values,
+            motion: alt.drive(&mechanism),
             mechanism,
             evaluation,
-            motion,
         };
         let best_is_free = best.defect_free();
         let archived = std::mem::take(&mut objective.archive.lock().expect("archive lock").entries);
         solutions.push(best);
         if !best_is_free {
-            // The best defect-free archived individual, if any.
-            let sized = |x: &[f64]| -> Option<SizedSolution> {
-                let (m, e) = objective.solve(x)?;
-                let motion = analyse(problem, occurrence, &model, &fitness.transmission, &m);
-                Some(SizedSolution {
-                    branches: branches.clone(),
-                    values: x.to_vec(),
-                    mechanism: m,
-                    evaluation: e,
-                    motion,
-                })
-            };
-            let free = archived
-                .iter()
-                .take(MOTION_CANDIDATES)
-                .find_map(|(_, x)| sized(x).filter(SizedSolution::defect_free));
-            // Refine it with the motion in the loop: a short polish that only accepts
-            // defect-free individuals (never worse than where it starts).
-            let refined = free.map(|s| {
-                let motion_objective =
-                    FnObjective::new(objective.bounds().to_vec(), |x: &[f64]| {
-                        sized(x)
-                            .filter(SizedSolution::defect_free)
-                            .map_or(objective.lambda_max, |s| s.evaluation.fitness)
-                    });
-                let settings = PolishSettings {
-                    max_evaluations: Some(MOTION_POLISH),
-                    ..PolishSettings::default()
-                };
-                let r = polish(&motion_objective, &s.values, &settings);
-                evaluations += r.evaluations;
-                sized(&r.x).filter(SizedSolution::defect_free).unwrap_or(s)
-            });
-            solutions.extend(refined);
+            solutions.extend(defect_free_from_archive(
+                &objective,
+                &archived,
+                &mut evaluations,
+            ));
         }
     }
     // Defect-free first, then by fitness: a defective solution never ranks above them.
@@ -354,6 +274,56 @@ pub fn size_alternative(
         evaluations,
         seconds: start.elapsed().as_secs_f64(),
     }
+}
+
+/// The violation terms over the nodes no variable can move: what the positions force.
+fn forced_violations(fitness: &FitnessModel, m: &SizedMechanism, forced: &[bool]) -> Violations {
+    Violations {
+        min_length: fitness.min_length_term(m, |i| forced[i]),
+        transmission: fitness.transmission_term(m, |i| forced[i]),
+        space: fitness.space_term(m, |i| forced[i]),
+    }
+}
+
+/// The best defect-free individual of the archive (at most [`MOTION_CANDIDATES`] tried),
+/// refined with the motion in the loop: a short polish that only accepts defect-free
+/// individuals (never worse than where it starts). Adds its evaluations to `evaluations`.
+fn defect_free_from_archive(
+    objective: &SizingObjective<'_>,
+    archived: &[(f64, Vec<f64>)],
+    evaluations: &mut usize,
+) -> Option<SizedSolution> {
+    let alt = objective.alternative;
+    let sized = |x: &[f64]| -> Option<SizedSolution> {
+        let (m, e) = objective.solve(x)?;
+        Some(SizedSolution {
+            branches: objective.branches.clone(),
+            values: x.to_vec(),
+            motion: alt.drive(&m),
+            mechanism: m,
+            evaluation: e,
+        })
+    };
+    let free = archived
+        .iter()
+        .take(MOTION_CANDIDATES)
+        .find_map(|(_, x)| sized(x).filter(SizedSolution::defect_free))?;
+    let motion_objective = FnObjective::new(objective.bounds().to_vec(), |x: &[f64]| {
+        sized(x)
+            .filter(SizedSolution::defect_free)
+            .map_or(objective.lambda_max, |s| s.evaluation.fitness)
+    });
+    let settings = PolishSettings {
+        max_evaluations: Some(MOTION_POLISH),
+        ..PolishSettings::default()
+    };
+    let r = polish(&motion_objective, &free.values, &settings);
+    *evaluations += r.evaluations;
+    Some(
+        sized(&r.x)
+            .filter(SizedSolution::defect_free)
+            .unwrap_or(free),
+    )
 }
 
 #[cfg(test)]

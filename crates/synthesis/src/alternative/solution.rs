@@ -1,0 +1,158 @@
+//! A sized mechanism of an alternative, and its entry in `results.json`.
+
+use crate::chain_solver::SizedMechanism;
+use crate::motion::MotionFindings;
+use crate::nodes::NodeKind;
+use crate::problem::BodyRole;
+use crate::results::{BodyOut, InputOut, JointOut, NodeOut, Solution, TransmissionAt};
+use crate::sizing::fitness::Evaluation;
+
+use super::Alternative;
+
+/// One sized mechanism of an alternative.
+#[derive(Clone, Debug)]
+pub struct SizedSolution {
+    /// Branch chosen in each SOC.
+    pub branches: Vec<usize>,
+    /// Design variable values (in the order of [`Alternative::variables`]).
+    pub values: Vec<f64>,
+    /// The mechanism.
+    pub mechanism: SizedMechanism,
+    /// Its fitness terms.
+    pub evaluation: Evaluation,
+    /// The motion analysis (`None` when the mechanism could not be analysed).
+    pub motion: Option<MotionFindings>,
+}
+
+impl SizedSolution {
+    /// Whether the motion analysis found no defect.
+    pub fn defect_free(&self) -> bool {
+        self.motion.as_ref().is_some_and(|m| m.defects.is_empty())
+    }
+}
+
+impl Alternative<'_> {
+    /// The role of a body in the contract's words.
+    fn role(&self, id: u32) -> (&'static str, Option<String>) {
+        match self.problem.body(id) {
+            None => ("synthesized", None),
+            Some(b) => (
+                match b.role {
+                    BodyRole::Ground => "ground",
+                    BodyRole::Guided(_) => "guided",
+                    BodyRole::Actuator { .. } => "actuator",
+                    BodyRole::Part => "prescribed",
+                },
+                Some(b.name.clone()),
+            ),
+        }
+    }
+
+    /// A sized solution as the contract describes it, with its rank (1 for the best).
+    pub fn to_solution(&self, s: &SizedSolution, rank: usize) -> Solution {
+        let model = &self.model;
+        let m = &s.mechanism;
+        let bodies = model
+            .bodies
+            .iter()
+            .map(|(id, nodes)| {
+                let (role, name) = self.role(*id);
+                BodyOut {
+                    id: *id,
+                    role: role.into(),
+                    name,
+                    nodes: nodes.iter().map(|&i| model.nodes[i].name.clone()).collect(),
+                }
+            })
+            .collect();
+        let nodes = model
+            .nodes
+            .iter()
+            .enumerate()
+            .map(|(i, n)| NodeOut {
+                name: n.name.clone(),
+                positions: m.positions[i].iter().map(|c| [c.re, c.im]).collect(),
+            })
+            .collect();
+        let joints = model
+            .nodes
+            .iter()
+            .filter_map(|n| match &n.kind {
+                NodeKind::Joint { bodies, kind, .. } => Some(JointOut {
+                    node: n.name.clone(),
+                    kind: kind.name().into(),
+                    bodies: *bodies,
+                }),
+                NodeKind::GuidedPoint { .. } => None,
+            })
+            .collect();
+        let mut out = Solution {
+            rank,
+            fitness: s.evaluation.fitness,
+            size: s.evaluation.size,
+            violations: s.evaluation.violations,
+            bodies,
+            nodes,
+            joints,
+            input: self.input_out(s),
+            branches: s.branches.clone(),
+            variables: self
+                .variables
+                .iter()
+                .map(|v| v.name.clone())
+                .zip(s.values.iter().copied())
+                .collect(),
+            defects: Vec::new(),
+            min_transmission_deg: None,
+            min_transmission_at: None,
+            space_violation_continuous: None,
+            trajectories: None,
+        };
+        apply_motion(&mut out, s.motion.clone());
+        out
+    }
+
+    /// The input joint's angles: rotation of its second body relative to its first,
+    /// degrees, from position 0, unwrapped position by position (the smallest turn between
+    /// consecutive positions; the motion analysis refines this along the continuous
+    /// motion).
+    fn input_out(&self, s: &SizedSolution) -> InputOut {
+        let Some(joint) = self.linkage.as_ref().map(|l| l.input) else {
+            return InputOut {
+                joint: String::new(),
+                angles_deg: Vec::new(),
+            };
+        };
+        let (va, vb) = (joint.body_a, joint.body_b);
+        let rel: Vec<f64> = (0..self.problem.precision_positions)
+            .map(|j| s.mechanism.rotations[vb][j] - s.mechanism.rotations[va][j])
+            .collect();
+        let mut angles = vec![0.0];
+        for j in 1..rel.len() {
+            let step = linksyn_kinematics::wrap(rel[j] - rel[j - 1]);
+            angles.push(angles[j - 1] + step);
+        }
+        InputOut {
+            joint: self.model.nodes[joint.node].name.clone(),
+            angles_deg: angles.iter().map(|a| a.to_degrees()).collect(),
+        }
+    }
+}
+
+/// Writes the motion analysis into a solution.
+fn apply_motion(s: &mut Solution, findings: Option<MotionFindings>) {
+    match findings {
+        Some(f) => {
+            s.input.angles_deg = f.input_angles.iter().map(|a| a.to_degrees()).collect();
+            s.defects = f.defects;
+            s.min_transmission_deg = f.min_transmission_deg;
+            s.min_transmission_at = f.min_transmission_at.map(|(input_deg, node)| TransmissionAt {
+                joint: s.nodes[node].name.clone(),
+                input_deg,
+            });
+            s.space_violation_continuous = Some(f.space_violation_continuous);
+            s.trajectories = Some(f.trajectories);
+        }
+        None => s.defects = vec!["the motion could not be analysed (no input joint, or the position solver refused the linkage)".into()],
+    }
+}

@@ -1,0 +1,126 @@
+//! A solution read back from `results.json` as the input of the motion analysis, from the
+//! file alone: the linkage from its bodies, nodes and input joint, the watched joints from
+//! the alternative's SOCs (the same rule as the pipeline's, [`crate::watched`]).
+
+use std::collections::HashMap;
+
+use linksyn_kinematics::Complex;
+use linksyn_kinematics::position::{BodyDef, InputJoint, Linkage};
+
+use crate::motion::MotionInput;
+use crate::results::{Alternative, Solution};
+use crate::watched::{SocPath, watched_joints};
+
+/// Why a solution of a results file cannot be driven.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum ReadbackError {
+    /// A name refers to no node of the solution.
+    #[error("node {0} is not in the solution's nodes")]
+    UnknownNode(String),
+    /// A link id refers to no body of the solution.
+    #[error("body {0} is not in the solution")]
+    UnknownBody(u32),
+    /// No body has the ground role.
+    #[error("the solution has no ground")]
+    NoGround,
+    /// The input joint is not among the joints.
+    #[error("the input joint {0} is not among the joints")]
+    UnknownInput(String),
+}
+
+/// The motion input of solution `sol` of alternative `alt`; `polygon` is the allowed space
+/// (from the problem file, when given).
+pub fn motion_input(
+    alt: &Alternative,
+    sol: &Solution,
+    polygon: Option<Vec<[f64; 2]>>,
+) -> Result<MotionInput, ReadbackError> {
+    let index: HashMap<&str, usize> = sol
+        .nodes
+        .iter()
+        .enumerate()
+        .map(|(i, n)| (n.name.as_str(), i))
+        .collect();
+    let node = |name: &str| {
+        index
+            .get(name)
+            .copied()
+            .ok_or_else(|| ReadbackError::UnknownNode(name.to_string()))
+    };
+    let nodes_of = |names: &[String]| names.iter().map(|n| node(n)).collect::<Result<Vec<_>, _>>();
+    let body = |id: u32| {
+        sol.bodies
+            .iter()
+            .position(|b| b.id == id)
+            .ok_or(ReadbackError::UnknownBody(id))
+    };
+    let bodies = sol
+        .bodies
+        .iter()
+        .map(|b| Ok(BodyDef::new(&nodes_of(&b.nodes)?)))
+        .collect::<Result<Vec<_>, ReadbackError>>()?;
+    let ground = sol.ground_index().ok_or(ReadbackError::NoGround)?;
+    let input_joint = sol
+        .joints
+        .iter()
+        .find(|j| j.node == sol.input.joint)
+        .ok_or_else(|| ReadbackError::UnknownInput(sol.input.joint.clone()))?;
+    let input = InputJoint {
+        node: node(&sol.input.joint)?,
+        body_a: body(input_joint.bodies[0])?,
+        body_b: body(input_joint.bodies[1])?,
+    };
+    let joints = sol
+        .joints
+        .iter()
+        .map(|j| node(&j.node))
+        .collect::<Result<Vec<_>, _>>()?;
+    let input_link = &bodies[input.body_b].nodes;
+    let paths = alt
+        .socs
+        .iter()
+        .map(|s| {
+            let links = s
+                .links
+                .iter()
+                .map(|&l| body(l))
+                .collect::<Result<Vec<_>, _>>()?;
+            Ok((nodes_of(&s.nodes)?, links))
+        })
+        .collect::<Result<Vec<_>, ReadbackError>>()?;
+    let watched = watched_joints(
+        paths
+            .iter()
+            .map(|(nodes, bodies)| SocPath { nodes, bodies }),
+        |k| joints.contains(&k),
+        |k| input_link.contains(&k),
+        Some(&input),
+    );
+    Ok(MotionInput {
+        linkage: Linkage {
+            bodies,
+            nodes: sol.nodes.len(),
+            ground,
+            input,
+        },
+        positions: sol
+            .nodes
+            .iter()
+            .map(|n| {
+                n.positions
+                    .iter()
+                    .map(|p| Complex::new(p[0], p[1]))
+                    .collect()
+            })
+            .collect(),
+        input_rotation: sol
+            .input
+            .angles_deg
+            .iter()
+            .map(|d| d.to_radians())
+            .collect(),
+        watched,
+        joints,
+        polygon,
+    })
+}
