@@ -17,7 +17,7 @@ use anyhow::{Context, bail};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use linksyn_synthesis::pipeline::{self, occurrences, process};
-use linksyn_synthesis::results::{Alternative, Results};
+use linksyn_synthesis::results::{Alternative, Results, Status};
 use rayon::prelude::*;
 use serde_json::json;
 
@@ -188,7 +188,7 @@ pub fn run(args: &SynthArgs) -> anyhow::Result<()> {
         results
             .alternatives
             .iter()
-            .filter(|a| a.status == pipeline::status::SIZED)
+            .filter(|a| a.status == Status::Sized)
             .count(),
         start.elapsed().as_secs_f64(),
         path.display()

@@ -15,7 +15,7 @@
 use std::collections::HashMap;
 use std::fmt::Write;
 
-use linksyn_synthesis::results::{BodyOut, Solution};
+use linksyn_synthesis::results::{BodyOut, Role, Solution};
 
 use crate::sketch::convex_hull;
 
@@ -23,9 +23,9 @@ use crate::sketch::convex_hull;
 /// `ground` when it has none), characters other than ASCII letters, digits, `-` and `_`
 /// replaced by `_`.
 pub fn layer_name(body: &BodyOut) -> String {
-    let name = match (&body.name, body.role.as_str()) {
+    let name = match (&body.name, body.role) {
         (Some(n), _) => Some(n.as_str()),
-        (None, "ground") => Some("ground"),
+        (None, Role::Ground) => Some("ground"),
         _ => None,
     };
     let raw = match name {
@@ -81,11 +81,7 @@ pub fn solution_dxf(solution: &Solution, position: usize) -> String {
     } else {
         0.01
     };
-    let ground: Option<u32> = solution
-        .bodies
-        .iter()
-        .find(|b| b.role == "ground")
-        .map(|b| b.id);
+    let ground: Option<u32> = solution.ground().map(|b| b.id);
     let layers: HashMap<u32, String> = solution
         .bodies
         .iter()

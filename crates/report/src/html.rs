@@ -12,7 +12,7 @@ use std::fmt::Write;
 use std::path::Path;
 
 use linksyn_synthesis::Problem;
-use linksyn_synthesis::results::{Alternative, Results, Solution, Violations};
+use linksyn_synthesis::results::{Alternative, JointKind, Results, Role, Solution, Violations};
 use linksyn_topology::{JointType, LinkType, TypeMatrix};
 
 use crate::mechanism::{
@@ -359,7 +359,7 @@ fn table(h: &mut String, results: &Results) {
             r + 1,
             a.links,
             a.joints,
-            escape(&a.status),
+            escape(a.status.name()),
             best.map(|s| fmt(s.fitness)).unwrap_or_default(),
             best.map(|s| fmt(s.size)).unwrap_or_default(),
         );
@@ -375,7 +375,7 @@ fn table(h: &mut String, results: &Results) {
         if let Some(s) = best
             && !s.defects.is_empty()
         {
-            notes.push(format!("defects: {}", s.defects.join("; ")));
+            notes.push(format!("defects: {}", s.defect_sentences().join("; ")));
         }
         let _ = writeln!(
             h,
@@ -393,7 +393,7 @@ fn alternative_section(h: &mut String, problem: &Problem, alt: &Alternative) {
         alt.id,
         alt.links,
         alt.joints,
-        escape(&alt.status)
+        escape(alt.status.name())
     );
     if !alt.socs.is_empty() {
         let _ = writeln!(
@@ -558,7 +558,7 @@ fn constraints_table(h: &mut String, v: &Violations, b: &Violations, s: &Solutio
         if s.defects.is_empty() {
             "none".to_string()
         } else {
-            escape(&s.defects.join("; "))
+            escape(&s.defect_sentences().join("; "))
         }
     );
     h.push_str("</table>\n");
@@ -570,7 +570,7 @@ pub fn topology_svg(problem: &Problem, alt: &Alternative, s: &Solution) -> Optio
     let mut kinds: BTreeMap<[u32; 2], JointType> = BTreeMap::new();
     for j in &s.joints {
         let key = [j.bodies[0].min(j.bodies[1]), j.bodies[0].max(j.bodies[1])];
-        let t = if j.kind == "prismatic" {
+        let t = if j.kind == JointKind::Prismatic {
             JointType::Prismatic
         } else {
             JointType::Revolute
@@ -601,12 +601,7 @@ pub fn topology_svg(problem: &Problem, alt: &Alternative, s: &Solution) -> Optio
             );
         }
     }
-    let ground = s
-        .bodies
-        .iter()
-        .find(|b| b.role == "ground")
-        .map(|b| b.id)
-        .unwrap_or(problem.ground().id);
+    let ground = s.ground().map(|b| b.id).unwrap_or(problem.ground().id);
     if let Ok(g) = ids.binary_search(&ground) {
         t.set_link(g, LinkType::Ground);
     }
@@ -617,7 +612,7 @@ pub fn topology_svg(problem: &Problem, alt: &Alternative, s: &Solution) -> Optio
             problem.body(id).is_some()
                 || s.bodies
                     .iter()
-                    .any(|b| b.id == id && b.role != "synthesized")
+                    .any(|b| b.id == id && b.role != Role::Synthesized)
         })
         .collect();
     Some(crate::topology_graph::graph_svg(

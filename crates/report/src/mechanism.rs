@@ -16,7 +16,7 @@
 use std::collections::HashMap;
 
 use linksyn_synthesis::Problem;
-use linksyn_synthesis::results::Solution;
+use linksyn_synthesis::results::{Role, Solution};
 
 use crate::sketch::convex_hull;
 use crate::svg::{Svg, escape, num};
@@ -177,9 +177,7 @@ impl<'a> Geo<'a> {
         let mut joint = vec![false; n];
         let mut pivot = vec![false; n];
         let ground: Option<u32> = solution
-            .bodies
-            .iter()
-            .find(|b| b.role == "ground")
+            .ground()
             .map(|b| b.id)
             .or_else(|| Some(problem.ground().id));
         for j in &solution.joints {
@@ -200,7 +198,7 @@ impl<'a> Geo<'a> {
             for name in &b.nodes {
                 if let Some(&k) = index.get(name.as_str())
                     && !joint[k]
-                    && (task_nodes.contains(&name.as_str()) || b.role == "guided")
+                    && (task_nodes.contains(&name.as_str()) || b.role == Role::Guided)
                 {
                     guided[k] = true;
                 }
@@ -209,14 +207,14 @@ impl<'a> Geo<'a> {
         let links = solution
             .bodies
             .iter()
-            .filter(|b| Some(b.id) != ground && b.role != "ground")
+            .filter(|b| Some(b.id) != ground && b.role != Role::Ground)
             .map(|b| LinkGeo {
                 id: b.id,
                 label: match &b.name {
                     Some(name) => format!("L{} {name}", b.id),
                     None => format!("L{}", b.id),
                 },
-                prescribed: b.role != "synthesized" || problem.body(b.id).is_some(),
+                prescribed: b.role != Role::Synthesized || problem.body(b.id).is_some(),
                 nodes: b
                     .nodes
                     .iter()

@@ -14,11 +14,12 @@
 
 use linksyn_kinematics::Complex;
 use linksyn_kinematics::position::{
-    Defect, Linkage, MotionReport, SimOptions, Target, TransmissionJoint, simulate,
+    BranchReason, Defect as KinematicDefect, Linkage, MotionReport, SimOptions, Target,
+    TransmissionJoint, simulate,
 };
 
 use crate::problem::outer_distance;
-use crate::results::Trajectories;
+use crate::results::{Defect, Trajectories};
 use crate::watched::soc_angle;
 
 /// What the motion analysis found for one solution.
@@ -27,8 +28,8 @@ pub struct MotionFindings {
     /// Input angles at the precision positions, radians from position 0, unwrapped along
     /// the motion.
     pub input_angles: Vec<f64>,
-    /// Defects in words (empty when none).
-    pub defects: Vec<String>,
+    /// Defects (empty when none).
+    pub defects: Vec<Defect>,
     /// The smallest transmission angle along the motion, degrees: over the joints the
     /// fitness watches (see `sizing::fitness`, q_T) and every sample, the angle ψ between
     /// the two SOC vectors meeting at the joint, as its distance from alignment
@@ -63,35 +64,24 @@ fn unwrappings(rel: &[f64]) -> [Vec<f64>; 2] {
     [monotone, smallest]
 }
 
-fn describe(d: &Defect) -> String {
-    match d {
-        Defect::Branch { between, reason } => match reason {
-            linksyn_kinematics::position::BranchReason::DeadPoint { at_input } => format!(
-                "branch defect: position {} is not reached from position {}: dead point at input {:.3}°",
-                between.1,
-                between.0,
-                at_input.to_degrees()
-            ),
-            linksyn_kinematics::position::BranchReason::ModeChange { error } => format!(
-                "branch defect: at the input angle of position {} the mechanism is in another assembly (off by {:.3e}) than synthesized; reached from position {}",
-                between.1, error, between.0
-            ),
+/// The contract's defect for one of the position solver's.
+fn describe(d: &KinematicDefect) -> Defect {
+    match *d {
+        KinematicDefect::Branch { between, reason } => match reason {
+            BranchReason::DeadPoint { at_input } => {
+                Defect::branch_dead_point(between.0, between.1, at_input)
+            }
+            BranchReason::ModeChange { error } => {
+                Defect::branch_mode_change(between.0, between.1, error)
+            }
         },
-        Defect::DeadPoint { at_input, .. } => {
-            format!("dead point at input {:.3}°", at_input.to_degrees())
-        }
-        Defect::Order { between } => {
-            format!(
-                "order defect: the input turns back between positions {} and {}",
-                between.0, between.1
-            )
-        }
-        Defect::NotAssembled { position, error } => {
-            format!("not assembled at position {position} (distance error {error:.3e})")
-        }
-        Defect::Stalled { at_input } => {
-            format!("motion stalled at input {:.3}°", at_input.to_degrees())
-        }
+        KinematicDefect::DeadPoint { at_input, .. } => Defect::dead_point(at_input),
+        KinematicDefect::Order { between } => Defect::Order {
+            from: between.0,
+            to: between.1,
+        },
+        KinematicDefect::NotAssembled { position, error } => Defect::not_assembled(position, error),
+        KinematicDefect::Stalled { at_input } => Defect::stalled(at_input),
     }
 }
 

@@ -10,19 +10,9 @@ use rayon::prelude::*;
 use crate::initial_graph::InitialGraph;
 use crate::number_synthesis::{Occurrence, SearchSettings, search};
 use crate::problem::Problem;
-use crate::results::{Alternative, Results, SCHEMA, SocSummary, Violations};
+use crate::results::{Alternative, Results, SCHEMA, SocSummary, Status, Violations};
 use crate::sizing::{AlternativeSizing, size_alternative};
 use linksyn_topology::atlas::AtlasError;
-
-/// Status strings of the contract.
-pub mod status {
-    /// Sized: it has solutions.
-    pub const SIZED: &str = "sized";
-    /// No decomposition is solvable by the available modules.
-    pub const NOT_DECOMPOSABLE: &str = "not-decomposable";
-    /// Decomposable, but no variable values gave a real solution.
-    pub const NO_REAL_SOLUTION: &str = "no-real-solution";
-}
 
 /// The occurrences of the problem's number synthesis.
 pub fn occurrences(
@@ -39,7 +29,7 @@ pub fn process(problem: &Problem, occurrence: &Occurrence, seed: u64) -> Alterna
         id: occurrence.id,
         links: occurrence.links(),
         joints: occurrence.joints(),
-        status: status::NOT_DECOMPOSABLE.into(),
+        status: Status::NotDecomposable,
         bounds: Violations::default(),
         solutions: Vec::new(),
         reason: None,
@@ -63,21 +53,21 @@ pub fn process(problem: &Problem, occurrence: &Occurrence, seed: u64) -> Alterna
             kind: s.kind(),
             links: s.links.clone(),
             nodes: s.node_names.clone(),
-            module: s.choice.module.name().into(),
+            module: s.choice.module,
         })
         .collect();
     let sizing: AlternativeSizing = size_alternative(&alt, seed);
     out.evaluations = sizing.evaluations;
     out.bounds = sizing.bounds;
     if sizing.solutions.is_empty() {
-        out.status = status::NO_REAL_SOLUTION.into();
+        out.status = Status::NoRealSolution;
         out.reason = Some(format!(
             "no variable values within the bounds gave a real solution in {} evaluations",
             sizing.evaluations
         ));
         return out;
     }
-    out.status = status::SIZED.into();
+    out.status = Status::Sized;
     // Sizing ranks defect-free solutions first: a defective one never ranks above them.
     out.solutions = sizing
         .solutions

@@ -3,7 +3,7 @@
 
 use linksyn_kinematics::{Complex, cis};
 use linksyn_synthesis::alternative::Alternative;
-use linksyn_synthesis::decomposition::{Module, decompose, variables_of};
+use linksyn_synthesis::decomposition::{Module, SocKind, decompose, variables_of};
 use linksyn_synthesis::nodes::NodeModel;
 use linksyn_synthesis::number_synthesis::{Occurrence, SearchSettings, search};
 use linksyn_synthesis::{InitialGraph, Problem, parse};
@@ -71,11 +71,11 @@ fn flap_tab_decompositions_follow_the_paper() {
         .find(|o| o.edges() == eq5)
         .expect("eq. (5) eight-bar");
     let best = decompose(&p, o).best.expect("decomposable");
-    let kinds: Vec<String> = best.socs.iter().map(|s| s.kind()).collect();
+    let kinds: Vec<String> = best.socs.iter().map(|s| s.kind().to_string()).collect();
     assert_eq!(kinds.iter().filter(|k| *k == "triad").count(), 3);
     assert_eq!(kinds.iter().filter(|k| *k == "dyad").count(), 2);
     for s in &best.socs {
-        let expected = if s.kind() == "dyad" { 2 } else { 1 };
+        let expected = if s.kind() == SocKind::Dyad { 2 } else { 1 };
         assert_eq!(s.choice.multiplicity, expected, "{:?}", s.node_names);
     }
     // The variables: one new pivot (P5) and the missing rotations of links 6, 7, 8.
@@ -445,7 +445,7 @@ fn watt_and_stephenson_six_bar_decompositions_checked_by_hand() {
     let shapes: Vec<(String, Module)> = best
         .socs
         .iter()
-        .map(|s| (s.kind(), s.choice.module))
+        .map(|s| (s.kind().to_string(), s.choice.module))
         .collect();
     assert_eq!(
         shapes,
@@ -506,7 +506,7 @@ fn five_position_four_bar_finds_the_v1_pivots() {
             .all(|s| s.choice.module == Module::Burmester5)
     );
     let alt = linksyn_synthesis::pipeline::process(&p, &occ[0], 1);
-    assert_eq!(alt.status, "sized");
+    assert_eq!(alt.status, linksyn_synthesis::results::Status::Sized);
     let pivot = |s: &linksyn_synthesis::results::Solution, n: &str| {
         let q = s.nodes.iter().find(|x| x.name == n).unwrap().positions[0];
         Complex::new(q[0], q[1])

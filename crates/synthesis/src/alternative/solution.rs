@@ -4,7 +4,9 @@ use crate::chain_solver::SizedMechanism;
 use crate::motion::MotionFindings;
 use crate::nodes::NodeKind;
 use crate::problem::BodyRole;
-use crate::results::{BodyOut, InputOut, JointOut, NodeOut, Solution, TransmissionAt};
+use crate::results::{
+    BodyOut, Defect, InputOut, JointKind, JointOut, NodeOut, Role, Solution, TransmissionAt,
+};
 use crate::sizing::fitness::Evaluation;
 
 use super::Alternative;
@@ -33,15 +35,15 @@ impl SizedSolution {
 
 impl Alternative<'_> {
     /// The role of a body in the contract's words.
-    fn role(&self, id: u32) -> (&'static str, Option<String>) {
+    fn role(&self, id: u32) -> (Role, Option<String>) {
         match self.problem.body(id) {
-            None => ("synthesized", None),
+            None => (Role::Synthesized, None),
             Some(b) => (
                 match b.role {
-                    BodyRole::Ground => "ground",
-                    BodyRole::Guided(_) => "guided",
-                    BodyRole::Actuator { .. } => "actuator",
-                    BodyRole::Part => "prescribed",
+                    BodyRole::Ground => Role::Ground,
+                    BodyRole::Guided(_) => Role::Guided,
+                    BodyRole::Actuator { .. } => Role::Actuator,
+                    BodyRole::Part => Role::Prescribed,
                 },
                 Some(b.name.clone()),
             ),
@@ -59,7 +61,7 @@ impl Alternative<'_> {
                 let (role, name) = self.role(*id);
                 BodyOut {
                     id: *id,
-                    role: role.into(),
+                    role,
                     name,
                     nodes: nodes.iter().map(|&i| model.nodes[i].name.clone()).collect(),
                 }
@@ -80,7 +82,7 @@ impl Alternative<'_> {
             .filter_map(|n| match &n.kind {
                 NodeKind::Joint { bodies, kind, .. } => Some(JointOut {
                     node: n.name.clone(),
-                    kind: kind.name().into(),
+                    kind: JointKind::from(*kind),
                     bodies: *bodies,
                 }),
                 NodeKind::GuidedPoint { .. } => None,
@@ -146,13 +148,15 @@ fn apply_motion(s: &mut Solution, findings: Option<MotionFindings>) {
             s.input.angles_deg = f.input_angles.iter().map(|a| a.to_degrees()).collect();
             s.defects = f.defects;
             s.min_transmission_deg = f.min_transmission_deg;
-            s.min_transmission_at = f.min_transmission_at.map(|(input_deg, node)| TransmissionAt {
-                joint: s.nodes[node].name.clone(),
-                input_deg,
-            });
+            s.min_transmission_at = f
+                .min_transmission_at
+                .map(|(input_deg, node)| TransmissionAt {
+                    joint: s.nodes[node].name.clone(),
+                    input_deg,
+                });
             s.space_violation_continuous = Some(f.space_violation_continuous);
             s.trajectories = Some(f.trajectories);
         }
-        None => s.defects = vec!["the motion could not be analysed (no input joint, or the position solver refused the linkage)".into()],
+        None => s.defects = vec![Defect::NotAnalysed],
     }
 }

@@ -41,7 +41,7 @@ use linksyn_topology::cycles::{Cycle, minimum_cycle_bases};
 use crate::nodes::{NodeKind, NodeModel};
 use crate::number_synthesis::Occurrence;
 use crate::problem::{BodyRole, Problem};
-pub use soc::{Module, ModuleChoice, Soc, SocShape, choose_module};
+pub use soc::{Module, ModuleChoice, Soc, SocKind, SocShape, choose_module};
 pub use variables::{Variable, VariableKind, variables_of};
 
 /// At most this many minimum cycle bases are explored per topology (documented cap; the

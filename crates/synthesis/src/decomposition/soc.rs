@@ -29,6 +29,8 @@
 
 use std::fmt;
 
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
 /// The module that solves a SOC (see the module docs for the catalogue).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Module {
@@ -54,6 +56,17 @@ pub enum Module {
 }
 
 impl Module {
+    /// Every module.
+    pub const ALL: [Module; 7] = [
+        Module::Linear,
+        Module::DyadKnownEnds,
+        Module::DyadChosenPivot,
+        Module::Circumcentre,
+        Module::TriadChosenPivot,
+        Module::Dyad4ChosenRotation,
+        Module::Burmester5,
+    ];
+
     /// Stable lower-case name, for tables and JSON.
     pub fn name(self) -> &'static str {
         match self {
@@ -71,6 +84,82 @@ impl Module {
 impl fmt::Display for Module {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(self.name())
+    }
+}
+
+/// Written by its [`Module::name`] (the results contract's `socs[].module`).
+impl Serialize for Module {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.name())
+    }
+}
+
+impl<'de> Deserialize<'de> for Module {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let text = String::deserialize(d)?;
+        Module::ALL
+            .into_iter()
+            .find(|m| m.name() == text)
+            .ok_or_else(|| serde::de::Error::custom(format!("unknown module: {text:?}")))
+    }
+}
+
+/// The kind of a SOC by its number of links (the results contract's `socs[].type`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum SocKind {
+    /// One link.
+    Single,
+    /// Two links.
+    Dyad,
+    /// Three links.
+    Triad,
+    /// More links: `chain-m`.
+    Chain(usize),
+}
+
+impl SocKind {
+    /// The kind of a SOC of `links` links.
+    pub fn of(links: usize) -> Self {
+        match links {
+            1 => SocKind::Single,
+            2 => SocKind::Dyad,
+            3 => SocKind::Triad,
+            m => SocKind::Chain(m),
+        }
+    }
+}
+
+impl fmt::Display for SocKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SocKind::Single => f.pad("single"),
+            SocKind::Dyad => f.pad("dyad"),
+            SocKind::Triad => f.pad("triad"),
+            SocKind::Chain(m) => f.pad(&format!("chain-{m}")),
+        }
+    }
+}
+
+impl Serialize for SocKind {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_str(self)
+    }
+}
+
+impl<'de> Deserialize<'de> for SocKind {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let text = String::deserialize(d)?;
+        let kind = match text.as_str() {
+            "single" => Some(SocKind::Single),
+            "dyad" => Some(SocKind::Dyad),
+            "triad" => Some(SocKind::Triad),
+            t => t
+                .strip_prefix("chain-")
+                .and_then(|m| m.parse().ok())
+                .filter(|&m: &usize| m > 3)
+                .map(SocKind::Chain),
+        };
+        kind.ok_or_else(|| serde::de::Error::custom(format!("unknown SOC type: {text:?}")))
     }
 }
 
@@ -175,14 +264,9 @@ pub struct Soc {
 }
 
 impl Soc {
-    /// "single", "dyad", "triad", or "chain-m".
-    pub fn kind(&self) -> String {
-        match self.links.len() {
-            1 => "single".into(),
-            2 => "dyad".into(),
-            3 => "triad".into(),
-            m => format!("chain-{m}"),
-        }
+    /// Single, dyad, triad or longer chain, by its number of links.
+    pub fn kind(&self) -> SocKind {
+        SocKind::of(self.links.len())
     }
 }
 

@@ -6,7 +6,13 @@
 //! alone, so every quantity is stated in problem units, at full double precision (serde
 //! writes the shortest round-trip form), and never NaN or infinite.
 
+mod defect;
+
 use serde::{Deserialize, Serialize};
+
+pub use crate::decomposition::{Module, SocKind};
+pub use defect::Defect;
+use linksyn_topology::JointType;
 
 /// Schema identifier written in every file.
 pub const SCHEMA: &str = "linksyn.results/1";
@@ -63,8 +69,8 @@ pub struct Alternative {
     pub links: usize,
     /// Kinematic pairs.
     pub joints: usize,
-    /// `sized`, `not-decomposable`, `no-real-solution`, …
-    pub status: String,
+    /// Sized, not decomposable, or without a real solution.
+    pub status: Status,
     /// Lower bounds of the violation terms that no choice of the variables goes below.
     pub bounds: Violations,
     /// Solutions, best first.
@@ -90,15 +96,15 @@ pub struct Alternative {
 /// *Extension*: a SOC as reported.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SocSummary {
-    /// "dyad", "triad", …
+    /// Dyad, triad, …
     #[serde(rename = "type")]
-    pub kind: String,
+    pub kind: SocKind,
     /// Link ids from A to B.
     pub links: Vec<u32>,
     /// Node names from A to B.
     pub nodes: Vec<String>,
-    /// Module name.
-    pub module: String,
+    /// The precision-position module that solves it.
+    pub module: Module,
 }
 
 /// A sized mechanism.
@@ -129,7 +135,7 @@ pub struct Solution {
     /// *Extension* (motion analysis): defects found when driving the input continuously;
     /// empty when none.
     #[serde(default)]
-    pub defects: Vec<String>,
+    pub defects: Vec<Defect>,
     /// *Extension*: the smallest transmission angle along the motion, degrees.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub min_transmission_deg: Option<f64>,
@@ -149,7 +155,12 @@ pub struct Solution {
 impl Solution {
     /// Index (in [`Solution::bodies`]) of the ground, if the solution has one.
     pub fn ground_index(&self) -> Option<usize> {
-        self.bodies.iter().position(|b| b.role == "ground")
+        self.bodies.iter().position(|b| b.role == Role::Ground)
+    }
+
+    /// The defects as the sentences of the file.
+    pub fn defect_sentences(&self) -> Vec<String> {
+        self.defects.iter().map(Defect::to_string).collect()
     }
 
     /// The ground body, if the solution has one.
@@ -158,13 +169,96 @@ impl Solution {
     }
 }
 
+/// What became of an alternative.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Status {
+    /// Sized: it has solutions.
+    Sized,
+    /// No decomposition is solvable by the available modules.
+    NotDecomposable,
+    /// Decomposable, but no variable values gave a real solution.
+    NoRealSolution,
+}
+
+impl Status {
+    /// The contract's word.
+    pub fn name(self) -> &'static str {
+        match self {
+            Status::Sized => "sized",
+            Status::NotDecomposable => "not-decomposable",
+            Status::NoRealSolution => "no-real-solution",
+        }
+    }
+}
+
+impl std::fmt::Display for Status {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.pad(self.name())
+    }
+}
+
+/// The role of a body of a solution.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Role {
+    /// The frame.
+    Ground,
+    /// A body with a task (guided through positions).
+    Guided,
+    /// The actuator's body.
+    Actuator,
+    /// A body the problem prescribes without a task.
+    Prescribed,
+    /// A link the synthesis added.
+    Synthesized,
+}
+
+impl Role {
+    /// The contract's word.
+    pub fn name(self) -> &'static str {
+        match self {
+            Role::Ground => "ground",
+            Role::Guided => "guided",
+            Role::Actuator => "actuator",
+            Role::Prescribed => "prescribed",
+            Role::Synthesized => "synthesized",
+        }
+    }
+}
+
+/// The type of a kinematic pair of a solution.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum JointKind {
+    /// A pin.
+    Revolute,
+    /// A slider.
+    Prismatic,
+    /// A compliant hinge.
+    FlexibleHinge,
+    /// A rigid connection.
+    Clamped,
+}
+
+impl From<JointType> for JointKind {
+    fn from(t: JointType) -> Self {
+        match t {
+            JointType::Revolute => JointKind::Revolute,
+            JointType::Prismatic => JointKind::Prismatic,
+            JointType::FlexibleHinge => JointKind::FlexibleHinge,
+            JointType::Clamped => JointKind::Clamped,
+        }
+    }
+}
+
 /// A body of a solution.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct BodyOut {
     /// Problem id, or a new id for synthesized links.
     pub id: u32,
-    /// `ground`, `guided`, `actuator`, `synthesized`.
-    pub role: String,
+    /// Ground, guided, actuator, prescribed part or synthesized link.
+    pub role: Role,
     /// Name for prescribed bodies.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub name: Option<String>,
@@ -186,8 +280,8 @@ pub struct NodeOut {
 pub struct JointOut {
     /// The node where it sits.
     pub node: String,
-    /// `revolute`, `prismatic`.
-    pub kind: String,
+    /// Revolute, prismatic, …
+    pub kind: JointKind,
     /// The two links it connects.
     pub bodies: [u32; 2],
 }
