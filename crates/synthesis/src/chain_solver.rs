@@ -7,12 +7,11 @@
 //! for many variable vectors (the genetic algorithm calls it for every individual), so the
 //! set-up (initial motions, variable slots) is done once.
 
-use linksyn_kinematics::{
-    Complex, ModuleError, Motion, Tolerance, cis, dyad3_circle_point, dyad3_pivot, dyad4, dyad5,
-    solve_soc,
-};
+use linksyn_kinematics::{Complex, Tolerance, cis};
 
-use crate::decomposition::{Decomposition, Module, Variable, VariableKind};
+pub use crate::catalogue::SolveError;
+use crate::catalogue::{PrecisionModule, SocInput, SocSolution};
+use crate::decomposition::{Decomposition, Variable, VariableKind};
 use crate::initial_state::InitialState;
 use crate::nodes::{NodeKind, NodeModel};
 use crate::number_synthesis::Occurrence;
@@ -27,40 +26,6 @@ pub struct SizedMechanism {
     /// `rotations[v][j]`: rotation of the link at vertex `v` of the occurrence from position
     /// 0 to `j` (so `rotations[v][0] == 0`), radians.
     pub rotations: Vec<Vec<f64>>,
-}
-
-/// Why an individual has no solution.
-#[derive(Clone, Debug, PartialEq, thiserror::Error)]
-pub enum SolveError {
-    /// A module reported no (usable) solution.
-    #[error("SOC {soc}: {error}")]
-    Module {
-        /// SOC index in solving order.
-        soc: usize,
-        /// The module's report.
-        error: ModuleError,
-    },
-    /// The chosen branch does not exist for these values (e.g. the second root of a dyad
-    /// whose other root is the trivial one).
-    #[error("SOC {soc}: branch {branch} asked for, {available} available")]
-    MissingBranch {
-        /// SOC index.
-        soc: usize,
-        /// Branch asked for.
-        branch: usize,
-        /// Branches found.
-        available: usize,
-    },
-    /// A computed coordinate is not finite.
-    #[error("SOC {soc}: non-finite result")]
-    NotFinite {
-        /// SOC index.
-        soc: usize,
-    },
-    /// Two different joints coincide at every precision position: their links overlap
-    /// (e.g. the same Burmester dyad chosen twice), so this is no mechanism of the topology.
-    #[error("joints {0} and {1} coincide at every position")]
-    CoincidentJoints(String, String),
 }
 
 /// Where each SOC finds its chosen values in the variable vector.
@@ -205,184 +170,34 @@ impl ChainSolver {
     }
 
     /// Solves every SOC in order with the variable `values` (in the order of
-    /// [`variables_of`](crate::decomposition::variables_of)) and the solution `branches` (one index per SOC).
+    /// [`variables_of`](crate::decomposition::variables_of)) and the solution `branches`
+    /// (one index per SOC), each by its module of the catalogue.
     pub fn solve(&self, values: &[f64], branches: &[usize]) -> Result<SizedMechanism, SolveError> {
-        let n = self.positions;
         let mut pos: Vec<Option<Vec<Complex>>> = self.initial_positions.clone();
         let mut rot: Vec<Option<Vec<f64>>> = self.initial_rotations.clone();
         for (si, soc) in self.decomposition.socs.iter().enumerate() {
-            let slots = &self.slots[si];
-            let verts = &self.soc_vertices[si];
             let m = soc.links.len();
             let (a, b) = (soc.nodes[0], soc.nodes[m]);
-            let module_err = |error| SolveError::Module { soc: si, error };
             // A new pivot at B: chosen or found by the module; displacements zero.
-            if let Some((ix, iy)) = slots.pivot {
-                pos[b] = Some(vec![Complex::new(values[ix], values[iy]); n]);
+            if let Some((ix, iy)) = self.slots[si].pivot {
+                pos[b] = Some(vec![Complex::new(values[ix], values[iy]); self.positions]);
+            }
+            let module = soc.choice.module.implementation();
+            let solved = {
+                let input = self.soc_input(si, &pos, &rot, values, branches, module);
+                module.solve(&input)?
+            };
+            if let Some(pivot) = solved.pivot {
+                pos[b] = Some(vec![pivot; self.positions]);
             }
             let pa = pos[a].clone().expect("a SOC starts at a known node");
-            let disp =
-                |p: &[Complex]| -> Vec<Complex> { p[1..].iter().map(|x| x - p[0]).collect() };
-            let delta_a = disp(&pa);
-            let delta_b: Vec<Complex> = match &pos[b] {
-                Some(pb) => disp(pb),
-                None => {
-                    debug_assert!(self.fixed_unplaced[b]);
-                    vec![Complex::new(0.0, 0.0); n - 1]
-                }
-            };
-            let rhs: Vec<Complex> = (0..n - 1).map(|j| delta_b[j] - delta_a[j]).collect();
-            // Rotations known or chosen, per SOC link (positions 1..n−1).
-            let mut link_rot: Vec<Option<Vec<f64>>> = verts
-                .iter()
-                .map(|&v| rot[v].as_ref().map(|r| r[1..].to_vec()))
-                .collect();
-            for (k, s) in slots.rotations.iter().enumerate() {
-                if let Some(idx) = s
-                    && soc.choice.module != Module::Dyad4ChosenRotation
-                {
-                    link_rot[k] = Some(idx.iter().map(|&i| values[i]).collect());
-                }
-            }
-            let branch = branches.get(si).copied().unwrap_or(0);
-            let pick = |found: Vec<linksyn_kinematics::Dyad>| {
-                let available = found.len();
-                found
-                    .into_iter()
-                    .nth(branch)
-                    .ok_or(SolveError::MissingBranch {
-                        soc: si,
-                        branch,
-                        available,
-                    })
-            };
-            // Link vectors Z_k (A → B) and the rotations of every SOC link.
-            let (z, rotations): (Vec<Complex>, Vec<Vec<f64>>) = match soc.choice.module {
-                Module::Linear | Module::TriadChosenPivot => {
-                    let r: Vec<Vec<f64>> = link_rot
-                        .iter()
-                        .map(|r| r.clone().expect("linear: rotations known or chosen"))
-                        .collect();
-                    let closure = pos[b].as_ref().map(|pb| pb[0] - pa[0]);
-                    let z = solve_soc(&r, &rhs, closure, &self.tol).map_err(module_err)?;
-                    if branch != 0 {
-                        return Err(SolveError::MissingBranch {
-                            soc: si,
-                            branch,
-                            available: 1,
-                        });
-                    }
-                    (z, r)
-                }
-                Module::DyadKnownEnds => {
-                    // A-side link unknown (decomposition orients it so), B-side known.
-                    let pb = pos[b].clone().expect("known ends");
-                    let motion = Motion {
-                        p0: pb[0],
-                        delta: rhs.clone(),
-                        alpha: link_rot[1].clone().expect("B side known"),
-                    };
-                    let out = dyad3_pivot(pa[0], &motion, &self.tol).map_err(module_err)?;
-                    let d = pick(out.solutions)?;
-                    (vec![d.w, d.z], vec![d.beta, d.alpha])
-                }
-                Module::DyadChosenPivot | Module::Dyad4ChosenRotation | Module::Burmester5 => {
-                    // Solve from the pivot B towards A: W on the pivot side, Z on A's link.
-                    let pivot = pos[b].as_ref().map(|p| p[0]);
-                    let alpha = link_rot[0].clone().expect("moving side rotation known");
-                    let motion = Motion {
-                        p0: pa[0],
-                        delta: delta_a.clone(),
-                        alpha,
-                    };
-                    let found = match soc.choice.module {
-                        Module::DyadChosenPivot => {
-                            dyad3_pivot(pivot.expect("chosen pivot"), &motion, &self.tol)
-                        }
-                        Module::Dyad4ChosenRotation => {
-                            let i = slots.rotations[1].as_ref().expect("chosen β1")[0];
-                            dyad4(&motion, values[i], &self.tol)
-                        }
-                        _ => dyad5(&motion, &self.tol),
-                    }
-                    .map_err(module_err)?;
-                    let d = pick(found.solutions)?;
-                    pos[b] = Some(vec![d.pivot; n]);
-                    // Reverse to A → B: Z_A = −Z (from A to the joint), Z_B = −W.
-                    (vec![-d.z, -d.w], vec![d.alpha, d.beta])
-                }
-                Module::Circumcentre => {
-                    let motion = Motion {
-                        p0: pa[0],
-                        delta: delta_a.clone(),
-                        alpha: vec![0.0; n - 1],
-                    };
-                    let d = dyad3_circle_point(pa[0], &motion, &self.tol).map_err(module_err)?;
-                    if branch != 0 {
-                        return Err(SolveError::MissingBranch {
-                            soc: si,
-                            branch,
-                            available: 1,
-                        });
-                    }
-                    pos[b] = Some(vec![d.pivot; n]);
-                    (vec![-d.w], vec![d.beta])
-                }
-            };
-            // Place the nodes: x_t^j = A^j + Σ_{s ≤ t} Z_s e^{iθ_s^j}.
-            for t in 1..=m {
-                let node = soc.nodes[t];
-                if t == m && pos[node].is_some() {
-                    continue;
-                }
-                let p: Vec<Complex> = (0..n)
-                    .map(|j| {
-                        pa[j]
-                            + (0..t)
-                                .map(|s| {
-                                    z[s] * if j == 0 {
-                                        Complex::new(1.0, 0.0)
-                                    } else {
-                                        cis(rotations[s][j - 1])
-                                    }
-                                })
-                                .sum::<Complex>()
-                    })
-                    .collect();
-                pos[node] = Some(p);
-            }
-            for (k, &v) in verts.iter().enumerate() {
-                if rot[v].is_none() {
-                    let mut r = vec![0.0];
-                    r.extend_from_slice(&rotations[k]);
-                    rot[v] = Some(r);
-                }
-            }
-            let finite = soc.nodes.iter().all(|&x| {
-                pos[x]
-                    .as_ref()
-                    .is_some_and(|p| p.iter().all(|c| c.re.is_finite() && c.im.is_finite()))
-            });
-            if !finite {
-                return Err(SolveError::NotFinite { soc: si });
-            }
+            self.place(si, &pa, &solved, &mut pos, &mut rot)?;
         }
         let positions: Vec<Vec<Complex>> = pos
             .into_iter()
             .map(|p| p.expect("a feasible decomposition determines every node"))
             .collect();
-        let scale = positions
-            .iter()
-            .flatten()
-            .map(|c| c.norm())
-            .fold(1.0, f64::max);
-        for (x, (a, na)) in self.joints.iter().enumerate() {
-            for (b, nb) in &self.joints[x + 1..] {
-                if (0..n).all(|j| (positions[*a][j] - positions[*b][j]).norm() <= 1e-9 * scale) {
-                    return Err(SolveError::CoincidentJoints(na.clone(), nb.clone()));
-                }
-            }
-        }
+        self.check_coincidence(&positions)?;
         Ok(SizedMechanism {
             positions,
             rotations: rot
@@ -390,5 +205,134 @@ impl ChainSolver {
                 .map(|r| r.expect("a feasible decomposition determines every rotation"))
                 .collect(),
         })
+    }
+
+    /// What SOC `si`'s module needs: its ends' motion, the known or chosen rotations of
+    /// its links, its chosen values and branch.
+    fn soc_input<'s>(
+        &'s self,
+        si: usize,
+        pos: &'s [Option<Vec<Complex>>],
+        rot: &[Option<Vec<f64>>],
+        values: &[f64],
+        branches: &[usize],
+        module: &dyn PrecisionModule,
+    ) -> SocInput<'s> {
+        let n = self.positions;
+        let soc = &self.decomposition.socs[si];
+        let m = soc.links.len();
+        let (a, b) = (soc.nodes[0], soc.nodes[m]);
+        let pa = pos[a].as_deref().expect("a SOC starts at a known node");
+        let disp = |p: &[Complex]| -> Vec<Complex> { p[1..].iter().map(|x| x - p[0]).collect() };
+        let delta_a = disp(pa);
+        let delta_b: Vec<Complex> = match &pos[b] {
+            Some(pb) => disp(pb),
+            None => {
+                debug_assert!(self.fixed_unplaced[b]);
+                vec![Complex::new(0.0, 0.0); n - 1]
+            }
+        };
+        let rhs: Vec<Complex> = (0..n - 1).map(|j| delta_b[j] - delta_a[j]).collect();
+        let chosen: Vec<Option<Vec<f64>>> = self.slots[si]
+            .rotations
+            .iter()
+            .map(|s| {
+                s.as_ref()
+                    .map(|idx| idx.iter().map(|&i| values[i]).collect())
+            })
+            .collect();
+        // Rotations known or chosen, per SOC link (positions 1..n−1).
+        let rotations = self.soc_vertices[si]
+            .iter()
+            .zip(&chosen)
+            .map(|(&v, c)| match c {
+                Some(c) if module.chosen_rotations_are_rotations() => Some(c.clone()),
+                _ => rot[v].as_ref().map(|r| r[1..].to_vec()),
+            })
+            .collect();
+        SocInput {
+            soc: si,
+            a: pa,
+            b: pos[b].as_deref(),
+            delta_a,
+            rhs,
+            rotations,
+            chosen,
+            branch: branches.get(si).copied().unwrap_or(0),
+            tol: &self.tol,
+        }
+    }
+
+    /// Places SOC `si`'s nodes, x_t^j = A^j + Σ_{s ≤ t} Z_s e^{iθ_s^j}, and records its
+    /// links' rotations.
+    fn place(
+        &self,
+        si: usize,
+        pa: &[Complex],
+        solved: &SocSolution,
+        pos: &mut [Option<Vec<Complex>>],
+        rot: &mut [Option<Vec<f64>>],
+    ) -> Result<(), SolveError> {
+        let n = self.positions;
+        let soc = &self.decomposition.socs[si];
+        let m = soc.links.len();
+        let (z, rotations) = (&solved.links, &solved.rotations);
+        for t in 1..=m {
+            let node = soc.nodes[t];
+            if t == m && pos[node].is_some() {
+                continue;
+            }
+            let p: Vec<Complex> = (0..n)
+                .map(|j| {
+                    pa[j]
+                        + (0..t)
+                            .map(|s| {
+                                z[s] * if j == 0 {
+                                    Complex::new(1.0, 0.0)
+                                } else {
+                                    cis(rotations[s][j - 1])
+                                }
+                            })
+                            .sum::<Complex>()
+                })
+                .collect();
+            pos[node] = Some(p);
+        }
+        for (k, &v) in self.soc_vertices[si].iter().enumerate() {
+            if rot[v].is_none() {
+                let mut r = vec![0.0];
+                r.extend_from_slice(&rotations[k]);
+                rot[v] = Some(r);
+            }
+        }
+        let finite = soc.nodes.iter().all(|&x| {
+            pos[x]
+                .as_ref()
+                .is_some_and(|p| p.iter().all(|c| c.re.is_finite() && c.im.is_finite()))
+        });
+        if finite {
+            Ok(())
+        } else {
+            Err(SolveError::NotFinite { soc: si })
+        }
+    }
+
+    /// Two different joints at the same place at every position are no mechanism.
+    fn check_coincidence(&self, positions: &[Vec<Complex>]) -> Result<(), SolveError> {
+        let scale = positions
+            .iter()
+            .flatten()
+            .map(|c| c.norm())
+            .fold(1.0, f64::max);
+        for (x, (a, na)) in self.joints.iter().enumerate() {
+            for (b, nb) in &self.joints[x + 1..] {
+                if (0..self.positions)
+                    .all(|j| (positions[*a][j] - positions[*b][j]).norm() <= 1e-9 * scale)
+                {
+                    return Err(SolveError::CoincidentJoints(na.clone(), nb.clone()));
+                }
+            }
+        }
+        Ok(())
     }
 }

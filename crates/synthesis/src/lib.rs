@@ -9,6 +9,7 @@
 //! → sizing → motion → report.
 
 pub mod alternative;
+pub mod catalogue;
 pub mod chain_solver;
 pub mod decomposition;
 pub mod initial_graph;

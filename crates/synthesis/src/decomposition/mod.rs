@@ -401,13 +401,15 @@ impl<'a> Topology<'a> {
                 motion_constraints += np;
             }
         }
-        // Effects: every node of the SOC known, every link's rotation known, segments enforced.
+        // Effects: what the module makes known (every node and link rotation of the SOC),
+        // segments enforced.
+        let known = choice.module.implementation().makes_known();
         for &x in &nodes {
-            k.motion[x] = true;
-            k.position[x] = true;
+            k.motion[x] |= known.nodes;
+            k.position[x] |= known.nodes;
         }
         for (t, &l) in links.iter().enumerate() {
-            k.rotation[l] = true;
+            k.rotation[l] |= known.rotations;
             k.join(l, nodes[t], nodes[t + 1]);
         }
         Ok(Soc {

@@ -7,102 +7,15 @@
 //! Σ_k Z_k (e^{iθ_k^j} − 1) = δ_B^j − δ_A^j,   j = 1 … n − 1,      (+ Σ_k Z_k = B_0 − A_0)
 //! ```
 //!
-//! the closure in brackets being available when both end positions are known. Counting
-//! complex equations E = (n − 1) + closure against link vectors m and unknown rotation
-//! sets u decides which module applies; the catalogue ([`choose_module`]) is:
-//!
-//! | module | n | m | closure | unknown rotations | chosen (GA variables) | solutions |
-//! |---|---|---|---|---|---|---|
-//! | `Linear` | any | n − 1 + closure | – | any | the unknown rotations | 1 |
-//! | `DyadKnownEnds` (circle intersection) | 3 | 2 | yes | 1 | – | 2, one trivial |
-//! | `DyadKnownEnds` with one rotation chosen | 3 | 2 | yes | 2 | one link's rotations | 2, one trivial |
-//! | `DyadChosenPivot` | 3 | 2 | no (new pivot) | the pivot side | the pivot's coordinates | 2, one trivial |
-//! | `Circumcentre` | 3 | 1 | no (new pivot) | 1 | – | 1 |
-//! | `TriadChosenPivot` | 3 | 3 | no (new pivot) | any | pivot + unknown rotations | 1 |
-//! | `Dyad4ChosenRotation` (compatibility linkage) | 4 | 2 | no (new pivot) | the pivot side | one rotation | 2 |
-//! | `Burmester5` | 5 | 2 | no (new pivot) | the pivot side | – | up to 4 |
-//!
-//! The dyads with a new pivot choose the pivot (as the paper does: "the coordinates of a
-//! new pivot" are variables of the flap-tab) rather than the rotations, because a pivot has
-//! natural bounds (the allowed space) and the same number of variables. A SOC matching no
-//! row is not solvable by the available modules.
+//! the closure in brackets being available when both end positions are known. Which
+//! module solves a SOC is the catalogue's decision ([`crate::catalogue`], where the table
+//! of modules is); [`choose_module`] asks it.
 
 use std::fmt;
 
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
-/// The module that solves a SOC (see the module docs for the catalogue).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Module {
-    /// All rotations known or chosen: a square linear system in the link vectors.
-    Linear,
-    /// Dyad, three positions, both end positions known, one rotation set unknown: the
-    /// circle-intersection (compatibility) equation, two roots with the trivial one flagged.
-    DyadKnownEnds,
-    /// Dyad, three positions, ending at a new ground pivot whose coordinates are chosen;
-    /// then as [`Module::DyadKnownEnds`].
-    DyadChosenPivot,
-    /// One link from a known moving node to a new ground pivot, three positions: the pivot
-    /// is the circumcentre of the node's three positions.
-    Circumcentre,
-    /// Triad, three positions, ending at a new ground pivot whose coordinates are chosen;
-    /// then linear with the unknown rotations chosen.
-    TriadChosenPivot,
-    /// Dyad, four positions, to a new ground pivot: one rotation chosen, the compatibility
-    /// linkage gives two branches.
-    Dyad4ChosenRotation,
-    /// Dyad, five positions, to a new ground pivot: Burmester point pairs, up to four.
-    Burmester5,
-}
-
-impl Module {
-    /// Every module.
-    pub const ALL: [Module; 7] = [
-        Module::Linear,
-        Module::DyadKnownEnds,
-        Module::DyadChosenPivot,
-        Module::Circumcentre,
-        Module::TriadChosenPivot,
-        Module::Dyad4ChosenRotation,
-        Module::Burmester5,
-    ];
-
-    /// Stable lower-case name, for tables and JSON.
-    pub fn name(self) -> &'static str {
-        match self {
-            Module::Linear => "linear",
-            Module::DyadKnownEnds => "dyad-known-ends",
-            Module::DyadChosenPivot => "dyad-chosen-pivot",
-            Module::Circumcentre => "circumcentre",
-            Module::TriadChosenPivot => "triad-chosen-pivot",
-            Module::Dyad4ChosenRotation => "dyad4-chosen-rotation",
-            Module::Burmester5 => "burmester5",
-        }
-    }
-}
-
-impl fmt::Display for Module {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-/// Written by its [`Module::name`] (the results contract's `socs[].module`).
-impl Serialize for Module {
-    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        s.serialize_str(self.name())
-    }
-}
-
-impl<'de> Deserialize<'de> for Module {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        let text = String::deserialize(d)?;
-        Module::ALL
-            .into_iter()
-            .find(|m| m.name() == text)
-            .ok_or_else(|| serde::de::Error::custom(format!("unknown module: {text:?}")))
-    }
-}
+pub use crate::catalogue::{Module, ModuleChoice, SocShape};
 
 /// The kind of a SOC by its number of links (the results contract's `socs[].type`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -163,86 +76,10 @@ impl<'de> Deserialize<'de> for SocKind {
     }
 }
 
-/// How a module applies to a SOC: what is chosen and how many solutions it gives.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct ModuleChoice {
-    /// The module.
-    pub module: Module,
-    /// Indices (within the SOC's links) of links whose rotations become GA variables.
-    pub chosen_rotations: Vec<usize>,
-    /// Whether the new ground pivot's coordinates become GA variables.
-    pub chosen_pivot: bool,
-    /// Solution branches, tabulated in advance (trivial roots included).
-    pub multiplicity: usize,
-    /// Branches that can give a mechanism: the multiplicity less the trivial root, which
-    /// never does (β = α makes the dyad's two links one rigid body).
-    pub usable: usize,
-}
-
-/// The shape of a SOC as far as module selection is concerned.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct SocShape {
-    /// Number of precision positions n.
-    pub positions: usize,
-    /// Number of links (segments) m.
-    pub links: usize,
-    /// Whether both end positions are known (the closure equation is available).
-    pub closure: bool,
-    /// Whether one end is a new ground pivot (position unknown, displacement zero).
-    pub ends_at_new_pivot: bool,
-    /// Per link: is its rotation unknown?
-    pub unknown_rotation: Vec<bool>,
-}
-
-/// The module for a SOC shape, or `None` when no available module solves it. Rows are tried
-/// in the order of the table in the module docs, after the specialised ones.
+/// The module for a SOC shape, or `None` when no available module solves it (the first
+/// of [`crate::catalogue::MODULES`] that does).
 pub fn choose_module(s: &SocShape) -> Option<ModuleChoice> {
-    let n = s.positions;
-    let m = s.links;
-    let unknown: Vec<usize> = (0..m).filter(|&k| s.unknown_rotation[k]).collect();
-    let u = unknown.len();
-    // The pivot dyads turn the pivot-side link (unknown) about the new pivot and move with
-    // the A-side link (known).
-    let pivot_side_only = s.unknown_rotation == [false, true];
-    let choice = |module, chosen_rotations: Vec<usize>, chosen_pivot, multiplicity| {
-        let trivial = usize::from(matches!(
-            module,
-            Module::DyadKnownEnds | Module::DyadChosenPivot
-        ));
-        Some(ModuleChoice {
-            module,
-            chosen_rotations,
-            chosen_pivot,
-            multiplicity,
-            usable: multiplicity - trivial,
-        })
-    };
-    if n == 3 {
-        if m == 2 && s.closure && u >= 1 {
-            // Circle intersection in the first unknown rotation set (the A side, where the
-            // decomposition puts it); the other, if unknown too, is chosen.
-            return choice(Module::DyadKnownEnds, unknown[1..].to_vec(), false, 2);
-        }
-        if m == 2 && s.ends_at_new_pivot && pivot_side_only {
-            return choice(Module::DyadChosenPivot, Vec::new(), true, 2);
-        }
-        if m == 1 && s.ends_at_new_pivot && u == 1 {
-            return choice(Module::Circumcentre, Vec::new(), false, 1);
-        }
-        if m == 3 && s.ends_at_new_pivot {
-            return choice(Module::TriadChosenPivot, unknown, true, 1);
-        }
-    }
-    if n == 4 && m == 2 && s.ends_at_new_pivot && pivot_side_only {
-        return choice(Module::Dyad4ChosenRotation, unknown, false, 2);
-    }
-    if n == 5 && m == 2 && s.ends_at_new_pivot && pivot_side_only {
-        return choice(Module::Burmester5, Vec::new(), false, 4);
-    }
-    if m == (n - 1) + usize::from(s.closure) {
-        return choice(Module::Linear, unknown, false, 1);
-    }
-    None
+    crate::catalogue::choose(s)
 }
 
 /// A SOC of a decomposition, in solving order.
