@@ -11,7 +11,7 @@ use linksyn_synthesis::number_synthesis::search;
 use rayon::prelude::*;
 use serde_json::json;
 
-use crate::problem_input::{load_problem, search_settings};
+use crate::problem_input::{load_sizable_problem, search_settings};
 
 #[derive(Args, Debug)]
 pub struct DecomposeArgs {
@@ -29,7 +29,7 @@ pub struct DecomposeArgs {
 }
 
 pub fn run(args: &DecomposeArgs) -> anyhow::Result<()> {
-    let problem = load_problem(&args.problem)?;
+    let problem = load_sizable_problem(&args.problem)?;
     let ini = InitialGraph::new(&problem);
     let settings = search_settings(&problem, args.limit)?;
     let result = search(&ini, &settings)?;

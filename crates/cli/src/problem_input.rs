@@ -25,3 +25,12 @@ pub fn load_problem(path: &Path) -> anyhow::Result<Problem> {
     }
     Ok(problem)
 }
+
+/// Loads the problem for a command that sizes it (`decompose`, `synth`): also refused when
+/// it admits joints the sizing cannot handle yet (`problem::check_sizable`).
+pub fn load_sizable_problem(path: &Path) -> anyhow::Result<Problem> {
+    let problem = load_problem(path)?;
+    linksyn_synthesis::problem::check_sizable(&problem, &path.display().to_string())
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    Ok(problem)
+}

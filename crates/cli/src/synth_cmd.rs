@@ -22,7 +22,7 @@ use rayon::prelude::*;
 use serde_json::json;
 
 use crate::output::write_atomic;
-use crate::problem_input::{load_problem, search_settings};
+use crate::problem_input::{load_sizable_problem, search_settings};
 
 #[derive(Args, Debug)]
 pub struct SynthArgs {
@@ -97,7 +97,7 @@ fn read_journal(
 }
 
 pub fn run(args: &SynthArgs) -> anyhow::Result<()> {
-    let problem = load_problem(&args.problem)?;
+    let problem = load_sizable_problem(&args.problem)?;
     let text = fs::read_to_string(&args.problem)?;
     let seed = args.seed.unwrap_or(problem.sizing.seed);
     let settings = search_settings(&problem, args.limit)?;

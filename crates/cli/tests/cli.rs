@@ -326,3 +326,72 @@ fn named_atlases() {
     let unknown = linksyn(&["atlas", "--atlas", "RigidOneDoffR", "--links", "4"]);
     assert!(String::from_utf8_lossy(&unknown.stderr).contains("the named atlases are"));
 }
+
+/// Issue 16, part 1: a problem whose atlas admits sliders is refused by the commands that size
+/// (exit 2, the file, the field and the reason; nothing written), never sized as pins; the
+/// enumerating commands still accept it.
+#[test]
+fn prismatic_problems_are_refused_by_decompose_and_synth() {
+    let dir = scratch("prismatic-refused");
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/fourbar-v1.toml"
+    ))
+    .unwrap();
+    let named = dir.join("rp-named.toml");
+    std::fs::write(&named, text.replace("RigidOneDofR\"", "RigidOneDofRP\"")).unwrap();
+    let typed = dir.join("rp-typed.toml");
+    std::fs::write(
+        &typed,
+        text.replace(
+            "name = \"RigidOneDofR\"",
+            "dof = 1\njoint_types = [\"revolute\", \"prismatic\"]",
+        ),
+    )
+    .unwrap();
+    let slider = dir.join("prescribed-slider.toml");
+    std::fs::write(
+        &slider,
+        text.replace("kind = \"revolute\"", "kind = \"prismatic\"")
+            .replace(
+                "name = \"RigidOneDofR\"",
+                "dof = 1\njoint_types = [\"revolute\", \"prismatic\"]",
+            ),
+    )
+    .unwrap();
+    for (file, field) in [
+        (&named, "atlas.name"),
+        (&typed, "atlas.joint_types"),
+        (&slider, "joints[0].kind"),
+    ] {
+        let topologies = linksyn(&["topologies", file.to_str().unwrap()]);
+        assert!(
+            topologies.status.success(),
+            "{}",
+            String::from_utf8_lossy(&topologies.stderr)
+        );
+        let out = dir.join(format!("out-{field}"));
+        for cmd in [
+            vec!["decompose", file.to_str().unwrap()],
+            vec![
+                "synth",
+                file.to_str().unwrap(),
+                "--out",
+                out.to_str().unwrap(),
+            ],
+        ] {
+            let o = linksyn(&cmd);
+            assert_eq!(o.status.code(), Some(2), "{cmd:?}");
+            let err = String::from_utf8_lossy(&o.stderr);
+            assert!(
+                err.contains(file.to_str().unwrap()) && err.contains(field) && err.contains("pin"),
+                "{cmd:?}: {err}"
+            );
+        }
+        assert!(
+            !out.exists(),
+            "synth wrote {} although it refused",
+            out.display()
+        );
+    }
+}

@@ -53,6 +53,9 @@ pub enum ErrorKind {
     LinkCount,
     /// A request too large to be served (more than [`super::MAX_LINKS`] links).
     TooLarge,
+    /// A valid problem that a later stage cannot solve yet (a prismatic joint for the
+    /// sizing: [`super::check_sizable`]).
+    Unsupported,
 }
 
 /// Line and column (both 1-based; the column counts characters).

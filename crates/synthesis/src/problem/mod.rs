@@ -109,6 +109,7 @@ mod geometry;
 mod model;
 mod parse;
 mod reader;
+mod support;
 mod validate;
 
 use std::path::Path;
@@ -121,6 +122,7 @@ pub use model::{
     AtlasSettings, Body, BodyRole, Constraints, GuidedTask, Joint, NAMED_ATLASES, Optimizer,
     Problem, SizingSettings,
 };
+pub use support::check_sizable;
 
 /// Largest `max_links` accepted.
 pub const MAX_LINKS: usize = 12;
