@@ -519,6 +519,39 @@ fn resume_after_an_interruption_gives_the_same_results() {
     assert!(String::from_utf8_lossy(&other.stderr).contains("belongs to another run"));
 }
 
+/// Issue 14: a journal holding *sized* alternatives (hundreds of floats each) resumes to a
+/// byte-identical results.json: every float must round-trip through the journal exactly.
+#[test]
+fn resume_with_sized_alternatives_in_the_journal_is_byte_identical() {
+    flap_tab_results();
+    let full = std::env::temp_dir().join(format!(
+        "linksyn-synth-{}-flap-tab-full",
+        std::process::id()
+    ));
+    let journal = std::fs::read_to_string(full.join("journal.jsonl")).unwrap();
+    let lines: Vec<&str> = journal.lines().collect();
+    // The header, then only the sized alternatives: every other one is redone.
+    let mut kept = vec![lines[0]];
+    kept.extend(
+        lines[1..]
+            .iter()
+            .filter(|l| l.contains("\"status\":\"sized\"")),
+    );
+    assert!(
+        kept.len() > 10,
+        "the journal should hold sized alternatives"
+    );
+    let cut = scratch("resume-sized");
+    std::fs::create_dir_all(&cut).unwrap();
+    std::fs::write(cut.join("journal.jsonl"), kept.join("\n") + "\n").unwrap();
+    synth(&example("flap-tab.toml"), &cut, &["--resume"]);
+    assert!(
+        std::fs::read(full.join("results.json")).unwrap()
+            == std::fs::read(cut.join("results.json")).unwrap(),
+        "results.json after --resume differs from the uninterrupted run"
+    );
+}
+
 /// simulate and export work from results.json alone.
 #[test]
 fn simulate_and_export_a_solution() {

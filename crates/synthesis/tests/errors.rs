@@ -465,8 +465,10 @@ fn contradictory_constraints() {
     );
     assert_eq!(e.message, "d_min = 3 is greater than d_max = 2");
     // The default d_max is max(d_min, n_pp - 1), so d_min alone never contradicts it.
+    // (six links, so that distance 3 exists at all.)
     let (p, _) = parse(
-        &edit(17, "rotations_deg = [0.0, 10.0, 20.0]\nd_min = 3"),
+        &edit(17, "rotations_deg = [0.0, 10.0, 20.0]\nd_min = 3")
+            .replace("max_links = 4", "max_links = 6"),
         "t.toml",
     )
     .unwrap();
@@ -719,4 +721,112 @@ fn io_error_names_the_file() {
             .starts_with("/nonexistent/p.toml: cannot read the problem file: "),
         "{e}"
     );
+}
+
+/// Issue 14: meaningless tasks are refused, each with its field and line.
+#[test]
+fn coinciding_guided_poses_are_refused_also_modulo_a_turn() {
+    let e = check(
+        &edit(16, "displacements = [[0.0, 0.0], [1.0, 0.0], [0.0, 0.0]]").replace(
+            "rotations_deg = [0.0, 10.0, 20.0]",
+            "rotations_deg = [0.0, 10.0, 360.0]",
+        ),
+        ErrorKind::Contradiction,
+        "bodies[1].displacements[2]",
+        16,
+        42,
+    );
+    assert!(e.message.contains("repeats position 0"), "{e}");
+    // The same point with another rotation is a different pose: accepted.
+    parse(
+        &edit(16, "displacements = [[0.0, 0.0], [1.0, 0.0], [0.0, 0.0]]"),
+        "t.toml",
+    )
+    .unwrap();
+}
+
+#[test]
+fn coinciding_path_points_are_refused() {
+    let src = edit(16, "displacements = [[0.0, 0.0], [1.0, 0.0], [1.0, 0.0]]")
+        .replace("rotations_deg = [0.0, 10.0, 20.0]\n", "");
+    let e = check(
+        &src,
+        ErrorKind::Contradiction,
+        "bodies[1].displacements[2]",
+        16,
+        42,
+    );
+    assert!(e.message.contains("the same point"), "{e}");
+}
+
+#[test]
+fn d_min_beyond_every_mechanism_of_the_atlas_is_refused() {
+    let e = check(
+        &edit(
+            17,
+            "rotations_deg = [0.0, 10.0, 20.0]\nd_min = 3\nd_max = 3",
+        ),
+        ErrorKind::Contradiction,
+        "bodies[1].d_min",
+        18,
+        9,
+    );
+    assert!(e.message.contains("more than 2 joints apart"), "{e}");
+}
+
+#[test]
+fn absurd_rotations_are_refused() {
+    let e = check(
+        &edit(17, "rotations_deg = [0.0, 1e300, 20.0]"),
+        ErrorKind::OutOfRange,
+        "bodies[1].rotations_deg[1]",
+        17,
+        23,
+    );
+    assert!(e.message.contains("720"), "{e}");
+}
+
+#[test]
+fn bounds_of_variables_that_cannot_exist_are_refused() {
+    // max id 3, four links at most, three bodies: the one new link is 4.
+    for good in [
+        "\"P4.x\" = [0.0, 1.0]",
+        "\"theta4@2\" = [0.0, 1.0]",
+        "\"theta1@1\" = [0.0, 1.0]",
+    ] {
+        parse(&format!("{BASE}\n[sizing.bounds]\n{good}\n"), "t.toml").unwrap();
+    }
+    for bad in [
+        "\"P4.X\" = [0.0, 1.0]",
+        "\"P5.x\" = [0.0, 1.0]",
+        "\"P0.x\" = [0.0, 1.0]",
+        "\"theta4@0\" = [0.0, 1.0]",
+        "\"theta4@3\" = [0.0, 1.0]",
+        "\"width\" = [0.0, 1.0]",
+    ] {
+        let e = err(&format!("{BASE}\n[sizing.bounds]\n{bad}\n"));
+        assert_eq!(e.kind, ErrorKind::InvalidValue, "{bad}: {e}");
+        assert!(e.field.starts_with("sizing.bounds"), "{bad}: {e}");
+        assert_eq!(e.line(), 39, "{bad}: {e}");
+    }
+}
+
+#[test]
+fn optimiser_work_beyond_the_budget_is_refused() {
+    for (text, field) in [
+        (
+            "individuals_per_variable = 1000000000000000",
+            "sizing.individuals_per_variable",
+        ),
+        (
+            "individuals_per_variable = 9223372036854775807",
+            "sizing.individuals_per_variable",
+        ),
+        ("generations = 1000000000000", "sizing.generations"),
+    ] {
+        let e = err(&format!("{BASE}\n[sizing]\n{text}\n"));
+        assert_eq!(e.kind, ErrorKind::TooLarge, "{text}: {e}");
+        assert_eq!(e.field, field, "{text}: {e}");
+        assert_eq!(e.line(), 39, "{text}: {e}");
+    }
 }

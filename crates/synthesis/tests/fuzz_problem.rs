@@ -394,6 +394,33 @@ fn valid_point() -> impl Strategy<Value = String> {
     (valid_num(), valid_num()).prop_map(|(x, y)| format!("[{x}, {y}]"))
 }
 
+/// `n` valid points pairwise far apart (a task whose positions coincide is refused since
+/// issue 14: `coinciding_path_points_are_refused`).
+fn distinct_points(n: usize) -> impl Strategy<Value = Vec<String>> {
+    prop::collection::vec((valid_num(), valid_num()), n).prop_filter_map(
+        "distinct positions",
+        |pts| {
+            let v: Vec<(f64, f64)> = pts
+                .iter()
+                .map(|(x, y)| (x.parse::<f64>().unwrap(), y.parse::<f64>().unwrap()))
+                .collect();
+            let apart = (0..v.len())
+                .all(|k| (0..k).all(|j| (v[k].0 - v[j].0).hypot(v[k].1 - v[j].1) > 5.0));
+            apart.then(|| pts.iter().map(|(x, y)| format!("[{x}, {y}]")).collect())
+        },
+    )
+}
+
+/// A rotation within the accepted ±`MAX_ROTATION_DEG` (720°).
+fn valid_angle() -> impl Strategy<Value = String> {
+    prop_oneof![
+        8 => (-720.0..720.0f64).prop_map(|x| format!("{x:?}")),
+        2 => (-20i64..20).prop_map(|x| x.to_string()),
+        1 => prop::sample::select(vec!["0.0", "-0.0", "720", "-720", "1e-320"])
+            .prop_map(str::to_string),
+    ]
+}
+
 /// An id: mostly small (collisions are frequent), sometimes invalid: beyond `u32`, negative,
 /// `u32::MAX` and the first id above `MAX_ID` (see `bug_max_id_overflows_*`).
 fn id() -> impl Strategy<Value = i64> {
@@ -593,8 +620,8 @@ fn valid_problem_file() -> impl Strategy<Value = String> {
             let k = guided.len();
             (
                 Just((npp, guided, loc, space)),
-                prop::collection::vec(prop::collection::vec(valid_point(), npp), k),
-                prop::collection::vec(prop::collection::vec(valid_num(), npp), k),
+                prop::collection::vec(distinct_points(npp), k),
+                prop::collection::vec(prop::collection::vec(valid_angle(), npp), k),
             )
         })
         .prop_map(|((npp, guided, loc, space), disps, rots)| {

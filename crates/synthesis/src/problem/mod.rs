@@ -109,6 +109,7 @@ mod geometry;
 mod model;
 mod parse;
 mod reader;
+mod semantics;
 mod support;
 mod validate;
 
@@ -122,6 +123,7 @@ pub use model::{
     AtlasSettings, Body, BodyRole, Constraints, GuidedTask, Joint, NAMED_ATLASES, Optimizer,
     Problem, SizingSettings,
 };
+pub use semantics::{MAX_EVALUATIONS_PER_VARIABLE, MAX_INDIVIDUALS_PER_VARIABLE, MAX_ROTATION_DEG};
 pub use support::check_sizable;
 
 /// Largest `max_links` accepted.

@@ -18,6 +18,7 @@ pub(crate) fn validate(ctx: &Ctx<'_>, p: &mut Problem) -> Result<Vec<Warning>, P
     if let Some(poly) = &p.allowed_space {
         polygon(ctx, poly)?;
     }
+    super::semantics::check(ctx, p)?;
     Ok(warnings(ctx, p))
 }
 
