@@ -31,7 +31,7 @@ pub struct DecomposeArgs {
 pub fn run(args: &DecomposeArgs) -> anyhow::Result<()> {
     let problem = load_sizable_problem(&args.problem)?;
     let ini = InitialGraph::new(&problem);
-    let settings = search_settings(&problem, args.limit)?;
+    let settings = search_settings(&problem, &args.problem, args.limit)?;
     let result = search(&ini, &settings)?;
     let start = Instant::now();
     let outcomes: Vec<DecompositionOutcome> = result

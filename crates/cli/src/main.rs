@@ -10,6 +10,8 @@ use clap::{Parser, Subcommand};
 mod atlas_cmd;
 mod decompose_cmd;
 mod export_cmd;
+mod journal;
+mod out_dir;
 mod output;
 mod problem_input;
 mod simulate_cmd;

@@ -7,13 +7,25 @@ use linksyn_synthesis::Problem;
 use linksyn_synthesis::number_synthesis::{SearchSettings, check_size};
 
 /// The problem's search settings with the command line's `--limit` (0: no limit), refused
-/// when the search would not finish (see `number_synthesis::check_size`).
-pub fn search_settings(problem: &Problem, limit: Option<usize>) -> anyhow::Result<SearchSettings> {
+/// when the search would not finish (see `number_synthesis::check_size`), naming the file
+/// and the setting that decides it.
+pub fn search_settings(
+    problem: &Problem,
+    path: &Path,
+    limit: Option<usize>,
+) -> anyhow::Result<SearchSettings> {
     let mut settings = SearchSettings::from_problem(problem);
     if let Some(l) = limit {
         settings.max_occurrences = (l > 0).then_some(l);
     }
-    check_size(&settings, problem.bodies.len())?;
+    check_size(&settings, problem.bodies.len()).map_err(|e| {
+        let field = if limit.is_some() {
+            "--limit"
+        } else {
+            "constraints.max_occurrences"
+        };
+        anyhow::anyhow!("{}: {field}: {e}", path.display())
+    })?;
     Ok(settings)
 }
 

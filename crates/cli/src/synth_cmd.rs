@@ -1,14 +1,14 @@
 //! `linksyn synth`: the main job, from a problem file to ranked, sized mechanisms.
 //!
 //! No finished work is lost: each alternative is appended to `DIR/journal.jsonl` as it
-//! finishes; Ctrl-C stops starting new alternatives, waits for the running ones and writes
-//! a valid partial `results.json` (`"complete": false`); `--resume` reuses the journal's
-//! alternatives and ends with the same `results.json` as an uninterrupted run.
+//! finishes ([`journal`]); Ctrl-C or SIGTERM stops starting new alternatives, waits for the
+//! running ones and writes a valid partial `results.json` (`"complete": false`); `--resume`
+//! reuses the journal's alternatives and ends with the same `results.json` as an
+//! uninterrupted run. A directory holding another run is refused ([`out_dir`]).
 
-use std::collections::BTreeMap;
-use std::fs::{self, OpenOptions};
-use std::io::{BufRead, Write};
-use std::path::{Path, PathBuf};
+use std::collections::{BTreeMap, BTreeSet};
+use std::fs;
+use std::path::PathBuf;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
@@ -19,10 +19,10 @@ use indicatif::{ProgressBar, ProgressStyle};
 use linksyn_synthesis::pipeline::{self, occurrences, process};
 use linksyn_synthesis::results::{Alternative, Results};
 use rayon::prelude::*;
-use serde_json::json;
 
 use crate::output::write_atomic;
 use crate::problem_input::{load_sizable_problem, search_settings};
+use crate::{journal, out_dir};
 
 #[derive(Args, Debug)]
 pub struct SynthArgs {
@@ -41,86 +41,60 @@ pub struct SynthArgs {
     #[arg(long)]
     limit: Option<usize>,
     /// Continue an interrupted run from DIR/journal.jsonl.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "force")]
     resume: bool,
+    /// Replace an earlier run in DIR: linksyn's files there are removed first.
+    #[arg(long)]
+    force: bool,
+    /// Allow --jobs above the number of cores.
+    #[arg(long)]
+    oversubscribe: bool,
 }
 
-const JOURNAL: &str = "journal.jsonl";
-const JOURNAL_SCHEMA: &str = "linksyn.journal/1";
-
-/// The identity of a run: a journal may only be resumed by the same problem and settings.
-fn run_header(problem_text: &str, seed: u64, limit: Option<usize>) -> serde_json::Value {
-    // FNV-1a of the problem file: any edit invalidates the journal.
-    let hash = problem_text.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
-        (h ^ b as u64).wrapping_mul(0x100_0000_01b3)
-    });
-    json!({"journal": JOURNAL_SCHEMA, "problem_hash": format!("{hash:016x}"), "seed": seed, "limit": limit})
-}
-
-/// Alternatives already in the journal, if it belongs to this run.
-fn read_journal(
-    path: &Path,
-    header: &serde_json::Value,
-) -> anyhow::Result<BTreeMap<usize, Alternative>> {
-    let file = fs::File::open(path)
-        .with_context(|| format!("--resume: cannot open {}", path.display()))?;
-    let mut lines = std::io::BufReader::new(file).lines();
-    let first = lines.next().transpose()?.unwrap_or_default();
-    let found: serde_json::Value = serde_json::from_str(&first).with_context(|| {
-        format!(
-            "--resume: {}: the first line is not a journal header",
-            path.display()
-        )
-    })?;
-    if &found != header {
-        bail!(
-            "--resume: {} belongs to another run (problem file, seed or limit changed): found {found}, expected {header}",
-            path.display()
-        );
+/// The worker threads: `--jobs` (default: every core), at most the cores unless
+/// `--oversubscribe` (more threads than cores only add switching: 5000 made a 0.2 s run
+/// take 35 s).
+fn worker_threads(jobs: Option<usize>, oversubscribe: bool) -> anyhow::Result<usize> {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    match jobs {
+        None => Ok(cores),
+        Some(0) => bail!("--jobs 0: give at least one worker thread"),
+        Some(j) if j > cores && !oversubscribe => bail!(
+            "--jobs {j}: this machine has {cores} cores; more threads only slow the run (add --oversubscribe to insist)"
+        ),
+        Some(j) => Ok(j),
     }
-    let mut done = BTreeMap::new();
-    for (n, line) in lines.enumerate() {
-        let line = line?;
-        // A line cut short by an interruption is ignored; its alternative is redone.
-        match serde_json::from_str::<Alternative>(&line) {
-            Ok(a) => {
-                done.insert(a.id, a);
-            }
-            Err(_) => eprintln!(
-                "note: {}: line {} is incomplete and is redone",
-                path.display(),
-                n + 2
-            ),
-        }
-    }
-    Ok(done)
 }
 
 pub fn run(args: &SynthArgs) -> anyhow::Result<()> {
     let problem = load_sizable_problem(&args.problem)?;
     let text = fs::read_to_string(&args.problem)?;
     let seed = args.seed.unwrap_or(problem.sizing.seed);
-    let settings = search_settings(&problem, args.limit)?;
+    let jobs = worker_threads(args.jobs, args.oversubscribe)?;
+    let settings = search_settings(&problem, &args.problem, args.limit)?;
     let effective_limit = settings.max_occurrences;
     let occ = occurrences(&problem, &settings)?;
-    fs::create_dir_all(&args.out)
-        .with_context(|| format!("cannot create {}", args.out.display()))?;
-    let journal_path = args.out.join(JOURNAL);
-    let header = run_header(&text, seed, effective_limit);
-    let done: BTreeMap<usize, Alternative> = if args.resume && journal_path.exists() {
-        read_journal(&journal_path, &header)?
+    let journal_path = args.out.join(journal::FILE);
+    let header = journal::header(&text, seed, effective_limit, occ.len());
+    let ids: BTreeSet<usize> = occ.iter().map(|o| o.id).collect();
+    // Read (and so check) the journal before anything in the directory changes.
+    let resuming = args.resume && journal_path.exists();
+    let done: BTreeMap<usize, Alternative> = if resuming {
+        journal::read(&journal_path, &header, &ids)?
     } else {
         BTreeMap::new()
     };
-    if !args.resume || !journal_path.exists() {
+    out_dir::prepare(&args.out, args.resume, args.force)?;
+    if !resuming {
         write_atomic(&journal_path, format!("{header}\n").as_bytes())?;
     }
-    let journal = Mutex::new(OpenOptions::new().append(true).open(&journal_path)?);
+    let journal = Mutex::new(journal::Writer::append(&journal_path)?);
 
     let stop = std::sync::Arc::new(AtomicBool::new(false));
     {
         let stop = stop.clone();
-        // A second Ctrl-C ends the process at once.
+        // Ctrl-C, SIGTERM (timeout, systemd, Slurm, Kubernetes) and SIGHUP: the first stops
+        // starting new alternatives; a second ends the process at once.
         let _ = ctrlc::set_handler(move || {
             if stop.swap(true, Ordering::SeqCst) {
                 std::process::exit(130);
@@ -143,9 +117,7 @@ pub fn run(args: &SynthArgs) -> anyhow::Result<()> {
     bar.inc(done.len() as u64);
     let start = Instant::now();
     let times: Mutex<BTreeMap<usize, f64>> = Mutex::new(BTreeMap::new());
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(args.jobs.unwrap_or(0))
-        .build()?;
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(jobs).build()?;
     let new: Vec<Alternative> = pool.install(|| {
         todo.par_iter()
             .filter_map(|o| {
@@ -158,11 +130,7 @@ pub fn run(args: &SynthArgs) -> anyhow::Result<()> {
                     .lock()
                     .expect("times lock")
                     .insert(a.id, t.elapsed().as_secs_f64());
-                let line = serde_json::to_string(&a).expect("alternatives serialise");
-                let mut j = journal.lock().expect("journal lock");
-                // One line per alternative, flushed: an interruption loses at most this line.
-                let _ = writeln!(j, "{line}").and_then(|_| j.flush());
-                drop(j);
+                let _ = journal.lock().expect("journal lock").push(&a);
                 bar.inc(1);
                 Some(a)
             })

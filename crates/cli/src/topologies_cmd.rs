@@ -55,7 +55,7 @@ pub fn actuator_links(o: &Occurrence, actuators: &[u32], ground: u32) -> Vec<u32
 pub fn run(args: &TopologiesArgs) -> anyhow::Result<()> {
     let problem = load_problem(&args.problem)?;
     let ini = InitialGraph::new(&problem);
-    let settings = search_settings(&problem, args.limit)?;
+    let settings = search_settings(&problem, &args.problem, args.limit)?;
     if args.explain && !args.json {
         println!("{}", ini.explain());
     }

@@ -288,7 +288,8 @@ fn too_large_searches_are_refused_with_the_estimate() {
     assert!(
         err.contains("too large")
             && err.contains("estimated")
-            && err.contains("77308 atlas mechanisms"),
+            && err.contains("77308 atlas mechanisms")
+            && err.contains(&format!("{}: --limit: ", f.display())),
         "{err}"
     );
     // With the problem's own limit of 100 it runs.

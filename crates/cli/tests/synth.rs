@@ -495,7 +495,11 @@ fn resume_after_an_interruption_gives_the_same_results() {
         &cut,
         &["--limit", "30", "--resume"],
     );
-    assert!(String::from_utf8_lossy(&o.stderr).contains("incomplete and is redone"));
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains(
+            "incomplete (its checksum does not match); its alternative is computed again"
+        )
+    );
     assert_eq!(
         std::fs::read(full.join("results.json")).unwrap(),
         std::fs::read(cut.join("results.json")).unwrap()
@@ -779,4 +783,119 @@ fn defect_free_solutions_stay_defect_free_under_a_finer_newton_simulation() {
         }
     }
     assert!(checked > 0, "some flap-tab solution is defect-free");
+}
+
+/// Issue 14: `--out` into a directory holding an earlier run is refused (nothing touched)
+/// unless `--resume` or `--force`; `--force` clears linksyn's files of the earlier run (no
+/// stale drawings) and leaves other files alone.
+#[test]
+fn out_directory_of_another_run_is_refused_unless_resume_or_force() {
+    let out = scratch("out-refused");
+    synth(&example("fourbar-v1.toml"), &out, &[]);
+    let before = std::fs::read(out.join("results.json")).unwrap();
+    std::fs::write(out.join("alt-99-rank-1-pos-0.svg"), "stale").unwrap();
+    std::fs::write(out.join("notes.txt"), "mine").unwrap();
+    let again = Command::new(env!("CARGO_BIN_EXE_linksyn"))
+        .args([
+            "synth",
+            example("fourbar-v1.toml").to_str().unwrap(),
+            "--out",
+        ])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert_eq!(again.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&again.stderr);
+    assert!(
+        err.contains("earlier run") && err.contains("--force"),
+        "{err}"
+    );
+    assert_eq!(std::fs::read(out.join("results.json")).unwrap(), before);
+    assert!(out.join("alt-99-rank-1-pos-0.svg").exists());
+
+    synth(&example("fourbar-v1.toml"), &out, &["--force"]);
+    assert!(
+        !out.join("alt-99-rank-1-pos-0.svg").exists(),
+        "stale drawing left"
+    );
+    assert_eq!(
+        std::fs::read_to_string(out.join("notes.txt")).unwrap(),
+        "mine"
+    );
+    assert_eq!(std::fs::read(out.join("results.json")).unwrap(), before);
+    synth(&example("fourbar-v1.toml"), &out, &["--resume"]);
+    assert_eq!(std::fs::read(out.join("results.json")).unwrap(), before);
+}
+
+/// Issue 14: journal lines are checksummed; a damaged line (altered, invalid UTF-8) and a
+/// line of an alternative outside the run are named by line number and skipped, and their
+/// alternatives recomputed: the resumed results.json is the uninterrupted one.
+#[test]
+fn damaged_journal_lines_are_skipped_and_recomputed() {
+    let full = scratch("journal-full");
+    synth(&example("flap-tab.toml"), &full, &["--limit", "30"]);
+    let journal = std::fs::read(full.join("journal.jsonl")).unwrap();
+    let mut lines: Vec<Vec<u8>> = journal.split(|&b| b == b'\n').map(<[u8]>::to_vec).collect();
+    // Line 3: a digit changed (the checksum no longer matches).
+    let pos = lines[2].iter().rposition(|b| b.is_ascii_digit()).unwrap();
+    lines[2][pos] = if lines[2][pos] == b'9' {
+        b'8'
+    } else {
+        lines[2][pos] + 1
+    };
+    // Line 4: three bytes of invalid UTF-8.
+    lines[3].splice(10..10, [0xff, 0xfe, 0xfd]);
+    // An extra line with a valid checksum for an alternative that is not in the run.
+    let alien = String::from_utf8(lines[4].clone()).unwrap();
+    let (_, json) = alien.split_once(' ').unwrap();
+    let mut v: serde_json::Value = serde_json::from_str(json).unwrap();
+    v["id"] = serde_json::json!(12345);
+    let text = serde_json::to_string(&v).unwrap();
+    let sum: String = <sha2::Sha256 as sha2::Digest>::digest(text.as_bytes())
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect();
+    lines.insert(5, format!("{sum} {text}").into_bytes());
+    let cut = scratch("journal-damaged");
+    std::fs::create_dir_all(&cut).unwrap();
+    std::fs::write(cut.join("journal.jsonl"), lines.join(&b'\n')).unwrap();
+    let o = synth(
+        &example("flap-tab.toml"),
+        &cut,
+        &["--limit", "30", "--resume"],
+    );
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("line 3 is damaged"), "{err}");
+    assert!(err.contains("line 4 is not valid UTF-8"), "{err}");
+    assert!(err.contains("line 6 holds alternative 12345"), "{err}");
+    let results = std::fs::read(cut.join("results.json")).unwrap();
+    assert_eq!(std::fs::read(full.join("results.json")).unwrap(), results);
+    let r: serde_json::Value = serde_json::from_slice(&results).unwrap();
+    assert_eq!(r["complete"], true);
+    assert_eq!(r["alternatives"].as_array().unwrap().len(), 30);
+}
+
+/// Issue 14: `--jobs` beyond the cores is refused unless `--oversubscribe`.
+#[test]
+fn jobs_beyond_the_cores_are_refused() {
+    let out = scratch("jobs-refused");
+    let o = Command::new(env!("CARGO_BIN_EXE_linksyn"))
+        .args([
+            "synth",
+            example("fourbar-v1.toml").to_str().unwrap(),
+            "--jobs",
+            "5000",
+            "--out",
+        ])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--oversubscribe"));
+    assert!(!out.exists());
+    synth(
+        &example("fourbar-v1.toml"),
+        &out,
+        &["--jobs", "3", "--oversubscribe"],
+    );
 }

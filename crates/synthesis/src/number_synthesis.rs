@@ -183,8 +183,10 @@ impl SearchSettings {
 
 /// Largest number of occurrences the search is allowed to aim at: the pseudo-isomorphism
 /// test compares every new occurrence with the kept ones, so the work grows with the square
-/// of this number (7468 occurrences of the 10-link flap-tab take about a second).
-pub const MAX_ESTIMATED_OCCURRENCES: usize = 50_000;
+/// of this number (7468 occurrences of the 10-link flap-tab take about a second; a 12-link
+/// search limited to 50 000 took 330 s). At 20 000 a 12-link search takes about a minute,
+/// and the whole 10-link flap-tab (estimated 19 110) still passes.
+pub const MAX_ESTIMATED_OCCURRENCES: usize = 20_000;
 
 /// Candidate occurrences per atlas mechanism used by the estimate: measured on the flap-tab
 /// (17 516 embeddings in the 1911 mechanisms of up to 10 links, about 9).
