@@ -632,55 +632,71 @@ fn simulate_and_export_a_solution() {
     assert!(String::from_utf8_lossy(&o.stderr).contains("no alternative 9999"));
 }
 
-/// Ctrl-C (SIGINT) during a run: the process stops cleanly (exit 130) with a valid partial
+/// Ctrl-C (SIGINT) or SIGTERM during a run: the process stops cleanly (exit 130) with a valid partial
 /// results.json (`"complete": false`), and `--resume` finishes it with the results of an
-/// uninterrupted run.
+/// uninterrupted run, byte for byte.
 #[cfg(unix)]
 #[test]
-fn ctrl_c_leaves_valid_partial_results_and_resume_finishes() {
-    let out = scratch("ctrl-c");
-    let mut child = Command::new(env!("CARGO_BIN_EXE_linksyn"))
-        .args([
-            "synth",
-            example("flap-tab.toml").to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-            "--jobs",
-            "1",
-        ])
-        .stdout(std::process::Stdio::null())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .unwrap();
-    // Wait until some alternatives are in the journal, then interrupt.
-    let journal = out.join("journal.jsonl");
-    let t = std::time::Instant::now();
-    while std::fs::read_to_string(&journal).map_or(0, |j| j.lines().count()) < 20
-        && t.elapsed().as_secs() < 60
-    {
-        std::thread::sleep(std::time::Duration::from_millis(20));
-    }
-    let kill = Command::new("kill")
-        .args(["-INT", &child.id().to_string()])
-        .status()
-        .unwrap();
-    assert!(kill.success());
-    let status = child.wait().unwrap();
-    let partial: Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
-    if status.code() == Some(130) {
-        assert_eq!(partial["complete"], false);
-        assert!(partial["alternatives"].as_array().unwrap().len() < 100);
-    } else {
+fn sigint_and_sigterm_leave_valid_partial_results_and_resume_is_byte_identical() {
+    flap_tab_results();
+    let uninterrupted = std::fs::read(
+        std::env::temp_dir()
+            .join(format!(
+                "linksyn-synth-{}-flap-tab-full",
+                std::process::id()
+            ))
+            .join("results.json"),
+    )
+    .unwrap();
+    // Ctrl-C early, SIGTERM (what timeout, Slurm and Kubernetes send) later, when the journal
+    // already holds sized alternatives (the first is alternative 22).
+    for (signal, lines) in [("INT", 20), ("TERM", 40), ("TERM", 75)] {
+        let out = scratch(&format!("signal-{signal}-{lines}"));
+        let mut child = Command::new(env!("CARGO_BIN_EXE_linksyn"))
+            .args([
+                "synth",
+                example("flap-tab.toml").to_str().unwrap(),
+                "--out",
+                out.to_str().unwrap(),
+                "--jobs",
+                "1",
+            ])
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        // Wait until some alternatives are in the journal, then signal.
+        let journal = out.join("journal.jsonl");
+        let t = std::time::Instant::now();
+        while std::fs::read_to_string(&journal).map_or(0, |j| j.lines().count()) < lines
+            && t.elapsed().as_secs() < 120
+        {
+            std::thread::sleep(std::time::Duration::from_millis(20));
+        }
+        let kill = Command::new("kill")
+            .args([&format!("-{signal}"), &child.id().to_string()])
+            .status()
+            .unwrap();
+        assert!(kill.success());
+        let status = child.wait().unwrap();
+        let partial: Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap())
+                .unwrap();
+        if status.code() == Some(130) {
+            assert_eq!(partial["complete"], false, "SIG{signal}");
+            assert!(partial["alternatives"].as_array().unwrap().len() < 100);
+        } else {
+            assert!(
+                status.success(),
+                "SIG{signal}: the run either finished or was interrupted: {status:?}"
+            );
+        }
+        synth(&example("flap-tab.toml"), &out, &["--resume"]);
         assert!(
-            status.success(),
-            "the run either finished or was interrupted: {status:?}"
+            std::fs::read(out.join("results.json")).unwrap() == uninterrupted,
+            "SIG{signal} after {lines} journal lines: resumed results.json differs from the uninterrupted one"
         );
     }
-    synth(&example("flap-tab.toml"), &out, &["--resume"]);
-    let resumed: Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
-    assert_eq!(&resumed, flap_tab_results(), "resumed = uninterrupted");
 }
 
 /// No solution reported defect-free is found defective by a second simulation with other
