@@ -6,7 +6,7 @@ use std::time::Instant;
 use anyhow::bail;
 use clap::Args;
 use linksyn_topology::atlas::{AtlasSummary, NAMED_ATLASES, named_atlas};
-use linksyn_topology::{ChainSpec, JointTyping, chains, graph6, mechanisms};
+use linksyn_topology::{Chain, ChainSpec, JointTyping, Mechanism, chains, graph6, mechanisms};
 
 use crate::output::write_atomic;
 
@@ -50,6 +50,41 @@ pub struct AtlasArgs {
 }
 
 pub fn run(args: &AtlasArgs) -> anyhow::Result<()> {
+    // Every refusal that does not need the enumeration comes before it, and every one
+    // before anything is written.
+    let (spec, typing) = validate(args)?;
+    let joints = spec.joints()?;
+    let start = Instant::now();
+    let chain_list = chains(spec)?;
+    let mechanism_list = mechanisms(&chain_list, typing);
+    let elapsed = start.elapsed();
+    if args.svg.is_some() && mechanism_list.len() > MAX_SVG_ITEMS {
+        bail!(
+            "the atlas has {} mechanisms; --svg draws at most {MAX_SVG_ITEMS} (choose fewer links)",
+            mechanism_list.len()
+        );
+    }
+    write_files(args, spec, joints, &chain_list, &mechanism_list)?;
+    let summary = AtlasSummary::new(&chain_list, &mechanism_list);
+    let table = Table {
+        spec,
+        joints,
+        prismatic: args.prismatic,
+        chains: chain_list.len(),
+        mechanisms: mechanism_list.len(),
+        summary: &summary,
+    };
+    if args.json {
+        println!("{}", table.json());
+    } else {
+        table.print();
+        eprintln!("enumerated in {:.1} ms", elapsed.as_secs_f64() * 1e3);
+    }
+    Ok(())
+}
+
+/// The chain specification and joint typing asked for, or why the request is refused.
+fn validate(args: &AtlasArgs) -> anyhow::Result<(ChainSpec, JointTyping)> {
     let dof = match &args.atlas {
         None => args.dof,
         Some(name) => {
@@ -72,6 +107,11 @@ pub fn run(args: &AtlasArgs) -> anyhow::Result<()> {
             dof
         }
     };
+    if args.mechanisms_graph6.is_some() && args.prismatic > 0 {
+        bail!(
+            "graph6 cannot carry joint types: --mechanisms-graph6 needs a revolute-only atlas (no --prismatic)"
+        );
+    }
     let spec = ChainSpec {
         dof,
         links: args.links,
@@ -79,21 +119,26 @@ pub fn run(args: &AtlasArgs) -> anyhow::Result<()> {
         planar_only: args.planar,
     };
     let joints = spec.joints()?;
-    let typing = match args.prismatic {
-        0 => JointTyping::RevoluteOnly,
-        k => JointTyping::RevolutePrismatic { max_prismatic: k },
-    };
     if args.prismatic > 0 && joints > 20 {
         bail!(
             "--prismatic tries every typing of {joints} joints (2^{joints}); at most 20 joints are supported"
         );
     }
-    let start = Instant::now();
-    let chain_list = chains(spec)?;
-    let mechanism_list = mechanisms(&chain_list, typing);
-    let elapsed = start.elapsed();
-    let summary = AtlasSummary::new(&chain_list, &mechanism_list);
+    let typing = match args.prismatic {
+        0 => JointTyping::RevoluteOnly,
+        k => JointTyping::RevolutePrismatic { max_prismatic: k },
+    };
+    Ok((spec, typing))
+}
 
+/// Writes the files asked for: chains and mechanisms in graph6, the SVG sheet.
+fn write_files(
+    args: &AtlasArgs,
+    spec: ChainSpec,
+    joints: usize,
+    chain_list: &[Chain],
+    mechanism_list: &[Mechanism],
+) -> anyhow::Result<()> {
     if let Some(path) = &args.graph6 {
         let text: String = chain_list
             .iter()
@@ -102,11 +147,6 @@ pub fn run(args: &AtlasArgs) -> anyhow::Result<()> {
         write_atomic(path, text.as_bytes())?;
     }
     if let Some(path) = &args.mechanisms_graph6 {
-        if args.prismatic > 0 {
-            bail!(
-                "graph6 cannot carry joint types: --mechanisms-graph6 needs a revolute-only atlas (no --prismatic)"
-            );
-        }
         let text: String = mechanism_list
             .iter()
             .map(|m| graph6::encode(m.matrix.rows()) + "\n")
@@ -114,12 +154,6 @@ pub fn run(args: &AtlasArgs) -> anyhow::Result<()> {
         write_atomic(path, text.as_bytes())?;
     }
     if let Some(path) = &args.svg {
-        if mechanism_list.len() > MAX_SVG_ITEMS {
-            bail!(
-                "the atlas has {} mechanisms; --svg draws at most {MAX_SVG_ITEMS} (choose fewer links)",
-                mechanism_list.len()
-            );
-        }
         let items: Vec<(String, _)> = mechanism_list
             .iter()
             .enumerate()
@@ -142,46 +176,68 @@ pub fn run(args: &AtlasArgs) -> anyhow::Result<()> {
             linksyn_report::atlas_sheet::atlas_sheet(&title, &items).as_bytes(),
         )?;
     }
+    Ok(())
+}
 
-    let width = summary
-        .by_assortment
-        .keys()
-        .map(Vec::len)
-        .max()
-        .unwrap_or(1);
-    let pad = |a: &Vec<usize>| {
-        let mut a = a.clone();
-        a.resize(width, 0);
+/// The counts of an atlas by link assortment, as a table or JSON.
+struct Table<'a> {
+    spec: ChainSpec,
+    joints: usize,
+    prismatic: usize,
+    chains: usize,
+    mechanisms: usize,
+    summary: &'a AtlasSummary,
+}
+
+impl Table<'_> {
+    /// Columns of the assortment: binary, ternary, … as many as the largest link needs.
+    fn width(&self) -> usize {
+        self.summary
+            .by_assortment
+            .keys()
+            .map(Vec::len)
+            .max()
+            .unwrap_or(1)
+    }
+
+    fn pad(&self, a: &[usize]) -> Vec<usize> {
+        let mut a = a.to_vec();
+        a.resize(self.width(), 0);
         a
-    };
-    if args.json {
-        let rows: Vec<serde_json::Value> = summary
+    }
+
+    fn json(&self) -> serde_json::Value {
+        let spec = self.spec;
+        let rows: Vec<serde_json::Value> = self
+            .summary
             .by_assortment
             .iter()
             .rev()
-            .map(|(a, (c, m))| serde_json::json!({"assortment": pad(a), "chains": c, "mechanisms": m}))
+            .map(|(a, (c, m))| serde_json::json!({"assortment": self.pad(a), "chains": c, "mechanisms": m}))
             .collect();
-        let out = serde_json::json!({
+        serde_json::json!({
             "dof": spec.dof,
             "links": spec.links,
-            "joints": joints,
-            "chains": chain_list.len(),
-            "mechanisms": mechanism_list.len(),
+            "joints": self.joints,
+            "chains": self.chains,
+            "mechanisms": self.mechanisms,
             "planar_only": spec.planar_only,
             "fractionated": spec.fractionated,
-            "max_prismatic": args.prismatic,
+            "max_prismatic": self.prismatic,
             "assortment_from": "binary",
             "by_assortment": rows,
-        });
-        println!("{out}");
-    } else {
-        println!(
+        })
+    }
+
+    fn title(&self) -> String {
+        let spec = self.spec;
+        format!(
             "Atlas: {} DOF, {} links, {} joints ({}; {}{})",
             spec.dof,
             spec.links,
-            joints,
-            if args.prismatic > 0 {
-                format!("revolute and up to {} prismatic joints", args.prismatic)
+            self.joints,
+            if self.prismatic > 0 {
+                format!("revolute and up to {} prismatic joints", self.prismatic)
             } else {
                 "revolute joints".into()
             },
@@ -190,16 +246,17 @@ pub fn run(args: &AtlasArgs) -> anyhow::Result<()> {
             } else {
                 "planarity not required"
             },
-            if spec.dof >= 2 {
-                if spec.fractionated {
-                    ", fractionated kept"
-                } else {
-                    ", fractionated left out"
-                }
-            } else {
-                ""
+            match (spec.dof >= 2, spec.fractionated) {
+                (true, true) => ", fractionated kept",
+                (true, false) => ", fractionated left out",
+                (false, _) => "",
             }
-        );
+        )
+    }
+
+    fn print(&self) {
+        println!("{}", self.title());
+        let width = self.width();
         let names = [
             "binary",
             "ternary",
@@ -209,34 +266,25 @@ pub fn run(args: &AtlasArgs) -> anyhow::Result<()> {
             "heptagonal",
             "octagonal",
         ];
-        let header: Vec<String> = (0..width)
+        let header: String = (0..width)
             .map(|d| {
-                names
+                let h = names
                     .get(d)
-                    .map_or(format!("deg{}", d + 2), |s| s.to_string())
+                    .map_or(format!("deg{}", d + 2), |s| s.to_string());
+                format!("{h:>11}")
             })
             .collect();
-        println!(
-            "{}  {:>8}  {:>10}",
-            header
-                .iter()
-                .map(|h| format!("{h:>11}"))
-                .collect::<String>(),
-            "chains",
-            "mechanisms"
-        );
-        for (a, (c, m)) in summary.by_assortment.iter().rev() {
-            let cols: String = pad(a).iter().map(|x| format!("{x:>11}")).collect();
+        println!("{header}  {:>8}  {:>10}", "chains", "mechanisms");
+        for (a, (c, m)) in self.summary.by_assortment.iter().rev() {
+            let cols: String = self.pad(a).iter().map(|x| format!("{x:>11}")).collect();
             println!("{cols}  {c:>8}  {m:>10}");
         }
         println!(
             "{:>w$}  {:>8}  {:>10}",
             "total",
-            chain_list.len(),
-            mechanism_list.len(),
+            self.chains,
+            self.mechanisms,
             w = 11 * width
         );
-        eprintln!("enumerated in {:.1} ms", elapsed.as_secs_f64() * 1e3);
     }
-    Ok(())
 }

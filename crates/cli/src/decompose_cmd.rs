@@ -5,9 +5,11 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use clap::Args;
-use linksyn_synthesis::InitialGraph;
-use linksyn_synthesis::decomposition::{DecompositionOutcome, decompose, variables_of};
-use linksyn_synthesis::number_synthesis::search;
+use linksyn_synthesis::decomposition::{
+    Decomposition, DecompositionOutcome, decompose, variables_of,
+};
+use linksyn_synthesis::number_synthesis::{Occurrence, search};
+use linksyn_synthesis::{InitialGraph, Problem};
 use rayon::prelude::*;
 use serde_json::json;
 
@@ -46,49 +48,7 @@ pub fn run(args: &DecomposeArgs) -> anyhow::Result<()> {
             .occurrences
             .iter()
             .zip(&outcomes)
-            .map(|(o, d)| {
-                let mut item = json!({
-                    "id": o.id,
-                    "links": o.links(),
-                    "joints": o.joints(),
-                    "decomposable": d.best.is_some(),
-                    "decompositions_tried": d.tried,
-                    "decompositions_feasible": d.feasible,
-                    "cycle_bases": d.bases,
-                });
-                match &d.best {
-                    Some(best) => {
-                        item["loops"] = json!(best.loops);
-                        item["socs"] = best
-                            .socs
-                            .iter()
-                            .map(|s| {
-                                json!({
-                                    "type": s.kind(),
-                                    "links": s.links,
-                                    "nodes": s.node_names,
-                                    "module": s.choice.module.name(),
-                                    "closure": s.shape.closure,
-                                    "multiplicity": s.choice.multiplicity,
-                                })
-                            })
-                            .collect();
-                        item["variables"] = variables_of(&problem, best)
-                            .iter()
-                            .map(|v| json!({"name": v.name, "soc": v.soc, "lower": v.lower, "upper": v.upper}))
-                            .collect();
-                        item["combinations"] = json!(best.combinations);
-                        item["tabulated_combinations"] = json!(best.tabulated_combinations);
-                        item["motion_constraints"] = json!(best.motion_constraints);
-                    }
-                    None => {
-                        item["reason"] = json!(d.reason);
-                        item["socs"] = json!([]);
-                        item["variables"] = json!([]);
-                    }
-                }
-                item
-            })
+            .map(|(o, d)| json_item(&problem, o, d))
             .collect();
         println!(
             "{}",
@@ -105,43 +65,7 @@ pub fn run(args: &DecomposeArgs) -> anyhow::Result<()> {
                 o.links(),
                 d.reason.as_deref().unwrap_or("")
             ),
-            Some(best) => {
-                println!(
-                    "occurrence {:>3} ({} links): decomposable ({} of {} decompositions feasible, {} cycle bases)",
-                    o.id,
-                    o.links(),
-                    d.feasible,
-                    d.tried,
-                    d.bases
-                );
-                let loops: Vec<String> = best
-                    .loops
-                    .iter()
-                    .map(|l| l.iter().map(u32::to_string).collect::<Vec<_>>().join("-"))
-                    .collect();
-                println!("  loops: {}", loops.join(", "));
-                for (i, s) in best.socs.iter().enumerate() {
-                    let links: Vec<String> = s.links.iter().map(u32::to_string).collect();
-                    println!(
-                        "  SOC {i}: {:<6} links {:<8} {:<28} {} (x{})",
-                        s.kind(),
-                        links.join(","),
-                        s.node_names.join(" → "),
-                        s.choice.module,
-                        s.choice.multiplicity
-                    );
-                }
-                let vars = variables_of(&problem, best);
-                let names: Vec<String> = vars
-                    .iter()
-                    .map(|v| format!("{} ∈ [{:.4}, {:.4}]", v.name, v.lower, v.upper))
-                    .collect();
-                println!("  variables ({}): {}", vars.len(), names.join(", "));
-                println!(
-                    "  branch combinations: {} ({} with trivial roots)",
-                    best.combinations, best.tabulated_combinations
-                );
-            }
+            Some(best) => print_decomposable(&problem, o, d, best),
         }
     }
     eprintln!(
@@ -150,4 +74,93 @@ pub fn run(args: &DecomposeArgs) -> anyhow::Result<()> {
         elapsed.as_secs_f64() * 1e3
     );
     Ok(())
+}
+
+/// One occurrence of the JSON report.
+fn json_item(problem: &Problem, o: &Occurrence, d: &DecompositionOutcome) -> serde_json::Value {
+    let mut item = json!({
+        "id": o.id,
+        "links": o.links(),
+        "joints": o.joints(),
+        "decomposable": d.best.is_some(),
+        "decompositions_tried": d.tried,
+        "decompositions_feasible": d.feasible,
+        "cycle_bases": d.bases,
+    });
+    match &d.best {
+        Some(best) => {
+            item["loops"] = json!(best.loops);
+            item["socs"] = best
+                .socs
+                .iter()
+                .map(|s| {
+                    json!({
+                        "type": s.kind(),
+                        "links": s.links,
+                        "nodes": s.node_names,
+                        "module": s.choice.module.name(),
+                        "closure": s.shape.closure,
+                        "multiplicity": s.choice.multiplicity,
+                    })
+                })
+                .collect();
+            item["variables"] = variables_of(problem, best)
+                .iter()
+                .map(|v| json!({"name": v.name, "soc": v.soc, "lower": v.lower, "upper": v.upper}))
+                .collect();
+            item["combinations"] = json!(best.combinations);
+            item["tabulated_combinations"] = json!(best.tabulated_combinations);
+            item["motion_constraints"] = json!(best.motion_constraints);
+        }
+        None => {
+            item["reason"] = json!(d.reason);
+            item["socs"] = json!([]);
+            item["variables"] = json!([]);
+        }
+    }
+    item
+}
+
+/// One decomposable occurrence of the text report: loops, SOCs, variables, combinations.
+fn print_decomposable(
+    problem: &Problem,
+    o: &Occurrence,
+    d: &DecompositionOutcome,
+    best: &Decomposition,
+) {
+    println!(
+        "occurrence {:>3} ({} links): decomposable ({} of {} decompositions feasible, {} cycle bases)",
+        o.id,
+        o.links(),
+        d.feasible,
+        d.tried,
+        d.bases
+    );
+    let loops: Vec<String> = best
+        .loops
+        .iter()
+        .map(|l| l.iter().map(u32::to_string).collect::<Vec<_>>().join("-"))
+        .collect();
+    println!("  loops: {}", loops.join(", "));
+    for (i, s) in best.socs.iter().enumerate() {
+        let links: Vec<String> = s.links.iter().map(u32::to_string).collect();
+        println!(
+            "  SOC {i}: {:<6} links {:<8} {:<28} {} (x{})",
+            s.kind(),
+            links.join(","),
+            s.node_names.join(" → "),
+            s.choice.module,
+            s.choice.multiplicity
+        );
+    }
+    let vars = variables_of(problem, best);
+    let names: Vec<String> = vars
+        .iter()
+        .map(|v| format!("{} ∈ [{:.4}, {:.4}]", v.name, v.lower, v.upper))
+        .collect();
+    println!("  variables ({}): {}", vars.len(), names.join(", "));
+    println!(
+        "  branch combinations: {} ({} with trivial roots)",
+        best.combinations, best.tabulated_combinations
+    );
 }

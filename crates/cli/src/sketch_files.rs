@@ -4,52 +4,12 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use linksyn_report::sketch::{SketchLink, SketchNode, place_nodes, sketch_svg};
+use linksyn_report::occurrence_sketch::occurrence_sketch;
 use linksyn_report::topology_graph::graph_svg;
 use linksyn_synthesis::Problem;
-use linksyn_synthesis::nodes::{NodeKind, NodeModel};
-use linksyn_synthesis::number_synthesis::{NumberSynthesis, Occurrence};
+use linksyn_synthesis::number_synthesis::NumberSynthesis;
 
 use crate::output::write_atomic;
-
-/// The sketch of one occurrence (prescribed nodes at their coordinates).
-pub fn occurrence_sketch(problem: &Problem, o: &Occurrence) -> String {
-    let ground = problem.ground().id;
-    let model = NodeModel::new(problem, o);
-    let nodes: Vec<SketchNode> = model
-        .nodes
-        .iter()
-        .map(|n| SketchNode {
-            name: n.name.clone(),
-            fixed: n.reference.map(|p| (p[0], p[1])),
-            guided_point: matches!(n.kind, NodeKind::GuidedPoint { .. }),
-            ground_pivot: n.is_on(ground) && matches!(n.kind, NodeKind::Joint { .. }),
-        })
-        .collect();
-    let links: Vec<SketchLink> = model
-        .bodies
-        .iter()
-        .enumerate()
-        .map(|(v, (id, idx))| SketchLink {
-            label: format!("L{id}"),
-            ground: *id == ground,
-            prescribed: v < o.prescribed,
-            nodes: idx.clone(),
-        })
-        .collect();
-    let positions = place_nodes(&nodes, &links);
-    let space: Option<Vec<(f64, f64)>> = problem
-        .allowed_space
-        .as_ref()
-        .map(|a| a.iter().map(|p| (p[0], p[1])).collect());
-    sketch_svg(
-        &format!("{} — mechanism {}", problem.name, o.id),
-        &nodes,
-        &links,
-        &positions,
-        space.as_deref(),
-    )
-}
 
 /// Writes the graph and sketch of every occurrence and `index.html`.
 pub fn write_topologies(

@@ -396,3 +396,31 @@ fn prismatic_problems_are_refused_by_decompose_and_synth() {
         );
     }
 }
+
+/// Refusals come before side effects: `--mechanisms-graph6` with `--prismatic` (graph6
+/// carries no joint types) writes no file at all, not even the `--graph6` asked for
+/// beside it.
+#[test]
+fn atlas_refusals_write_nothing() {
+    let dir = scratch("atlas-refusals");
+    let chains_file = dir.join("chains.g6");
+    let mechs_file = dir.join("mechanisms.g6");
+    let out = linksyn(&[
+        "atlas",
+        "--links",
+        "6",
+        "--prismatic",
+        "1",
+        "--graph6",
+        chains_file.to_str().unwrap(),
+        "--mechanisms-graph6",
+        mechs_file.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("graph6 cannot carry joint types"),
+        "{stderr}"
+    );
+    assert!(!chains_file.exists() && !mechs_file.exists());
+}

@@ -14,7 +14,7 @@ use thiserror::Error;
 pub enum ModuleError {
     /// Wrong lengths, too few positions, non-finite numbers, a non-square system…, or
     /// finite inputs so large that a result would overflow `f64` (a module never returns
-    /// `Ok` holding NaN or infinity; the check is `crate::finite::representable`).
+    /// `Ok` holding NaN or infinity; the check is `representable` in `finite.rs`).
     #[error("invalid input: {0}")]
     InvalidInput(String),
     /// The linear system for the link vectors (or a compatibility equation) is rank

@@ -8,10 +8,7 @@
 //! holding infinities.
 
 use crate::complex::{Complex, is_finite};
-use crate::dyad::Dyad;
 use crate::error::{ModuleError, Outcome, RejectedRoot};
-use crate::tasks::FunctionGenerator;
-use crate::triad::Triad;
 
 /// A result whose numbers can all be checked for finiteness.
 pub(crate) trait AllFinite {
@@ -46,26 +43,6 @@ impl<T: AllFinite, const N: usize> AllFinite for [T; N] {
 impl<T: AllFinite> AllFinite for Vec<T> {
     fn all_finite(&self) -> bool {
         self[..].all_finite()
-    }
-}
-
-impl AllFinite for Dyad {
-    fn all_finite(&self) -> bool {
-        [self.w, self.z, self.pivot, self.circle_point].all_finite()
-            && self.beta.all_finite()
-            && self.alpha.all_finite()
-    }
-}
-
-impl AllFinite for Triad {
-    fn all_finite(&self) -> bool {
-        self.links.all_finite() && self.joints.all_finite() && self.rotations.all_finite()
-    }
-}
-
-impl AllFinite for FunctionGenerator {
-    fn all_finite(&self) -> bool {
-        [self.w, self.z, self.u, self.ground].all_finite()
     }
 }
 
@@ -105,22 +82,14 @@ mod tests {
     fn overflowing_results_are_rejected() {
         // Guards the shared output rule: any non-finite number makes the whole result an
         // `InvalidInput` error, a finite one passes unchanged.
-        let ok = FunctionGenerator {
-            w: Complex::new(1.0, 0.0),
-            z: Complex::new(0.0, 1.0),
-            u: Complex::new(2.0, 0.0),
-            ground: Complex::new(-1.0, 1.0),
-        };
+        let ok = [Complex::new(1.0, 0.0), Complex::new(-1.0, 1.0)];
         assert_eq!(representable(ok), Ok(ok));
-        let bad = FunctionGenerator {
-            ground: Complex::new(f64::INFINITY, 0.0),
-            ..ok
-        };
+        let bad = [Complex::new(1.0, 0.0), Complex::new(f64::INFINITY, 0.0)];
         assert!(matches!(
             representable(bad),
             Err(ModuleError::InvalidInput(_))
         ));
-        let out = Outcome::<Dyad> {
+        let out = Outcome::<Complex> {
             solutions: vec![],
             rejected: vec![RejectedRoot {
                 rotations: vec![f64::NAN],

@@ -99,3 +99,10 @@ pub fn path_with_timing3(
     }
     representable(dyad3_chosen(&motion, timing, tol)?)
 }
+
+/// Every number of it, for [`crate::finite::representable`].
+impl AllFinite for FunctionGenerator {
+    fn all_finite(&self) -> bool {
+        [self.w, self.z, self.u, self.ground].all_finite()
+    }
+}

@@ -7,6 +7,7 @@
 
 use crate::complex::{Complex, is_finite, wrap};
 use crate::error::{ModuleError, Tolerance};
+use crate::finite::AllFinite;
 use crate::finite::{not_representable, representable};
 use crate::linear::solve_soc;
 
@@ -78,4 +79,11 @@ pub fn triad3(
         rotations: rotations.map(|r| r.map(wrap)),
         joints: [a0 + links[0], a0 + links[0] + links[1]],
     })
+}
+
+/// Every number of it, for [`crate::finite::representable`].
+impl AllFinite for Triad {
+    fn all_finite(&self) -> bool {
+        self.links.all_finite() && self.joints.all_finite() && self.rotations.all_finite()
+    }
 }

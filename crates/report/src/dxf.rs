@@ -87,58 +87,87 @@ pub fn solution_dxf(solution: &Solution, position: usize) -> String {
         .iter()
         .map(|b| (b.id, layer_name(b)))
         .collect();
-    let joint_nodes: Vec<&str> = solution.joints.iter().map(|j| j.node.as_str()).collect();
-
     let mut out = String::new();
-    // HEADER
-    pair(&mut out, 0, "SECTION");
-    pair(&mut out, 2, "HEADER");
-    pair(&mut out, 9, "$ACADVER");
-    pair(&mut out, 1, "AC1009");
-    pair(&mut out, 9, "$INSBASE");
+    header(
+        &mut out,
+        [x0 - radius, y0 - radius],
+        [x1 + radius, y1 + radius],
+    );
+    tables(&mut out, solution, &layers, ground);
+    entities(&mut out, solution, &at, &layers, ground, radius);
+    pair(&mut out, 0, "EOF");
+    out
+}
+
+/// The HEADER section: version and drawing extents.
+fn header(out: &mut String, min: [f64; 2], max: [f64; 2]) {
+    pair(out, 0, "SECTION");
+    pair(out, 2, "HEADER");
+    pair(out, 9, "$ACADVER");
+    pair(out, 1, "AC1009");
+    pair(out, 9, "$INSBASE");
     for (c, v) in [(10, 0.0), (20, 0.0), (30, 0.0)] {
-        pair(&mut out, c, &real(v));
+        pair(out, c, &real(v));
     }
-    pair(&mut out, 9, "$EXTMIN");
-    for (c, v) in [(10, x0 - radius), (20, y0 - radius), (30, 0.0)] {
-        pair(&mut out, c, &real(v));
+    pair(out, 9, "$EXTMIN");
+    for (c, v) in [(10, min[0]), (20, min[1]), (30, 0.0)] {
+        pair(out, c, &real(v));
     }
-    pair(&mut out, 9, "$EXTMAX");
-    for (c, v) in [(10, x1 + radius), (20, y1 + radius), (30, 0.0)] {
-        pair(&mut out, c, &real(v));
+    pair(out, 9, "$EXTMAX");
+    for (c, v) in [(10, max[0]), (20, max[1]), (30, 0.0)] {
+        pair(out, c, &real(v));
     }
-    pair(&mut out, 0, "ENDSEC");
-    // TABLES
-    pair(&mut out, 0, "SECTION");
-    pair(&mut out, 2, "TABLES");
-    pair(&mut out, 0, "TABLE");
-    pair(&mut out, 2, "LTYPE");
-    pair(&mut out, 70, "1");
-    pair(&mut out, 0, "LTYPE");
-    pair(&mut out, 2, "CONTINUOUS");
-    pair(&mut out, 70, "0");
-    pair(&mut out, 3, "Solid line");
-    pair(&mut out, 72, "65");
-    pair(&mut out, 73, "0");
-    pair(&mut out, 40, "0.0");
-    pair(&mut out, 0, "ENDTAB");
-    pair(&mut out, 0, "TABLE");
-    pair(&mut out, 2, "LAYER");
-    pair(&mut out, 70, &solution.bodies.len().to_string());
+    pair(out, 0, "ENDSEC");
+}
+
+/// The TABLES section: the line type and one layer per body.
+fn tables(
+    out: &mut String,
+    solution: &Solution,
+    layers: &HashMap<u32, String>,
+    ground: Option<u32>,
+) {
+    pair(out, 0, "SECTION");
+    pair(out, 2, "TABLES");
+    pair(out, 0, "TABLE");
+    pair(out, 2, "LTYPE");
+    pair(out, 70, "1");
+    pair(out, 0, "LTYPE");
+    pair(out, 2, "CONTINUOUS");
+    pair(out, 70, "0");
+    pair(out, 3, "Solid line");
+    pair(out, 72, "65");
+    pair(out, 73, "0");
+    pair(out, 40, "0.0");
+    pair(out, 0, "ENDTAB");
+    pair(out, 0, "TABLE");
+    pair(out, 2, "LAYER");
+    pair(out, 70, &solution.bodies.len().to_string());
     for (i, b) in solution.bodies.iter().enumerate() {
-        pair(&mut out, 0, "LAYER");
-        pair(&mut out, 2, &layers[&b.id]);
-        pair(&mut out, 70, "0");
+        pair(out, 0, "LAYER");
+        pair(out, 2, &layers[&b.id]);
+        pair(out, 70, "0");
         // ACI colours 1..=6 (red, yellow, green, cyan, blue, magenta), white for the ground.
         let colour = if Some(b.id) == ground { 7 } else { 1 + i % 6 };
-        pair(&mut out, 62, &colour.to_string());
-        pair(&mut out, 6, "CONTINUOUS");
+        pair(out, 62, &colour.to_string());
+        pair(out, 6, "CONTINUOUS");
     }
-    pair(&mut out, 0, "ENDTAB");
-    pair(&mut out, 0, "ENDSEC");
-    // ENTITIES
-    pair(&mut out, 0, "SECTION");
-    pair(&mut out, 2, "ENTITIES");
+    pair(out, 0, "ENDTAB");
+    pair(out, 0, "ENDSEC");
+}
+
+/// The ENTITIES section: each moving body's outline, its points, a circle per joint.
+fn entities(
+    out: &mut String,
+    solution: &Solution,
+    at: &HashMap<&str, [f64; 2]>,
+    layers: &HashMap<u32, String>,
+    ground: Option<u32>,
+    radius: f64,
+) {
+    let joint_nodes: Vec<&str> = solution.joints.iter().map(|j| j.node.as_str()).collect();
+    pair(out, 0, "SECTION");
+    pair(out, 2, "ENTITIES");
     for b in &solution.bodies {
         let layer = &layers[&b.id];
         let nodes: Vec<(f64, f64)> = b
@@ -154,14 +183,14 @@ pub fn solution_dxf(solution: &Solution, position: usize) -> String {
                 n => (0..n).map(|i| (hull[i], hull[(i + 1) % n])).collect(),
             };
             for (a, c) in edges {
-                pair(&mut out, 0, "LINE");
-                pair(&mut out, 8, layer);
-                pair(&mut out, 10, &real(a.0));
-                pair(&mut out, 20, &real(a.1));
-                pair(&mut out, 30, "0.0");
-                pair(&mut out, 11, &real(c.0));
-                pair(&mut out, 21, &real(c.1));
-                pair(&mut out, 31, "0.0");
+                pair(out, 0, "LINE");
+                pair(out, 8, layer);
+                pair(out, 10, &real(a.0));
+                pair(out, 20, &real(a.1));
+                pair(out, 30, "0.0");
+                pair(out, 11, &real(c.0));
+                pair(out, 21, &real(c.1));
+                pair(out, 31, "0.0");
             }
         }
         for n in &b.nodes {
@@ -169,11 +198,11 @@ pub fn solution_dxf(solution: &Solution, position: usize) -> String {
                 continue;
             }
             if let Some(p) = at.get(n.as_str()) {
-                pair(&mut out, 0, "POINT");
-                pair(&mut out, 8, layer);
-                pair(&mut out, 10, &real(p[0]));
-                pair(&mut out, 20, &real(p[1]));
-                pair(&mut out, 30, "0.0");
+                pair(out, 0, "POINT");
+                pair(out, 8, layer);
+                pair(out, 10, &real(p[0]));
+                pair(out, 20, &real(p[1]));
+                pair(out, 30, "0.0");
             }
         }
     }
@@ -189,14 +218,12 @@ pub fn solution_dxf(solution: &Solution, position: usize) -> String {
             .get(&body)
             .cloned()
             .unwrap_or_else(|| "0".to_string());
-        pair(&mut out, 0, "CIRCLE");
-        pair(&mut out, 8, &layer);
-        pair(&mut out, 10, &real(p[0]));
-        pair(&mut out, 20, &real(p[1]));
-        pair(&mut out, 30, "0.0");
-        pair(&mut out, 40, &real(radius));
+        pair(out, 0, "CIRCLE");
+        pair(out, 8, &layer);
+        pair(out, 10, &real(p[0]));
+        pair(out, 20, &real(p[1]));
+        pair(out, 30, "0.0");
+        pair(out, 40, &real(radius));
     }
-    pair(&mut out, 0, "ENDSEC");
-    pair(&mut out, 0, "EOF");
-    out
+    pair(out, 0, "ENDSEC");
 }

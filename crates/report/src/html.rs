@@ -29,23 +29,7 @@ pub const MAX_RANK_SHOWN: usize = 4;
 /// A violation term at most this is "met".
 const MET: f64 = 1e-9;
 
-/// A number for people: four significant decimals, exponent form when very small or large.
-pub fn fmt(x: f64) -> String {
-    if !x.is_finite() {
-        return format!("{x}");
-    }
-    if x == 0.0 {
-        return "0".to_string();
-    }
-    let a = x.abs();
-    if (1e-3..1e6).contains(&a) {
-        let s = format!("{x:.4}");
-        let s = s.trim_end_matches('0').trim_end_matches('.');
-        s.to_string()
-    } else {
-        format!("{x:.3e}")
-    }
-}
+pub use crate::svg::fmt;
 
 /// The alternatives in report order: the file's own ranking (`linksyn synth` puts sized
 /// alternatives with a defect-free best solution first, by fitness, then sized ones with
@@ -623,54 +607,59 @@ pub fn topology_svg(problem: &Problem, alt: &Alternative, s: &Solution) -> Optio
     ))
 }
 
+/// The animation's frames (node positions, problem coordinates), their captions and the
+/// time between them: the sampled motion when there is one, else the precision positions.
+fn frames(s: &Solution) -> (Vec<Vec<[f64; 2]>>, Vec<String>, u32) {
+    match (sampled_positions(s), &s.trajectories) {
+        (Some(p), Some(t)) => {
+            let len = p[0].len();
+            let frames = (0..len)
+                .map(|f| p.iter().map(|series| series[f]).collect())
+                .collect();
+            let labels = (0..len)
+                .map(|f| {
+                    format!(
+                        "sample {}/{len} · input {}°",
+                        f + 1,
+                        t.input_deg.get(f).map(|a| fmt(*a)).unwrap_or_default()
+                    )
+                })
+                .collect();
+            (frames, labels, 40)
+        }
+        _ => {
+            let n = positions_of(s);
+            let frames = (0..n)
+                .map(|j| {
+                    s.nodes
+                        .iter()
+                        .map(|nd| nd.positions.get(j).copied().unwrap_or([f64::NAN, f64::NAN]))
+                        .collect()
+                })
+                .collect();
+            let labels = (0..n)
+                .map(|j| {
+                    format!(
+                        "precision position {j} · input {}°",
+                        s.input
+                            .angles_deg
+                            .get(j)
+                            .map(|a| fmt(*a))
+                            .unwrap_or_default()
+                    )
+                })
+                .collect();
+            (frames, labels, 800)
+        }
+    }
+}
+
 /// The animated drawing: (SVG with class `mechanism-animation`, frames as JSON, number of
 /// frames). Frames are in picture coordinates: `frames[f][k]` is node `k` at frame `f`.
 fn animation(problem: &Problem, s: &Solution, ids: &str) -> (String, String, usize) {
     let view: View = mechanism_view(problem, s);
     let geo = Geo::new(problem, s);
-    let (frames, labels, interval): (Vec<Vec<[f64; 2]>>, Vec<String>, u32) =
-        match (sampled_positions(s), &s.trajectories) {
-            (Some(p), Some(t)) => {
-                let len = p[0].len();
-                let frames = (0..len)
-                    .map(|f| p.iter().map(|series| series[f]).collect())
-                    .collect();
-                let labels = (0..len)
-                    .map(|f| {
-                        format!(
-                            "sample {}/{len} · input {}°",
-                            f + 1,
-                            t.input_deg.get(f).map(|a| fmt(*a)).unwrap_or_default()
-                        )
-                    })
-                    .collect();
-                (frames, labels, 40)
-            }
-            _ => {
-                let n = positions_of(s);
-                let frames = (0..n)
-                    .map(|j| {
-                        s.nodes
-                            .iter()
-                            .map(|nd| nd.positions.get(j).copied().unwrap_or([f64::NAN, f64::NAN]))
-                            .collect()
-                    })
-                    .collect();
-                let labels = (0..n)
-                    .map(|j| {
-                        format!(
-                            "precision position {j} · input {}°",
-                            s.input
-                                .angles_deg
-                                .get(j)
-                                .map(|a| fmt(*a))
-                                .unwrap_or_default()
-                        )
-                    })
-                    .collect();
-                (frames, labels, 800)
-            }
-        };
+    let (frames, labels, interval) = frames(s);
     let mut svg = Svg::new(view.width, view.height);
     defs(&mut svg, ids);
     svg.text(

@@ -10,6 +10,7 @@ pub mod dxf;
 pub mod html;
 pub mod layout;
 pub mod mechanism;
+pub mod occurrence_sketch;
 pub mod png;
 pub mod sketch;
 pub mod svg;

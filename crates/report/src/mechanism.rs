@@ -540,11 +540,11 @@ fn heading(svg: &mut Svg, title: &str, caption: &str) {
 fn caption(s: &Solution) -> String {
     format!(
         "fitness {} · size {} · violations: min length {}, transmission {}, space {}",
-        crate::html::fmt(s.fitness),
-        crate::html::fmt(s.size),
-        crate::html::fmt(s.violations.min_length),
-        crate::html::fmt(s.violations.transmission),
-        crate::html::fmt(s.violations.space),
+        crate::svg::fmt(s.fitness),
+        crate::svg::fmt(s.size),
+        crate::svg::fmt(s.violations.min_length),
+        crate::svg::fmt(s.violations.transmission),
+        crate::svg::fmt(s.violations.space),
     )
 }
 
@@ -697,8 +697,8 @@ pub(crate) fn trajectories_svg_ids(problem: &Problem, solution: &Solution, ids: 
             (Some(_), Some(t)) => format!(
                 "{} samples of the input from {}° to {}°",
                 t.input_deg.len(),
-                crate::html::fmt(t.input_deg.first().copied().unwrap_or(0.0)),
-                crate::html::fmt(t.input_deg.last().copied().unwrap_or(0.0))
+                crate::svg::fmt(t.input_deg.first().copied().unwrap_or(0.0)),
+                crate::svg::fmt(t.input_deg.last().copied().unwrap_or(0.0))
             ),
             _ => "no sampled motion in the results: precision positions joined by straight lines"
                 .to_string(),

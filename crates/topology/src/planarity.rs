@@ -197,46 +197,48 @@ enum Fragment {
     Component(u64, u64),
 }
 
+/// The first cycle of the embedding: an edge uv of the block closed by a shortest v–u path
+/// avoiding that edge, which exists because the block is biconnected.
+fn initial_cycle(g: &[u64; MAX_VERTICES], verts: u64) -> Vec<u8> {
+    let adj = |v: usize| g[v] & verts;
+    let u = verts.trailing_zeros() as usize;
+    let v = adj(u).trailing_zeros() as usize;
+    let mut parent = [u8::MAX; MAX_VERTICES];
+    let mut seen = bit(v);
+    let mut frontier = bit(v);
+    'bfs: while frontier != 0 {
+        let mut next = 0;
+        for x in bits(frontier) {
+            let mut out = adj(x) & !seen;
+            if x == v {
+                out &= !bit(u);
+            }
+            for y in bits(out) {
+                parent[y] = x as u8;
+                if y == u {
+                    break 'bfs;
+                }
+            }
+            seen |= out;
+            next |= out;
+        }
+        frontier = next;
+    }
+    debug_assert!(parent[u] != u8::MAX, "block is not biconnected");
+    let mut cycle = vec![u as u8];
+    let mut c = u;
+    while c != v {
+        c = parent[c] as usize;
+        cycle.push(c as u8);
+    }
+    cycle
+}
+
 /// The DMP embedding of one biconnected block (vertex set `verts`, at least 3 vertices).
 fn block_is_planar(g: &[u64; MAX_VERTICES], verts: u64) -> bool {
     let adj = |v: usize| g[v] & verts;
 
-    // Initial cycle: an edge uv closed by a shortest v–u path avoiding that edge, which
-    // exists because the block is biconnected.
-    let u = verts.trailing_zeros() as usize;
-    let v = adj(u).trailing_zeros() as usize;
-    let cycle = {
-        let mut parent = [u8::MAX; MAX_VERTICES];
-        let mut seen = bit(v);
-        let mut frontier = bit(v);
-        'bfs: while frontier != 0 {
-            let mut next = 0;
-            for x in bits(frontier) {
-                let mut out = adj(x) & !seen;
-                if x == v {
-                    out &= !bit(u);
-                }
-                for y in bits(out) {
-                    parent[y] = x as u8;
-                    if y == u {
-                        break 'bfs;
-                    }
-                }
-                seen |= out;
-                next |= out;
-            }
-            frontier = next;
-        }
-        debug_assert!(parent[u] != u8::MAX, "block is not biconnected");
-        let mut cycle = vec![u as u8];
-        let mut c = u;
-        while c != v {
-            c = parent[c] as usize;
-            cycle.push(c as u8);
-        }
-        cycle
-    };
-
+    let cycle = initial_cycle(g, verts);
     let mut h_verts = 0u64;
     let mut h_adj = [0u64; MAX_VERTICES];
     for (i, &a) in cycle.iter().enumerate() {

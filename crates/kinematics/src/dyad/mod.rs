@@ -28,6 +28,7 @@ pub use three::{dyad3_chosen, dyad3_circle_point, dyad3_pivot};
 
 use crate::complex::{Complex, angle_dist, is_finite, wrap};
 use crate::error::{ModuleError, RejectedRoot, Rejection, Tolerance};
+use crate::finite::AllFinite;
 use crate::finite::representable;
 use crate::linear::solve_checked;
 
@@ -173,4 +174,13 @@ pub(crate) fn resolve_root(
         reason,
     });
     Ok(())
+}
+
+/// Every number of it, for [`crate::finite::representable`].
+impl AllFinite for Dyad {
+    fn all_finite(&self) -> bool {
+        [self.w, self.z, self.pivot, self.circle_point].all_finite()
+            && self.beta.all_finite()
+            && self.alpha.all_finite()
+    }
 }

@@ -377,7 +377,22 @@ fn read_atlas(t: &TableView<'_, '_>) -> Result<AtlasSettings, ProblemError> {
             ));
         }
     };
-    let joint_types = match (t.get("joint_types"), named) {
+    let joint_types = read_joint_types(t, named)?;
+    let max_links = read_max_links(t, dof)?;
+    Ok(AtlasSettings {
+        name: named.map(|a| a.0.to_string()),
+        dof,
+        max_links,
+        joint_types,
+    })
+}
+
+/// `atlas.joint_types`: revolute among them, as the named atlas has them if one is named.
+fn read_joint_types(
+    t: &TableView<'_, '_>,
+    named: Option<&(&str, u32, &[JointType])>,
+) -> Result<Vec<JointType>, ProblemError> {
+    let types = match (t.get("joint_types"), named) {
         (Some(f), named) => {
             let mut v = Vec::new();
             for e in f.elements("an array of joint kinds, e.g. [\"revolute\"]")? {
@@ -416,6 +431,12 @@ fn read_atlas(t: &TableView<'_, '_>) -> Result<AtlasSettings, ProblemError> {
         (None, Some(a)) => a.2.to_vec(),
         (None, None) => vec![JointType::Revolute],
     };
+    Ok(types)
+}
+
+/// `atlas.max_links`: within the supported size, and a link count some closed chain of
+/// `dof` degrees of freedom has.
+fn read_max_links(t: &TableView<'_, '_>, dof: u32) -> Result<usize, ProblemError> {
     let mf = t.require("max_links", "the largest number of links, an integer")?;
     let max_links = mf.count(2)?;
     if max_links > MAX_LINKS {
@@ -457,12 +478,7 @@ fn read_atlas(t: &TableView<'_, '_>) -> Result<AtlasSettings, ProblemError> {
             fits.join(", ")
         )));
     }
-    Ok(AtlasSettings {
-        name: named.map(|a| a.0.to_string()),
-        dof,
-        max_links,
-        joint_types,
-    })
+    Ok(max_links)
 }
 
 fn read_constraints(t: &TableView<'_, '_>) -> Result<Constraints, ProblemError> {
