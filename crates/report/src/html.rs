@@ -355,7 +355,7 @@ fn table(h: &mut String, results: &Results) {
         if let Some(r) = &a.reason {
             notes.push(r.clone());
         }
-        notes.extend(a.forced.iter().cloned());
+        notes.extend(a.forced.iter().map(ToString::to_string));
         if let Some(s) = best
             && !s.defects.is_empty()
         {

@@ -10,7 +10,7 @@ use rayon::prelude::*;
 use crate::initial_graph::InitialGraph;
 use crate::number_synthesis::{Occurrence, SearchSettings, search};
 use crate::problem::Problem;
-use crate::results::{Alternative, Results, SCHEMA, SocSummary, Status, Violations};
+use crate::results::{Alternative, Forced, Results, Schema, SocSummary, Status, Violations};
 use crate::sizing::{AlternativeSizing, size_alternative};
 use linksyn_topology::atlas::AtlasError;
 
@@ -75,32 +75,7 @@ pub fn process(problem: &Problem, occurrence: &Occurrence, seed: u64) -> Alterna
         .enumerate()
         .map(|(r, s)| alt.to_solution(s, r + 1))
         .collect();
-    out.forced = forced_descriptions(&out);
-    out
-}
-
-/// Words for the bounds: which constraint is forced and by how much.
-fn forced_descriptions(alt: &Alternative) -> Vec<String> {
-    let mut out = Vec::new();
-    let b = alt.bounds;
-    if b.space > 0.0 {
-        out.push(format!(
-            "joints fixed by the precision positions lie up to {:.6} outside the allowed space",
-            b.space
-        ));
-    }
-    if b.min_length > 0.0 {
-        out.push(format!(
-            "nodes fixed by the precision positions are closer than L_min (shortfall {:.6})",
-            b.min_length
-        ));
-    }
-    if b.transmission > 0.0 {
-        out.push(format!(
-            "joints fixed by the precision positions invert a transmission angle ({:.6} rad)",
-            b.transmission
-        ));
-    }
+    out.forced = Forced::of(&out.bounds);
     out
 }
 
@@ -136,7 +111,7 @@ pub fn results(
 ) -> Results {
     rank_alternatives(&mut alternatives);
     Results {
-        schema: SCHEMA.into(),
+        schema: Schema,
         problem: problem.name.clone(),
         precision_positions: problem.precision_positions,
         l_min: problem.l_min(),

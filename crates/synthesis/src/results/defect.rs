@@ -11,6 +11,8 @@ use std::fmt;
 
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
+use super::sentence::{Field, as_printed, read_template, write_template};
+
 /// A defect found when driving a solution through its precision positions.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Defect {
@@ -60,32 +62,6 @@ pub enum Defect {
     },
     /// The motion could not be analysed at all.
     NotAnalysed,
-}
-
-/// How a number is printed in a sentence.
-#[derive(Clone, Copy)]
-enum Field {
-    /// An index.
-    Index,
-    /// Degrees, three decimals.
-    Degrees,
-    /// A distance, scientific with three decimals.
-    Distance,
-}
-
-impl Field {
-    fn print(self, x: f64) -> String {
-        match self {
-            Field::Index => format!("{}", x as usize),
-            Field::Degrees => format!("{x:.3}"),
-            Field::Distance => format!("{x:.3e}"),
-        }
-    }
-}
-
-/// A value at the precision its sentence prints.
-fn as_printed(field: Field, x: f64) -> f64 {
-    field.print(x).parse().unwrap_or(x)
 }
 
 impl Defect {
@@ -253,36 +229,10 @@ impl Defect {
     }
 }
 
-/// The numbers between the literal `pieces` of `text`, or `None` when it does not match.
-fn read_template(text: &str, pieces: &[&str], fields: &[Field]) -> Option<Vec<f64>> {
-    let mut rest = text.strip_prefix(pieces[0])?;
-    let mut out = Vec::with_capacity(fields.len());
-    for (k, field) in fields.iter().enumerate() {
-        let next = pieces[k + 1];
-        let end = if next.is_empty() {
-            rest.len()
-        } else {
-            rest.find(next)?
-        };
-        let number = &rest[..end];
-        out.push(match field {
-            Field::Index => number.parse::<usize>().ok()? as f64,
-            Field::Degrees | Field::Distance => number.parse::<f64>().ok()?,
-        });
-        rest = &rest[end + next.len()..];
-    }
-    rest.is_empty().then_some(out)
-}
-
 impl fmt::Display for Defect {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let (pieces, fields) = self.template();
-        f.write_str(pieces[0])?;
-        for ((field, x), piece) in fields.iter().zip(self.numbers()).zip(&pieces[1..]) {
-            f.write_str(&field.print(x))?;
-            f.write_str(piece)?;
-        }
-        Ok(())
+        write_template(f, pieces, fields, &self.numbers())
     }
 }
 

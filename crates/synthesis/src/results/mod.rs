@@ -7,21 +7,47 @@
 //! writes the shortest round-trip form), and never NaN or infinite.
 
 mod defect;
+mod forced;
+mod sentence;
 
 use serde::{Deserialize, Serialize};
 
 pub use crate::decomposition::{Module, SocKind};
 pub use defect::Defect;
+pub use forced::Forced;
 use linksyn_topology::JointType;
 
 /// Schema identifier written in every file.
 pub const SCHEMA: &str = "linksyn.results/1";
 
+/// The schema identifier: written as [`SCHEMA`]; a file with another is not read.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Schema;
+
+impl Serialize for Schema {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(SCHEMA)
+    }
+}
+
+impl<'de> Deserialize<'de> for Schema {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let text = String::deserialize(d)?;
+        if text == SCHEMA {
+            Ok(Schema)
+        } else {
+            Err(serde::de::Error::custom(format!(
+                "schema {text:?}: expected {SCHEMA:?}"
+            )))
+        }
+    }
+}
+
 /// The whole file.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Results {
     /// Always [`SCHEMA`].
-    pub schema: String,
+    pub schema: Schema,
     /// The problem's name.
     pub problem: String,
     /// Number of precision positions.
@@ -86,7 +112,7 @@ pub struct Alternative {
     pub socs: Vec<SocSummary>,
     /// *Extension*: which joints force the bounds, in words.
     #[serde(default)]
-    pub forced: Vec<String>,
+    pub forced: Vec<Forced>,
     /// *Extension*: fitness evaluations spent sizing this alternative (no wall times in
     /// the file, so that equal seeds give byte-identical files).
     #[serde(default)]
