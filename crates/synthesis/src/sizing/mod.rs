@@ -76,7 +76,7 @@ pub struct AlternativeSizing {
     /// Solutions, best fitness first (one per branch combination that has any).
     pub solutions: Vec<SizedSolution>,
     /// Lower bounds of the violation terms forced by the positions (see
-    /// [`ChainSolver::forced_nodes`]), the smallest over the combinations with solutions.
+    /// [`Alternative::forced_nodes`]), the smallest over the combinations with solutions.
     pub bounds: Violations,
     /// Fitness evaluations spent.
     pub evaluations: usize,
