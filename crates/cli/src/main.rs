@@ -14,6 +14,7 @@ mod journal;
 mod out_dir;
 mod output;
 mod problem_input;
+mod shard_cmd;
 mod simulate_cmd;
 mod sketch_files;
 mod synth_cmd;
@@ -45,6 +46,9 @@ enum Command {
     /// Drive one solution of a results.json through its positions: defects, transmission
     /// angles, the sampled motion (CSV).
     Simulate(simulate_cmd::SimulateArgs),
+    /// Combine the shards of a `synth --shard K/N` run into one results.json, report and
+    /// drawings, the same as an unsharded run's.
+    Merge(shard_cmd::MergeArgs),
     /// Export one solution of a results.json at a precision position: DXF for CAD, SVG, PNG.
     Export(export_cmd::ExportArgs),
 }
@@ -58,6 +62,7 @@ fn run() -> anyhow::Result<ExitCode> {
         Command::Synth(args) => synth_cmd::run(&args)?,
         Command::Simulate(args) => simulate_cmd::run(&args)?,
         Command::Export(args) => export_cmd::run(&args)?,
+        Command::Merge(args) => shard_cmd::run(&args)?,
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -1,7 +1,7 @@
 //! The `--out` directory of `synth`: never a mix of two runs.
 //!
 //! linksyn's own files there are `results.json`, `journal.jsonl`, `report.html`, `best.png`,
-//! `ranking.csv`, the per-solution drawings `alt-*.{svg,dxf,png,csv}` and leftover temporary
+//! `ranking.csv`, a shard's `shard.json` and `shard-problem.toml`, the per-solution drawings `alt-*.{svg,dxf,png,csv}` and leftover temporary
 //! files `.NAME.tmpPID`. A directory holding any of them belongs to an earlier run: `synth`
 //! refuses it unless `--resume` (continue that run: its journal is kept, the drawings are
 //! made again) or `--force` (start over: every one of those files is removed first). Files
@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, bail};
 
-use crate::journal;
+use crate::{journal, shard_cmd};
 
 /// Whether `name` is a file that `synth` writes.
 fn is_ours(name: &str) -> bool {
@@ -25,7 +25,13 @@ fn is_ours(name: &str) -> bool {
         || temporary
         || matches!(
             name,
-            "results.json" | journal::FILE | "report.html" | "best.png" | "ranking.csv"
+            "results.json"
+                | journal::FILE
+                | "report.html"
+                | "best.png"
+                | "ranking.csv"
+                | shard_cmd::SHARD_FILE
+                | shard_cmd::PROBLEM_COPY
         )
 }
 

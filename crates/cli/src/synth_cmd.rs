@@ -8,7 +8,7 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::fs;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
@@ -18,11 +18,13 @@ use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use linksyn_synthesis::pipeline::{self, occurrences, process};
 use linksyn_synthesis::results::{Alternative, Results};
+use linksyn_synthesis::{Problem, shard};
 use rayon::prelude::*;
+use serde_json::json;
 
 use crate::output::write_atomic;
 use crate::problem_input::{load_sizable_problem, search_settings};
-use crate::{journal, out_dir};
+use crate::{journal, out_dir, shard_cmd};
 
 #[derive(Args, Debug)]
 pub struct SynthArgs {
@@ -49,6 +51,10 @@ pub struct SynthArgs {
     /// Allow --jobs above the number of cores.
     #[arg(long)]
     oversubscribe: bool,
+    /// Size only shard K of N (0-based) into DIR/shard-K-of-N; `auto/N` reads K from
+    /// SLURM_ARRAY_TASK_ID or JOB_COMPLETION_INDEX. Combine the shards with `linksyn merge`.
+    #[arg(long, value_name = "K/N")]
+    shard: Option<String>,
 }
 
 /// The worker threads: `--jobs` (default: every core), at most the cores unless
@@ -73,9 +79,32 @@ pub fn run(args: &SynthArgs) -> anyhow::Result<()> {
     let jobs = worker_threads(args.jobs, args.oversubscribe)?;
     let settings = search_settings(&problem, &args.problem, args.limit)?;
     let effective_limit = settings.max_occurrences;
-    let occ = occurrences(&problem, &settings)?;
-    let journal_path = args.out.join(journal::FILE);
-    let header = journal::header(&text, seed, effective_limit, occ.len());
+    let all_occ = occurrences(&problem, &settings)?;
+    let shard = args
+        .shard
+        .as_deref()
+        .map(shard_cmd::parse_spec)
+        .transpose()?;
+    let (out, occ) = match shard {
+        None => (args.out.clone(), all_occ.iter().collect::<Vec<_>>()),
+        Some((k, n)) => {
+            let costs: Vec<u64> = all_occ
+                .par_iter()
+                .map(|o| shard::estimated_cost(&problem, o))
+                .collect();
+            let of = shard::assign(&costs, n);
+            let mine = all_occ.iter().zip(&of).filter(|(_, s)| **s == k);
+            (
+                shard_cmd::directory(&args.out, k, n),
+                mine.map(|(o, _)| o).collect(),
+            )
+        }
+    };
+    let journal_path = out.join(journal::FILE);
+    let mut header = journal::header(&text, seed, effective_limit, all_occ.len());
+    if let Some((k, n)) = shard {
+        header["shard"] = json!([k, n]);
+    }
     let ids: BTreeSet<usize> = occ.iter().map(|o| o.id).collect();
     // Read (and so check) the journal before anything in the directory changes.
     let resuming = args.resume && journal_path.exists();
@@ -84,7 +113,20 @@ pub fn run(args: &SynthArgs) -> anyhow::Result<()> {
     } else {
         BTreeMap::new()
     };
-    out_dir::prepare(&args.out, args.resume, args.force)?;
+    out_dir::prepare(&out, args.resume, args.force)?;
+    if let Some((k, n)) = shard {
+        let info = shard_cmd::ShardInfo {
+            schema: shard_cmd::SCHEMA.into(),
+            index: k,
+            count: n,
+            problem_sha256: journal::sha256_hex(text.as_bytes()),
+            seed,
+            limit: effective_limit,
+            occurrences: all_occ.len(),
+            ids: ids.iter().copied().collect(),
+        };
+        shard_cmd::write_description(&out, &info, &text)?;
+    }
     if !resuming {
         write_atomic(&journal_path, format!("{header}\n").as_bytes())?;
     }
@@ -141,30 +183,65 @@ pub fn run(args: &SynthArgs) -> anyhow::Result<()> {
     let mut all: Vec<Alternative> = done.into_values().collect();
     all.extend(new);
     let complete = all.len() == occ.len();
-    let results = pipeline::results(&problem, all, seed, complete);
-    let path = args.out.join("results.json");
+    let times = times.into_inner().expect("times lock");
+    if shard.is_some() {
+        // A shard writes its partial results only; `linksyn merge` writes the report.
+        let results = pipeline::results(&problem, all, seed, complete);
+        let path = out.join("results.json");
+        write_atomic(
+            &path,
+            (serde_json::to_string_pretty(&results)? + "\n").as_bytes(),
+        )?;
+        print_summary(&results, &times);
+        eprintln!(
+            "shard: {} of its {} alternatives in {:.2} s; wrote {}",
+            results.alternatives.len(),
+            occ.len(),
+            start.elapsed().as_secs_f64(),
+            path.display()
+        );
+    } else {
+        finish(&out, &problem, all, seed, complete, &times)?;
+        eprintln!("done in {:.2} s", start.elapsed().as_secs_f64());
+    }
+    if interrupted && !complete {
+        eprintln!("partial results: run again with --resume to finish");
+        std::process::exit(130);
+    }
+    Ok(())
+}
+
+/// Writes `DIR/results.json`, the report and the drawings for the processed alternatives,
+/// and prints the summary table (`synth` and `merge` share it, so that their files are the
+/// same byte for byte).
+pub fn finish(
+    out: &Path,
+    problem: &Problem,
+    alternatives: Vec<Alternative>,
+    seed: u64,
+    complete: bool,
+    times: &BTreeMap<usize, f64>,
+) -> anyhow::Result<()> {
+    let results = pipeline::results(problem, alternatives, seed, complete);
+    let path = out.join("results.json");
     write_atomic(
         &path,
         (serde_json::to_string_pretty(&results)? + "\n").as_bytes(),
     )?;
-    linksyn_report::write_report(&args.out, &problem, &results)
-        .with_context(|| format!("cannot write the report into {}", args.out.display()))?;
-    print_summary(&results, &times.into_inner().expect("times lock"));
+    linksyn_report::write_report(out, problem, &results)
+        .with_context(|| format!("cannot write the report into {}", out.display()))?;
+    print_summary(&results, times);
     eprintln!(
-        "{} alternatives ({} sized) in {:.2} s; wrote {} and report.html",
+        "{} alternatives ({} sized){}; wrote {} and report.html",
         results.alternatives.len(),
         results
             .alternatives
             .iter()
             .filter(|a| a.status == pipeline::status::SIZED)
             .count(),
-        start.elapsed().as_secs_f64(),
+        if complete { "" } else { ", incomplete" },
         path.display()
     );
-    if interrupted && !complete {
-        eprintln!("partial results: run again with --resume to finish");
-        std::process::exit(130);
-    }
     Ok(())
 }
 

@@ -18,6 +18,7 @@ pub mod optimize;
 pub mod pipeline;
 pub mod problem;
 pub mod results;
+pub mod shard;
 pub mod sizing;
 
 pub use initial_graph::InitialGraph;
