@@ -6,7 +6,7 @@ use anyhow::{Context, bail};
 use clap::Args;
 
 use crate::output::write_atomic;
-use crate::problem_input::load_problem;
+use crate::problem_input::load_problem_of_results;
 use crate::simulate_cmd::{find, read_results};
 
 #[derive(Args, Debug)]
@@ -22,6 +22,10 @@ pub struct ExportArgs {
     /// The precision position to export (0 is the reference).
     #[arg(long, default_value_t = 0)]
     position: usize,
+    /// Write the solution's build sheet as CSV: the length between every pair of nodes of
+    /// each link, the ground pivots, the input angles at the positions.
+    #[arg(long, value_name = "FILE")]
+    csv: Option<PathBuf>,
     /// Write DXF (lines for links, circles for joints, a layer per body).
     #[arg(long, value_name = "FILE")]
     dxf: Option<PathBuf>,
@@ -51,8 +55,17 @@ pub fn run(args: &ExportArgs) -> anyhow::Result<()> {
             positions.saturating_sub(1)
         );
     }
-    if args.dxf.is_none() && args.svg.is_none() && args.png.is_none() {
-        bail!("nothing to export: give --dxf FILE, --svg FILE or --png FILE");
+    if args.dxf.is_none() && args.svg.is_none() && args.png.is_none() && args.csv.is_none() {
+        bail!("nothing to export: give --dxf FILE, --svg FILE, --png FILE or --csv FILE");
+    }
+    if (args.svg.is_some() || args.png.is_some()) && args.problem.is_none() {
+        bail!(
+            "--svg and --png draw the allowed space and the prescribed poses: give --problem FILE"
+        );
+    }
+    if let Some(path) = &args.csv {
+        write_atomic(path, linksyn_report::solution_csv(sol).as_bytes())?;
+        eprintln!("wrote {}", path.display());
     }
     if let Some(path) = &args.dxf {
         write_atomic(
@@ -67,7 +80,7 @@ pub fn run(args: &ExportArgs) -> anyhow::Result<()> {
                 "--svg and --png draw the allowed space and the prescribed poses: give --problem FILE"
             );
         };
-        let problem = load_problem(problem_path)?;
+        let problem = load_problem_of_results(problem_path, &results)?;
         let svg = if args.trajectories {
             linksyn_report::trajectories_svg(&problem, sol)
         } else {

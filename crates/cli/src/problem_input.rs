@@ -5,6 +5,7 @@ use std::path::Path;
 
 use linksyn_synthesis::Problem;
 use linksyn_synthesis::number_synthesis::{SearchSettings, check_size};
+use linksyn_synthesis::results::Results;
 
 /// The problem's search settings with the command line's `--limit` (0: no limit), refused
 /// when the search would not finish (see `number_synthesis::check_size`), naming the file
@@ -44,5 +45,32 @@ pub fn load_sizable_problem(path: &Path) -> anyhow::Result<Problem> {
     let problem = load_problem(path)?;
     linksyn_synthesis::problem::check_sizable(&problem, &path.display().to_string())
         .map_err(|e| anyhow::anyhow!("{e}"))?;
+    Ok(problem)
+}
+
+/// Loads the `--problem` of a command that reads a results file (`export`, `simulate`),
+/// refused when it is not the problem the results were made from (another name, or another
+/// content than the SHA-256 recorded at `synth`): drawing one problem's solution under
+/// another's title and allowed space would be nonsense.
+pub fn load_problem_of_results(path: &Path, results: &Results) -> anyhow::Result<Problem> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| anyhow::anyhow!("{}: cannot read the problem file: {e}", path.display()))?;
+    let problem = load_problem(path)?;
+    if problem.name != results.problem {
+        anyhow::bail!(
+            "--problem {}: this is problem {:?}, but the results are of problem {:?}",
+            path.display(),
+            problem.name,
+            results.problem
+        );
+    }
+    if let Some(want) = &results.problem_sha256
+        && *want != crate::journal::sha256_hex(text.as_bytes())
+    {
+        anyhow::bail!(
+            "--problem {}: the file differs from the one the results were made from (SHA-256 {want})",
+            path.display()
+        );
+    }
     Ok(problem)
 }

@@ -253,7 +253,7 @@ pub fn run(args: &MergeArgs) -> anyhow::Result<()> {
     crate::out_dir::prepare(&args.out, false, args.force)?;
     finish(
         &args.out,
-        &problem,
+        (&problem, &first.problem_text),
         alternatives,
         first.info.seed,
         complete,

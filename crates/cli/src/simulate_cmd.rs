@@ -14,7 +14,7 @@ use linksyn_synthesis::results::{Alternative, Results, Solution};
 use linksyn_synthesis::sizing::fitness::TransmissionJoint;
 
 use crate::output::write_atomic;
-use crate::problem_input::load_problem;
+use crate::problem_input::load_problem_of_results;
 
 #[derive(Args, Debug)]
 pub struct SimulateArgs {
@@ -171,7 +171,7 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<()> {
     let results = read_results(&args.results)?;
     let (alt, sol) = find(&results, args.alternative, args.solution)?;
     let polygon = match &args.problem {
-        Some(p) => load_problem(p)?.allowed_space,
+        Some(p) => load_problem_of_results(p, &results)?.allowed_space,
         None => None,
     };
     let input = motion_input(alt, sol, polygon)?;

@@ -186,7 +186,8 @@ pub fn run(args: &SynthArgs) -> anyhow::Result<()> {
     let times = times.into_inner().expect("times lock");
     if shard.is_some() {
         // A shard writes its partial results only; `linksyn merge` writes the report.
-        let results = pipeline::results(&problem, all, seed, complete);
+        let mut results = pipeline::results(&problem, all, seed, complete);
+        results.problem_sha256 = Some(journal::sha256_hex(text.as_bytes()));
         let path = out.join("results.json");
         write_atomic(
             &path,
@@ -201,7 +202,7 @@ pub fn run(args: &SynthArgs) -> anyhow::Result<()> {
             path.display()
         );
     } else {
-        finish(&out, &problem, all, seed, complete, &times)?;
+        finish(&out, (&problem, &text), all, seed, complete, &times)?;
         eprintln!("done in {:.2} s", start.elapsed().as_secs_f64());
     }
     if interrupted && !complete {
@@ -216,17 +217,22 @@ pub fn run(args: &SynthArgs) -> anyhow::Result<()> {
 /// same byte for byte).
 pub fn finish(
     out: &Path,
-    problem: &Problem,
+    (problem, problem_text): (&Problem, &str),
     alternatives: Vec<Alternative>,
     seed: u64,
     complete: bool,
     times: &BTreeMap<usize, f64>,
 ) -> anyhow::Result<()> {
-    let results = pipeline::results(problem, alternatives, seed, complete);
+    let mut results = pipeline::results(problem, alternatives, seed, complete);
+    results.problem_sha256 = Some(journal::sha256_hex(problem_text.as_bytes()));
     let path = out.join("results.json");
     write_atomic(
         &path,
         (serde_json::to_string_pretty(&results)? + "\n").as_bytes(),
+    )?;
+    write_atomic(
+        &out.join("ranking.csv"),
+        linksyn_report::ranking_csv(&results).as_bytes(),
     )?;
     linksyn_report::write_report(out, problem, &results)
         .with_context(|| format!("cannot write the report into {}", out.display()))?;

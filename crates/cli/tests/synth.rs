@@ -915,3 +915,111 @@ fn jobs_beyond_the_cores_are_refused() {
         &["--jobs", "3", "--oversubscribe"],
     );
 }
+
+/// Issue 15: the build sheet (`export --csv`) lists every pair of nodes of each link with its
+/// length, equal at every precision position to the distance recomputed from results.json
+/// (the links are rigid), the ground pivots and the input angles; synth writes ranking.csv.
+#[test]
+fn build_sheet_lengths_match_the_results_at_every_position() {
+    let out = scratch("build-sheet");
+    synth(&example("fourbar-v1.toml"), &out, &[]);
+    let r: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    let alt = &r["alternatives"][0];
+    let sol = &alt["solutions"][0];
+    let csv_path = out.join("sheet.csv");
+    let o = Command::new(env!("CARGO_BIN_EXE_linksyn"))
+        .args(["export", out.join("results.json").to_str().unwrap()])
+        .args(["--alternative", &alt["id"].to_string(), "--csv"])
+        .arg(&csv_path)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(&csv_path).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "item,link,link_name,node_a,node_b,position,value,x,y"
+    );
+    let node = |name: &str| {
+        sol["nodes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|n| n["name"] == name)
+            .unwrap()["positions"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(pt)
+            .collect::<Vec<P>>()
+    };
+    let (mut lengths, mut pivots, mut angles) = (0, 0, 0);
+    for line in lines {
+        let f: Vec<&str> = line.split(',').collect();
+        match f[0] {
+            "length" => {
+                let (a, b) = (node(f[3]), node(f[4]));
+                let l: f64 = f[6].parse().unwrap();
+                for (p, q) in a.iter().zip(&b) {
+                    assert!((norm(sub(*p, *q)) - l).abs() < 1e-9, "{line}");
+                }
+                lengths += 1;
+            }
+            "pivot" => {
+                let p = node(f[3])[0];
+                assert_eq!(
+                    (f[7].parse::<f64>().unwrap(), f[8].parse::<f64>().unwrap()),
+                    p
+                );
+                pivots += 1;
+            }
+            "input_deg" => angles += 1,
+            other => panic!("unknown row {other}"),
+        }
+    }
+    // A four-bar: two pivots; the crank (1 pair), the rocker (1), the coupler (its two
+    // joints and the guided point P: 3 pairs), the ground (1 pair: the pivot distance).
+    assert_eq!((lengths, pivots, angles), (6, 2, 3));
+    let ranking = std::fs::read_to_string(out.join("ranking.csv")).unwrap();
+    assert!(ranking.starts_with("rank,alternative,links,status,topology,"));
+    assert!(
+        ranking.lines().nth(1).unwrap().contains(",four-bar,"),
+        "{ranking}"
+    );
+}
+
+/// Issue 15: `export` and `simulate` refuse a `--problem` other than the results' own.
+#[test]
+fn export_and_simulate_refuse_another_problem() {
+    let out = scratch("other-problem");
+    synth(&example("fourbar-v1.toml"), &out, &[]);
+    let results = out.join("results.json");
+    let edited = out.join("edited.toml");
+    std::fs::write(
+        &edited,
+        std::fs::read_to_string(example("fourbar-v1.toml"))
+            .unwrap()
+            .replace("[4.4, 4.5]", "[4.5, 4.5]"),
+    )
+    .unwrap();
+    for (problem, why) in [
+        (example("flap-tab.toml"), "results are of problem"),
+        (edited, "differs from the one the results were made from"),
+    ] {
+        for cmd in [vec!["export", "--png", "x.png"], vec!["simulate"]] {
+            let o = Command::new(env!("CARGO_BIN_EXE_linksyn"))
+                .arg(cmd[0])
+                .arg(&results)
+                .args(["--alternative", "0", "--problem"])
+                .arg(&problem)
+                .args(&cmd[1..])
+                .current_dir(&out)
+                .output()
+                .unwrap();
+            assert_eq!(o.status.code(), Some(2), "{cmd:?}");
+            assert!(String::from_utf8_lossy(&o.stderr).contains(why), "{cmd:?}");
+        }
+    }
+    assert!(!out.join("x.png").exists());
+}

@@ -6,6 +6,7 @@
 //! Pipeline position: atlas → number synthesis → decomposition → sizing → motion → **report**.
 
 pub mod atlas_sheet;
+pub mod csv_export;
 pub mod dxf;
 pub mod html;
 pub mod layout;
@@ -15,6 +16,7 @@ pub mod sketch;
 pub mod svg;
 pub mod topology_graph;
 
+pub use csv_export::{ranking_csv, solution_csv};
 pub use dxf::solution_dxf;
 pub use html::{report_html, write_report};
 pub use mechanism::{mechanism_svg, solution_positions_svg, trajectories_svg};

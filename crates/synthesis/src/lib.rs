@@ -8,6 +8,7 @@
 //! Pipeline position: atlas → **problem → initial graph** → number synthesis → decomposition
 //! → sizing → motion → report.
 
+pub mod build_data;
 pub mod chain_solver;
 pub mod decomposition;
 pub mod initial_graph;

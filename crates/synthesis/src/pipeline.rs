@@ -303,6 +303,7 @@ pub fn results(
         units: problem.units.clone(),
         seed,
         complete,
+        problem_sha256: None,
     }
 }
 

@@ -37,6 +37,10 @@ pub struct Results {
     /// left by an interrupted run).
     #[serde(default = "default_true")]
     pub complete: bool,
+    /// *Extension*: SHA-256 of the problem file the results were made from (hex), so that
+    /// `export` and `simulate` can refuse another problem's `--problem`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub problem_sha256: Option<String>,
 }
 
 fn default_true() -> bool {
