@@ -138,3 +138,62 @@ impl Writer {
         self.0.flush()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::{line, parse_line};
+    use linksyn_synthesis::results::{Alternative, Violations};
+    use proptest::prelude::*;
+
+    /// An alternative with arbitrary floats where the results carry them (bounds) and an
+    /// arbitrary reason text.
+    fn alternative() -> impl Strategy<Value = Alternative> {
+        (0usize..100_000, any::<f64>(), any::<f64>(), any::<f64>(), ".{0,40}", 0usize..1000)
+            .prop_filter("finite numbers, as the results hold", |(_, a, b, c, _, _)| {
+                a.is_finite() && b.is_finite() && c.is_finite()
+            })
+            .prop_map(|(id, a, b, c, reason, evaluations)| {
+                let mut alt: Alternative = serde_json::from_str(
+                    r#"{"id":0,"links":8,"joints":10,"status":"not-decomposable","bounds":{"min_length":0.0,"transmission":0.0,"space":0.0},"solutions":[]}"#,
+                )
+                .expect("a minimal alternative");
+                alt.id = id;
+                alt.bounds = Violations {
+                    min_length: a,
+                    transmission: b,
+                    space: c,
+                };
+                alt.reason = Some(reason);
+                alt.evaluations = evaluations;
+                alt
+            })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(300))]
+
+        /// Every float and string round-trips exactly through a journal line.
+        #[test]
+        fn lines_round_trip_exactly(alt in alternative()) {
+            let l = line(&alt);
+            prop_assert_eq!(parse_line(l.as_bytes()), Ok(alt));
+        }
+
+        /// A changed byte is never trusted: the line is rejected, or (a change the checksum
+        /// cannot see does not exist for SHA-256 in practice) parses to the same alternative.
+        #[test]
+        fn a_changed_byte_is_rejected(alt in alternative(), at in any::<prop::sample::Index>(), to in any::<u8>()) {
+            let mut bytes = line(&alt).into_bytes();
+            let i = at.index(bytes.len());
+            prop_assume!(bytes[i] != to);
+            bytes[i] = to;
+            prop_assert!(parse_line(&bytes).is_err());
+        }
+
+        /// Arbitrary bytes never panic the reader.
+        #[test]
+        fn arbitrary_bytes_never_panic(bytes in prop::collection::vec(any::<u8>(), 0..300)) {
+            let _ = parse_line(&bytes);
+        }
+    }
+}
