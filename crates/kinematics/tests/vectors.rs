@@ -1,4 +1,4 @@
-//! Every vector of `precision-position-vectors.md`.
+//! Every vector of `precision-position-vectors.md` (a copy ships in docs/reference/).
 //!
 //! Convention mapping: the file numbers poses 1..5 and measures rotations from pose 1; here
 //! pose 1 is position 0, so the file's `β_2` is `beta[0]`, `β_3` is `beta[1]`, and so on.
