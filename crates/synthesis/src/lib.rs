@@ -9,6 +9,7 @@
 //! → sizing → motion → report.
 
 pub mod alternative;
+pub mod build_data;
 pub mod catalogue;
 pub mod chain_solver;
 pub mod decomposition;
@@ -22,6 +23,7 @@ pub mod pipeline;
 pub mod problem;
 pub mod readback;
 pub mod results;
+pub mod shard;
 pub mod sizing;
 pub mod watched;
 

@@ -69,6 +69,10 @@ pub struct Results {
     /// left by an interrupted run).
     #[serde(default = "default_true")]
     pub complete: bool,
+    /// *Extension*: SHA-256 of the problem file the results were made from (hex), so that
+    /// `export` and `simulate` can refuse another problem's `--problem`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub problem_sha256: Option<String>,
 }
 
 fn default_true() -> bool {
@@ -250,6 +254,12 @@ impl Role {
             Role::Prescribed => "prescribed",
             Role::Synthesized => "synthesized",
         }
+    }
+}
+
+impl std::fmt::Display for Role {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.pad(self.name())
     }
 }
 
