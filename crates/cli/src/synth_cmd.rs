@@ -16,6 +16,7 @@ use std::time::Instant;
 use anyhow::{Context, bail};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
+use linksyn_synthesis::number_synthesis::Occurrence;
 use linksyn_synthesis::pipeline::{self, occurrences, process};
 use linksyn_synthesis::results::{Alternative, Results, Status};
 use linksyn_synthesis::{Problem, shard};
@@ -72,6 +73,55 @@ fn worker_threads(jobs: Option<usize>, oversubscribe: bool) -> anyhow::Result<us
     }
 }
 
+/// The occurrences of shard `k` of `n`: a deterministic split by estimated cost.
+fn shard_occurrences<'o>(
+    problem: &Problem,
+    all: &'o [Occurrence],
+    k: usize,
+    n: usize,
+) -> Vec<&'o Occurrence> {
+    let costs: Vec<u64> = all
+        .par_iter()
+        .map(|o| shard::estimated_cost(problem, o))
+        .collect();
+    let of = shard::assign(&costs, n);
+    all.iter()
+        .zip(&of)
+        .filter(|(_, s)| **s == k)
+        .map(|(o, _)| o)
+        .collect()
+}
+
+/// Ctrl-C, SIGTERM (timeout, systemd, Slurm, Kubernetes) and SIGHUP: the first stops
+/// starting new alternatives (the returned flag); a second ends the process at once.
+fn stop_on_signals() -> std::sync::Arc<AtomicBool> {
+    let stop = std::sync::Arc::new(AtomicBool::new(false));
+    let flag = stop.clone();
+    let _ = ctrlc::set_handler(move || {
+        if flag.swap(true, Ordering::SeqCst) {
+            std::process::exit(130);
+        }
+        eprintln!(
+            "\ninterrupted: finishing the running alternatives, then writing a partial results.json"
+        );
+    });
+    stop
+}
+
+/// The progress bar over `len` alternatives, `done` of them already finished.
+fn progress_bar(len: usize, done: usize) -> ProgressBar {
+    let bar = ProgressBar::new(len as u64);
+    bar.set_style(
+        ProgressStyle::with_template(
+            "{spinner} sizing [{bar:30}] {pos}/{len} alternatives, {elapsed} ({eta} left) {msg}",
+        )
+        .expect("valid template")
+        .progress_chars("=> "),
+    );
+    bar.inc(done as u64);
+    bar
+}
+
 pub fn run(args: &SynthArgs) -> anyhow::Result<()> {
     let problem = load_sizable_problem(&args.problem)?;
     let text = fs::read_to_string(&args.problem)?;
@@ -87,18 +137,10 @@ pub fn run(args: &SynthArgs) -> anyhow::Result<()> {
         .transpose()?;
     let (out, occ) = match shard {
         None => (args.out.clone(), all_occ.iter().collect::<Vec<_>>()),
-        Some((k, n)) => {
-            let costs: Vec<u64> = all_occ
-                .par_iter()
-                .map(|o| shard::estimated_cost(&problem, o))
-                .collect();
-            let of = shard::assign(&costs, n);
-            let mine = all_occ.iter().zip(&of).filter(|(_, s)| **s == k);
-            (
-                shard_cmd::directory(&args.out, k, n),
-                mine.map(|(o, _)| o).collect(),
-            )
-        }
+        Some((k, n)) => (
+            shard_cmd::directory(&args.out, k, n),
+            shard_occurrences(&problem, &all_occ, k, n),
+        ),
     };
     let journal_path = out.join(journal::FILE);
     let mut header = journal::header(&text, seed, effective_limit, all_occ.len());
@@ -132,31 +174,10 @@ pub fn run(args: &SynthArgs) -> anyhow::Result<()> {
     }
     let journal = Mutex::new(journal::Writer::append(&journal_path)?);
 
-    let stop = std::sync::Arc::new(AtomicBool::new(false));
-    {
-        let stop = stop.clone();
-        // Ctrl-C, SIGTERM (timeout, systemd, Slurm, Kubernetes) and SIGHUP: the first stops
-        // starting new alternatives; a second ends the process at once.
-        let _ = ctrlc::set_handler(move || {
-            if stop.swap(true, Ordering::SeqCst) {
-                std::process::exit(130);
-            }
-            eprintln!(
-                "\ninterrupted: finishing the running alternatives, then writing a partial results.json"
-            );
-        });
-    }
+    let stop = stop_on_signals();
 
     let todo: Vec<_> = occ.iter().filter(|o| !done.contains_key(&o.id)).collect();
-    let bar = ProgressBar::new(occ.len() as u64);
-    bar.set_style(
-        ProgressStyle::with_template(
-            "{spinner} sizing [{bar:30}] {pos}/{len} alternatives, {elapsed} ({eta} left) {msg}",
-        )
-        .expect("valid template")
-        .progress_chars("=> "),
-    );
-    bar.inc(done.len() as u64);
+    let bar = progress_bar(occ.len(), done.len());
     let start = Instant::now();
     let times: Mutex<BTreeMap<usize, f64>> = Mutex::new(BTreeMap::new());
     let pool = rayon::ThreadPoolBuilder::new().num_threads(jobs).build()?;
