@@ -172,7 +172,7 @@ fn read_shard(dir: &Path) -> anyhow::Result<ReadShard> {
     let results_path = dir.join("results.json");
     let results = match std::fs::read_to_string(&results_path) {
         Ok(t) => Some(
-            serde_json::from_str::<Results>(&t)
+            linksyn_synthesis::results::read(&t)
                 .map_err(|e| anyhow::anyhow!("merge: {}: {e}", results_path.display()))?,
         ),
         Err(_) => None,

@@ -35,8 +35,7 @@ pub struct SimulateArgs {
 pub fn read_results(path: &std::path::Path) -> anyhow::Result<Results> {
     let text =
         std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
-    serde_json::from_str(&text)
-        .with_context(|| format!("{}: not a linksyn results file", path.display()))
+    linksyn_synthesis::results::read(&text).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))
 }
 
 /// The alternative and solution asked for.

@@ -1023,3 +1023,54 @@ fn export_and_simulate_refuse_another_problem() {
     }
     assert!(!out.join("x.png").exists());
 }
+
+/// Issue 14: simulate and export validate the results file on read: a damaged solution or
+/// another tool's file is one line naming the path, exit 2, nothing written, never a panic.
+#[test]
+fn damaged_results_files_are_refused_by_simulate_and_export() {
+    let out = scratch("damaged-results");
+    synth(&example("fourbar-v1.toml"), &out, &[]);
+    let good: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    let mut fewer = good.clone();
+    fewer["alternatives"][0]["solutions"][0]["nodes"][0]["positions"]
+        .as_array_mut()
+        .unwrap()
+        .pop();
+    let mut no_angles = good.clone();
+    no_angles["alternatives"][0]["solutions"][0]["input"]["angles_deg"] = serde_json::json!([]);
+    let mut other_schema = good.clone();
+    other_schema["schema"] = serde_json::json!("linksyn.results/9");
+    let other_tool = serde_json::json!({"type": "FeatureCollection", "features": []});
+    for (name, v) in [
+        ("fewer", fewer),
+        ("no-angles", no_angles),
+        ("schema", other_schema),
+        ("other-tool", other_tool),
+    ] {
+        let path = out.join(format!("{name}.json"));
+        std::fs::write(&path, serde_json::to_string(&v).unwrap()).unwrap();
+        let dxf = out.join(format!("{name}.dxf"));
+        for args in [
+            vec!["simulate".to_string()],
+            vec![
+                "export".into(),
+                "--dxf".into(),
+                dxf.to_str().unwrap().into(),
+            ],
+        ] {
+            let o = Command::new(env!("CARGO_BIN_EXE_linksyn"))
+                .arg(&args[0])
+                .arg(&path)
+                .args(["--alternative", "0"])
+                .args(&args[1..])
+                .output()
+                .unwrap();
+            let err = String::from_utf8_lossy(&o.stderr);
+            assert_eq!(o.status.code(), Some(2), "{name} {args:?}: {err}");
+            assert!(err.contains(path.to_str().unwrap()), "{name}: {err}");
+            assert_eq!(err.trim().lines().count(), 1, "{name}: {err}");
+        }
+        assert!(!dxf.exists());
+    }
+}

@@ -9,6 +9,7 @@
 mod defect;
 mod forced;
 mod sentence;
+mod validate;
 
 use serde::{Deserialize, Serialize};
 
@@ -16,6 +17,7 @@ pub use crate::decomposition::{Module, SocKind};
 pub use defect::Defect;
 pub use forced::Forced;
 use linksyn_topology::JointType;
+pub use validate::{ResultsError, read, validate};
 
 /// Schema identifier written in every file.
 pub const SCHEMA: &str = "linksyn.results/1";

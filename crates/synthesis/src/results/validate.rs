@@ -1,0 +1,178 @@
+//! Reading a results file without trusting it: after serde has checked the types (and the
+//! schema identifier), the structure every reader relies on is checked too, so that a damaged
+//! or hand-edited file gives one clear error instead of a panic or a nonsense drawing.
+//!
+//! Checked, per solution: every node named once, with one finite position per precision
+//! position; exactly one ground body; every body's nodes exist; every joint sits on a known
+//! node between two different known bodies; the input joint is one of the joints, with one
+//! finite angle per precision position; the sampled trajectories, when present, have one row
+//! per node and one sample per input angle; the alternative's SOCs name its nodes and links,
+//! one link fewer than nodes. Across the file: alternative ids unique, and the
+//! number of precision positions in 2..=5.
+
+use std::collections::HashSet;
+
+use super::{Results, Solution};
+use crate::problem::{MAX_PRECISION_POSITIONS, MIN_PRECISION_POSITIONS};
+
+/// What is wrong with a results file, in one line (the caller adds the path).
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("{0}")]
+pub struct ResultsError(pub String);
+
+/// Parses and validates the text of a results file.
+pub fn read(text: &str) -> Result<Results, ResultsError> {
+    let results: Results = serde_json::from_str(text)
+        .map_err(|e| ResultsError(format!("not a linksyn results file: {e}")))?;
+    validate(&results)?;
+    Ok(results)
+}
+
+/// Checks the structure of `results` (see the module docs).
+pub fn validate(results: &Results) -> Result<(), ResultsError> {
+    let n = results.precision_positions;
+    if !(MIN_PRECISION_POSITIONS..=MAX_PRECISION_POSITIONS).contains(&n) {
+        return Err(ResultsError(format!(
+            "precision_positions = {n}, expected {MIN_PRECISION_POSITIONS} to {MAX_PRECISION_POSITIONS}"
+        )));
+    }
+    let mut ids = HashSet::new();
+    for alt in &results.alternatives {
+        if !ids.insert(alt.id) {
+            return Err(ResultsError(format!(
+                "alternative {} appears twice",
+                alt.id
+            )));
+        }
+        for (i, soc) in alt.socs.iter().enumerate() {
+            if soc.nodes.len() < 2 || soc.links.len() + 1 != soc.nodes.len() {
+                return Err(ResultsError(format!(
+                    "alternative {}: SOC {i} has {} nodes and {} links (expected one link fewer than nodes, at least one)",
+                    alt.id,
+                    soc.nodes.len(),
+                    soc.links.len()
+                )));
+            }
+        }
+        for sol in &alt.solutions {
+            solution(sol, n)
+                .and_then(|()| socs_in(alt, sol))
+                .map_err(|why| {
+                    ResultsError(format!(
+                        "alternative {}, solution {}: {why}",
+                        alt.id, sol.rank
+                    ))
+                })?;
+        }
+    }
+    Ok(())
+}
+
+/// The SOCs' nodes and links are the solution's.
+fn socs_in(alt: &super::Alternative, sol: &Solution) -> Result<(), String> {
+    for (i, soc) in alt.socs.iter().enumerate() {
+        if let Some(m) = soc
+            .nodes
+            .iter()
+            .find(|m| !sol.nodes.iter().any(|n| &n.name == *m))
+        {
+            return Err(format!("SOC {i} names node {m}, which is not in the nodes"));
+        }
+        if let Some(l) = soc
+            .links
+            .iter()
+            .find(|l| !sol.bodies.iter().any(|b| b.id == **l))
+        {
+            return Err(format!(
+                "SOC {i} names link {l}, which is not in the bodies"
+            ));
+        }
+    }
+    Ok(())
+}
+
+fn finite(p: &[f64; 2]) -> bool {
+    p[0].is_finite() && p[1].is_finite()
+}
+
+fn solution(sol: &Solution, n: usize) -> Result<(), String> {
+    let mut names = HashSet::new();
+    for node in &sol.nodes {
+        if !names.insert(node.name.as_str()) {
+            return Err(format!("node {} is named twice", node.name));
+        }
+        if node.positions.len() != n {
+            return Err(format!(
+                "node {} has {} positions, expected {n}",
+                node.name,
+                node.positions.len()
+            ));
+        }
+        if !node.positions.iter().all(finite) {
+            return Err(format!(
+                "node {} has a position that is not finite",
+                node.name
+            ));
+        }
+    }
+    let grounds = sol
+        .bodies
+        .iter()
+        .filter(|b| b.role == super::Role::Ground)
+        .count();
+    if grounds != 1 {
+        return Err(format!("{grounds} ground bodies, expected exactly one"));
+    }
+    let mut body_ids = HashSet::new();
+    for b in &sol.bodies {
+        if !body_ids.insert(b.id) {
+            return Err(format!("body {} appears twice", b.id));
+        }
+        if let Some(missing) = b.nodes.iter().find(|m| !names.contains(m.as_str())) {
+            return Err(format!(
+                "body {} names node {missing}, which is not in the nodes",
+                b.id
+            ));
+        }
+    }
+    for j in &sol.joints {
+        if !names.contains(j.node.as_str()) {
+            return Err(format!("joint {} sits on no node of the solution", j.node));
+        }
+        if j.bodies[0] == j.bodies[1] {
+            return Err(format!(
+                "joint {} joins body {} to itself",
+                j.node, j.bodies[0]
+            ));
+        }
+        if let Some(b) = j.bodies.iter().find(|b| !body_ids.contains(b)) {
+            return Err(format!(
+                "joint {} names body {b}, which is not in the bodies",
+                j.node
+            ));
+        }
+    }
+    if !sol.joints.iter().any(|j| j.node == sol.input.joint) {
+        return Err(format!(
+            "the input joint {} is not one of the joints",
+            sol.input.joint
+        ));
+    }
+    if sol.input.angles_deg.len() != n || !sol.input.angles_deg.iter().all(|a| a.is_finite()) {
+        return Err(format!(
+            "the input has {} angles, expected {n} finite ones",
+            sol.input.angles_deg.len()
+        ));
+    }
+    if let Some(t) = &sol.trajectories {
+        let samples = t.input_deg.len();
+        if t.positions.len() != sol.nodes.len()
+            || t.positions.iter().any(|row| row.len() != samples)
+        {
+            return Err(format!(
+                "the trajectories do not have one row of {samples} samples per node"
+            ));
+        }
+    }
+    Ok(())
+}
