@@ -148,7 +148,8 @@ fn the_seed_file_is_read_and_driven() {
 
 #[test]
 fn the_cases_of_the_issue_are_refused_with_a_reason() {
-    let cases: Vec<(&str, Box<dyn Fn(&mut Value)>)> = vec![
+    type Edit = Box<dyn Fn(&mut Value)>;
+    let cases: Vec<(&str, Edit)> = vec![
         (
             "positions, expected 3",
             Box::new(|v| {
