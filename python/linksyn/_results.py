@@ -124,6 +124,7 @@ class Results:
         self.units: str = data.get("units", "")
         self.seed: int = data.get("seed", 0)
         self.complete: bool = data.get("complete", True)
+        self.problem_sha256: Optional[str] = data.get("problem_sha256")
         self.alternatives: List[Alternative] = [Alternative(a) for a in data["alternatives"]]
 
     @classmethod

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import hashlib
 from typing import Any, Dict, List, Optional
 
 import numpy as np
@@ -51,8 +52,25 @@ def simulate(
     """Drives solution ``solution`` (its rank, from 1) of alternative ``alternative`` (its
     occurrence id) through its motion, from the results alone, as ``linksyn simulate``
     does; with ``problem`` (a ``linksyn.Problem``) the allowed space is checked along the
-    motion too."""
+    motion too (refused, as by the CLI, when it is not the problem the results were made
+    from)."""
+    if problem is not None:
+        _check_problem_of(results, problem)
     polygon = None if problem is None else problem.allowed_space
     data = simulate_json(results.to_json(), alternative, solution, polygon)
     names = results.alternative(alternative).solution(solution).node_names
     return Motion(data, names)
+
+
+def _check_problem_of(results: Results, problem: Any) -> None:
+    if problem.name != results.problem:
+        raise ValueError(
+            f"{problem.file}: this is problem {problem.name!r}, but the results are of "
+            f"problem {results.problem!r}"
+        )
+    digest = hashlib.sha256(problem.source.encode("utf-8")).hexdigest()
+    if results.problem_sha256 is not None and digest != results.problem_sha256:
+        raise ValueError(
+            f"{problem.file}: the file differs from the one the results were made from "
+            f"(SHA-256 {results.problem_sha256})"
+        )

@@ -54,3 +54,12 @@ def test_matches_cli_csv(
 def test_unknown_alternative(flap_tab_results: linksyn.Results) -> None:
     with pytest.raises(KeyError):
         linksyn.simulate(flap_tab_results, 10_000, 1)
+
+
+def test_refuses_another_problem(flap_tab: linksyn.Problem, flap_tab_results: linksyn.Results) -> None:
+    changed = linksyn.Problem.from_str(flap_tab.source.replace("seed = 1", "seed = 2"), "other.toml")
+    with pytest.raises(ValueError, match="differs from the one the results were made from"):
+        linksyn.simulate(flap_tab_results, flap_tab_results.best.id, 1, problem=changed)
+    renamed = linksyn.Problem.from_str(flap_tab.source.replace('name = "flap-tab"', 'name = "x"'), "x.toml")
+    with pytest.raises(ValueError, match="results are of problem 'flap-tab'"):
+        linksyn.simulate(flap_tab_results, flap_tab_results.best.id, 1, problem=renamed)
