@@ -47,7 +47,7 @@ for alt in results.sized[:5]:
 # %% The best mechanism at its precision positions, and its motion
 best_alt = results.best
 best = best_alt.best
-fig, axes = plt.subplots(1, problem.precision_positions, figsize=(15, 4.5))
+fig, axes = plt.subplots(1, problem.precision_positions, figsize=(15, 4.5), sharex=True, sharey=True)
 for j, ax in enumerate(axes):
     linksyn.plot.mechanism(best, j, problem=problem, ax=ax,
                            title=f"alternative {best_alt.id}, position {j}")

@@ -9,6 +9,7 @@ mod atlas;
 mod errors;
 mod problem;
 mod pyjson;
+mod readback;
 mod simulate;
 mod synth;
 
