@@ -21,6 +21,7 @@ import matplotlib
 
 matplotlib.use("Agg")  # write files; in a notebook, leave the backend alone
 import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
 
 import linksyn  # noqa: E402
 
@@ -47,10 +48,17 @@ for alt in results.sized[:5]:
 # %% The best mechanism at its precision positions, and its motion
 best_alt = results.best
 best = best_alt.best
-fig, axes = plt.subplots(1, problem.precision_positions, figsize=(15, 4.5), sharex=True, sharey=True)
+fig, axes = plt.subplots(1, problem.precision_positions, figsize=(15, 4.5))
 for j, ax in enumerate(axes):
     linksyn.plot.mechanism(best, j, problem=problem, ax=ax,
                            title=f"alternative {best_alt.id}, position {j}")
+# One scale for the three positions: the box of every node and of the allowed space.
+points = np.vstack([*best.nodes.values(), np.asarray(problem.allowed_space)])
+(x_lo, y_lo), (x_hi, y_hi) = points.min(axis=0) - 0.1, points.max(axis=0) + 0.1
+for ax in axes:
+    ax.set_aspect("equal", adjustable="box")
+    ax.set_xlim(x_lo, x_hi)
+    ax.set_ylim(y_lo, y_hi)
 fig.tight_layout()
 fig.savefig(args.out / "best-mechanism.png", dpi=110)
 

@@ -95,7 +95,7 @@ def trajectories(
             p = np.asarray(points)
             ax.plot(p[:, 0], p[:, 1], "x", ms=9, color="k", label=f"{name} prescribed")
     ax.set_aspect("equal", adjustable="datalim")
-    ax.legend(fontsize=7, loc="best")
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     ax.set_title(title or f"trajectories of solution {solution.rank}")
     return ax
 
