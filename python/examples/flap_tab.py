@@ -43,11 +43,13 @@ results = problem.synth(seed=args.seed)
 print(f"{results} in {time.perf_counter() - start:.1f} s")
 print(f"{'alt':>4} {'links':>5} {'fitness':>10} {'defects':>7}")
 for alt in results.sized[:5]:
-    print(f"{alt.id:>4} {alt.links:>5} {alt.best.fitness:>10.4f} {len(alt.best.defects):>7}")
+    s = alt.solutions[0]
+    print(f"{alt.id:>4} {alt.links:>5} {s.fitness:>10.4f} {len(s.defects):>7}")
 
 # %% The best mechanism at its precision positions, and its motion
 best_alt = results.best
-best = best_alt.best
+assert best_alt is not None, "no alternative was sized"
+best = best_alt.solutions[0]
 fig, axes = plt.subplots(1, problem.precision_positions, figsize=(15, 4.5))
 for j, ax in enumerate(axes):
     linksyn.plot.mechanism(best, j, problem=problem, ax=ax,
@@ -84,7 +86,7 @@ for dx in offsets:
     data["sizing"]["generations"] = 40
     variant = linksyn.Problem.from_dict(data, name=f"flap-tab E4 x{dx:+.2f}")
     r = variant.synth(seed=args.seed, progress=False)
-    penalty = r.best.best.fitness if r.best else float("nan")
+    penalty = r.best.solutions[0].fitness if r.best else float("nan")
     penalties.append(penalty)
     print(f"E4 at x = {x0 + dx:.3f}: best penalty {penalty:.4f} (alternative {r.best.id if r.best else '-'})")
 ax = linksyn.plot.sweep([x0 + dx for dx in offsets], penalties, xlabel="E4 x (m)",
