@@ -92,3 +92,30 @@ def test_ctrl_c_raises_keyboard_interrupt_with_partial_results(
     full = {a.id: a.data for a in flap_tab_results.alternatives}
     assert all(a.data == full[a.id] for a in partial.alternatives)
     json.loads(partial.to_json())
+
+
+def test_the_gil_is_released_while_sizing(flap_tab: linksyn.Problem) -> None:
+    # Another Python thread keeps running during synth: it records a tick every 10 ms, and
+    # ticks fall strictly inside the call (none could if synth held the GIL throughout).
+    import time
+
+    ticks: list = []
+    done = threading.Event()
+
+    def tick() -> None:
+        while not done.is_set():
+            ticks.append(time.monotonic())
+            time.sleep(0.01)
+
+    ticker = threading.Thread(target=tick)
+    ticker.start()
+    try:
+        t0 = time.monotonic()
+        flap_tab.synth(seed=SEED, jobs=1, limit=30, progress=False)
+        t1 = time.monotonic()
+    finally:
+        done.set()
+        ticker.join()
+    inside = [t for t in ticks if t0 + 0.2 < t < t1 - 0.2]
+    assert t1 - t0 > 0.5, "the run is too short to tell"
+    assert len(inside) > 5
