@@ -17,7 +17,7 @@ use anyhow::{Context, bail};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use linksyn_synthesis::pipeline::{self, occurrences, process};
-use linksyn_synthesis::results::{Alternative, Results};
+use linksyn_synthesis::results::{Alternative, Results, Status};
 use linksyn_synthesis::{Problem, shard};
 use rayon::prelude::*;
 use serde_json::json;
@@ -243,7 +243,7 @@ pub fn finish(
         results
             .alternatives
             .iter()
-            .filter(|a| a.status == pipeline::status::SIZED)
+            .filter(|a| a.status == Status::Sized)
             .count(),
         if complete { "" } else { ", incomplete" },
         path.display()

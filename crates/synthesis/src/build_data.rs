@@ -56,7 +56,7 @@ pub fn link_lengths(solution: &Solution) -> Vec<LinkLength> {
 
 /// The ground pivots: node name and coordinates (position 0; they do not move).
 pub fn ground_pivots(solution: &Solution) -> Vec<(String, [f64; 2])> {
-    let Some(ground) = solution.bodies.iter().find(|b| b.role == "ground") else {
+    let Some(ground) = solution.ground() else {
         return Vec::new();
     };
     ground
