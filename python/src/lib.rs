@@ -9,7 +9,6 @@ mod atlas;
 mod errors;
 mod problem;
 mod pyjson;
-mod readback;
 mod simulate;
 mod synth;
 

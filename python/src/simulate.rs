@@ -1,9 +1,9 @@
 //! `linksyn.simulate`: the motion analysis of one solution of a results file, from the
-//! results alone, by the calls of `linksyn simulate` (`motion_input`,
+//! results alone, by the library calls of `linksyn simulate` (`readback::motion_input`,
 //! `motion::analyse_input`).
 
-use crate::readback::motion_input;
 use linksyn_synthesis::motion::analyse_input;
+use linksyn_synthesis::readback::motion_input;
 use linksyn_synthesis::results::Results;
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::exceptions::PyKeyError;
