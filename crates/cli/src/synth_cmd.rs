@@ -207,13 +207,7 @@ pub fn run(args: &SynthArgs) -> anyhow::Result<()> {
     let times = times.into_inner().expect("times lock");
     if shard.is_some() {
         // A shard writes its partial results only; `linksyn merge` writes the report.
-        let mut results = pipeline::results(&problem, all, seed, complete);
-        results.problem_sha256 = Some(journal::sha256_hex(text.as_bytes()));
-        let path = out.join("results.json");
-        write_atomic(
-            &path,
-            (serde_json::to_string_pretty(&results)? + "\n").as_bytes(),
-        )?;
+        let (results, path) = write_results(&out, (&problem, &text), all, seed, complete)?;
         print_summary(&results, &times);
         eprintln!(
             "shard: {} of its {} alternatives in {:.2} s; wrote {}",
@@ -233,6 +227,25 @@ pub fn run(args: &SynthArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// Ranks the alternatives and writes `DIR/results.json` (with the problem file's SHA-256);
+/// returns the results and the path.
+fn write_results(
+    out: &Path,
+    (problem, problem_text): (&Problem, &str),
+    alternatives: Vec<Alternative>,
+    seed: u64,
+    complete: bool,
+) -> anyhow::Result<(Results, PathBuf)> {
+    let mut results = pipeline::results(problem, alternatives, seed, complete);
+    results.problem_sha256 = Some(journal::sha256_hex(problem_text.as_bytes()));
+    let path = out.join("results.json");
+    write_atomic(
+        &path,
+        (serde_json::to_string_pretty(&results)? + "\n").as_bytes(),
+    )?;
+    Ok((results, path))
+}
+
 /// Writes `DIR/results.json`, the report and the drawings for the processed alternatives,
 /// and prints the summary table (`synth` and `merge` share it, so that their files are the
 /// same byte for byte).
@@ -244,13 +257,8 @@ pub fn finish(
     complete: bool,
     times: &BTreeMap<usize, f64>,
 ) -> anyhow::Result<()> {
-    let mut results = pipeline::results(problem, alternatives, seed, complete);
-    results.problem_sha256 = Some(journal::sha256_hex(problem_text.as_bytes()));
-    let path = out.join("results.json");
-    write_atomic(
-        &path,
-        (serde_json::to_string_pretty(&results)? + "\n").as_bytes(),
-    )?;
+    let (results, path) =
+        write_results(out, (problem, problem_text), alternatives, seed, complete)?;
     write_atomic(
         &out.join("ranking.csv"),
         linksyn_report::ranking_csv(&results).as_bytes(),

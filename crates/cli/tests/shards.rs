@@ -126,38 +126,28 @@ fn sharded_and_merged_equals_unsharded_for_1_3_and_7_shards() {
 #[test]
 fn shard_index_from_the_scheduler_and_a_killed_shard_resumed() {
     let out = scratch("auto");
+    // `synth --shard auto/2` with the index in `var` (and the other scheduler's unset).
+    let auto = |var: &str, other: &str, index: &str| {
+        ok(Command::new(env!("CARGO_BIN_EXE_linksyn"))
+            .args([
+                "synth",
+                s(problem()),
+                "--limit",
+                "0",
+                "--shard",
+                "auto/2",
+                "--out",
+            ])
+            .arg(&out)
+            .env(var, index)
+            .env_remove(other)
+            .output()
+            .unwrap())
+    };
     // Shard 0 of 2 from Slurm's variable, shard 1 from Kubernetes' (both run to the end).
-    ok(Command::new(env!("CARGO_BIN_EXE_linksyn"))
-        .args([
-            "synth",
-            s(problem()),
-            "--limit",
-            "0",
-            "--shard",
-            "auto/2",
-            "--out",
-            s(&out),
-        ])
-        .env("SLURM_ARRAY_TASK_ID", "0")
-        .env_remove("JOB_COMPLETION_INDEX")
-        .output()
-        .unwrap());
+    auto("SLURM_ARRAY_TASK_ID", "JOB_COMPLETION_INDEX", "0");
     // Shard 1: killed half way (its journal cut after half its lines), then resumed.
-    ok(Command::new(env!("CARGO_BIN_EXE_linksyn"))
-        .args([
-            "synth",
-            s(problem()),
-            "--limit",
-            "0",
-            "--shard",
-            "auto/2",
-            "--out",
-            s(&out),
-        ])
-        .env("JOB_COMPLETION_INDEX", "1")
-        .env_remove("SLURM_ARRAY_TASK_ID")
-        .output()
-        .unwrap());
+    auto("JOB_COMPLETION_INDEX", "SLURM_ARRAY_TASK_ID", "1");
     let shard1 = out.join("shard-1-of-2");
     let journal = std::fs::read_to_string(shard1.join("journal.jsonl")).unwrap();
     let lines: Vec<&str> = journal.lines().collect();
