@@ -52,13 +52,11 @@ pub fn run(args: &DecomposeArgs) -> anyhow::Result<()> {
                     "links": o.links(),
                     "joints": o.joints(),
                     "decomposable": d.best.is_some(),
-                    "decompositions_tried": d.tried,
-                    "decompositions_feasible": d.feasible,
-                    "cycle_bases": d.bases,
+                    "states_explored": d.states,
+                    "solving_orders": d.orders,
                 });
                 match &d.best {
                     Some(best) => {
-                        item["loops"] = json!(best.loops);
                         item["socs"] = best
                             .socs
                             .iter()
@@ -107,19 +105,12 @@ pub fn run(args: &DecomposeArgs) -> anyhow::Result<()> {
             ),
             Some(best) => {
                 println!(
-                    "occurrence {:>3} ({} links): decomposable ({} of {} decompositions feasible, {} cycle bases)",
+                    "occurrence {:>3} ({} links): decomposable ({} solving orders, {} states explored)",
                     o.id,
                     o.links(),
-                    d.feasible,
-                    d.tried,
-                    d.bases
+                    d.orders,
+                    d.states
                 );
-                let loops: Vec<String> = best
-                    .loops
-                    .iter()
-                    .map(|l| l.iter().map(u32::to_string).collect::<Vec<_>>().join("-"))
-                    .collect();
-                println!("  loops: {}", loops.join(", "));
                 for (i, s) in best.socs.iter().enumerate() {
                     let links: Vec<String> = s.links.iter().map(u32::to_string).collect();
                     println!(

@@ -49,6 +49,15 @@ fn occurrences(p: &Problem) -> Vec<Occurrence> {
         .occurrences
 }
 
+/// Every occurrence, without the problem's limit (`--limit 0`): 272 for the flap-tab.
+fn all_occurrences(p: &Problem) -> Vec<Occurrence> {
+    let mut settings = SearchSettings::from_problem(p);
+    settings.max_occurrences = None;
+    search(&InitialGraph::new(p), &settings)
+        .unwrap()
+        .occurrences
+}
+
 /// The paper (section 4.1): the six-link occurrences are over-constrained, and the eq. (5)
 /// eight-bar decomposes into five SOCs, three triads and two dyads, the dyads with two
 /// solutions each and the triads with one.
@@ -63,7 +72,7 @@ fn flap_tab_decompositions_follow_the_paper() {
             "six-link occurrence {} must be rejected",
             o.id
         );
-        assert!(d.reason.as_deref().unwrap().contains("no decomposition"));
+        assert!(d.reason.as_deref().unwrap().contains("no order of chains"));
     }
     let eq5: Vec<(u32, u32)> = EQ5.to_vec();
     let o = occ
@@ -347,42 +356,55 @@ fn every_decomposable_flap_tab_topology_round_trips_through_forward_kinematics()
     use linksyn_synthesis::problem::BodyRole;
     let p = load("flap-tab.toml");
     let mut rnd = uniform(777);
-    let mut checked = 0;
-    for o in occurrences(&p) {
+    let (mut checked, mut decomposable, mut driven_out) = (0, 0, 0);
+    for o in all_occurrences(&p) {
         let Some(best) = decompose(&p, &o).best else {
             continue;
         };
+        decomposable += 1;
         let model = NodeModel::new(&p, &o);
         let vars = variables_of(&p, &best);
         let solver = ChainSolver::new(&p, &o, &best);
-        // A mechanism of this topology.
-        let reference: Vec<Complex> = (0..500)
-            .find_map(|_| {
-                let values: Vec<f64> = vars
-                    .iter()
-                    .map(|v| v.lower + rnd() * (v.upper - v.lower))
-                    .collect();
-                solver.solve(&values, &vec![0; best.socs.len()]).ok()
-            })
-            .expect("a sized individual")
-            .positions
-            .iter()
-            .map(|p| p[0])
-            .collect();
+        // A mechanism of this topology that the forward kinematics can drive through two
+        // more poses (a random one may sit next to a dead point): up to 20 are tried.
         let linkage = linksyn_synthesis::motion::linkage(&p, &o, &model).unwrap();
-        let fk = PositionSolver::new(&linkage, &reference, SolverOptions::default()).unwrap();
-        let start = fk.reference_configuration();
-        let Some(configs) = [(0.08, 0.16), (-0.08, -0.16), (0.04, 0.08), (-0.04, -0.08)]
-            .iter()
-            .find_map(|&(a, b)| {
-                let c1 = fk.drive(&start, a).ok()?;
-                let c2 = fk.drive(&c1, b).ok()?;
-                Some(vec![start.clone(), c1, c2])
-            })
-        else {
+        let driven = (0..20).find_map(|_| {
+            let reference: Vec<Complex> = (0..500)
+                .find_map(|_| {
+                    let values: Vec<f64> = vars
+                        .iter()
+                        .map(|v| v.lower + rnd() * (v.upper - v.lower))
+                        .collect();
+                    solver.solve(&values, &vec![0; best.socs.len()]).ok()
+                })
+                .expect("a sized individual")
+                .positions
+                .iter()
+                .map(|p| p[0])
+                .collect();
+            let fk = PositionSolver::new(&linkage, &reference, SolverOptions::default()).ok()?;
+            let start = fk.reference_configuration();
+            [(0.08, 0.16), (-0.08, -0.16), (0.04, 0.08), (-0.04, -0.08)]
+                .iter()
+                .find_map(|&(a, b)| {
+                    let c1 = fk.drive(&start, a).ok()?;
+                    let c2 = fk.drive(&c1, b).ok()?;
+                    Some(vec![start.clone(), c1, c2])
+                })
+                .map(|configs| {
+                    (
+                        configs
+                            .iter()
+                            .map(|c| fk.node_positions(c))
+                            .collect::<Vec<Vec<Complex>>>(),
+                        configs,
+                    )
+                })
+        });
+        let Some((at, configs)) = driven else {
+            driven_out += 1;
             continue;
         };
-        let at: Vec<Vec<Complex>> = configs.iter().map(|c| fk.node_positions(c)).collect();
         // The new task: the flap and tab as the forward kinematics put them.
         let mut q = p.clone();
         for b in &mut q.bodies {
@@ -410,18 +432,28 @@ fn every_decomposable_flap_tab_topology_round_trips_through_forward_kinematics()
             })
             .collect();
         let s = ChainSolver::new(&q, &o, &d);
+        // Relative to the mechanism's size: a triad between the two guided bodies is
+        // ill-conditioned when its links turn almost alike, and amplifies the forward
+        // kinematics' residuals (1e-12) to about 1e-7 there; a wrong decomposition is off
+        // by the size of a link.
+        let size = at[0].iter().map(|c| c.norm()).fold(1.0, f64::max);
         let found = linksyn_synthesis::sizing::branch_combinations(&s.branch_counts(), None)
             .into_iter()
             .any(|b| {
                 s.solve(&truth, &b).is_ok_and(|m| {
-                    (0..model.nodes.len())
-                        .all(|k| (0..3).all(|j| (m.positions[k][j] - at[j][k]).norm() < 1e-7))
+                    (0..model.nodes.len()).all(|k| {
+                        (0..3).all(|j| (m.positions[k][j] - at[j][k]).norm() < 1e-7 * size)
+                    })
                 })
             });
         assert!(found, "occurrence {}: the mechanism is not recovered", o.id);
         checked += 1;
     }
-    assert!(checked >= 10, "round trips on {checked} topologies");
+    assert_eq!(
+        (checked, driven_out),
+        (decomposable, 0),
+        "round trips on every decomposable topology"
+    );
 }
 
 /// Hand-checked decomposition of a Watt six-bar (one guided body, the problem of the

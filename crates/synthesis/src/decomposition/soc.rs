@@ -105,6 +105,19 @@ pub struct SocShape {
     pub unknown_rotation: Vec<bool>,
 }
 
+impl SocShape {
+    /// Real equations and real unknowns of the SOC's loop equations: two per complex
+    /// equation ((n − 1) displacement equations, plus the closure), against two per link
+    /// vector, n − 1 per unknown rotation set and two for a new pivot's coordinates.
+    pub fn balance(&self) -> (usize, usize) {
+        let np = self.positions - 1;
+        let equations = 2 * (np + usize::from(self.closure));
+        let rotations = self.unknown_rotation.iter().filter(|&&u| u).count();
+        let unknowns = 2 * self.links + np * rotations + 2 * usize::from(self.ends_at_new_pivot);
+        (equations, unknowns)
+    }
+}
+
 /// The module for a SOC shape, or `None` when no available module solves it. Rows are tried
 /// in the order of the table in the module docs, after the specialised ones.
 pub fn choose_module(s: &SocShape) -> Option<ModuleChoice> {
@@ -175,6 +188,22 @@ pub struct Soc {
 }
 
 impl Soc {
+    /// The precision positions (1-based) at which each chosen rotation is a variable: all
+    /// but the reference, or only the first for the four-position dyad.
+    pub fn chosen_positions(&self) -> Vec<usize> {
+        if self.choice.module == Module::Dyad4ChosenRotation {
+            vec![1]
+        } else {
+            (1..self.shape.positions).collect()
+        }
+    }
+
+    /// Number of design variables this SOC adds (see [`crate::decomposition::variables_of`]).
+    pub fn variable_count(&self) -> usize {
+        2 * usize::from(self.choice.chosen_pivot)
+            + self.choice.chosen_rotations.len() * self.chosen_positions().len()
+    }
+
     /// "single", "dyad", "triad", or "chain-m".
     pub fn kind(&self) -> String {
         match self.links.len() {

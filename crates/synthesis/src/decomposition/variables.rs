@@ -12,7 +12,7 @@
 //! All are overridable in the problem's `[sizing]` table: `pivot_box`, `rotation_bounds_deg`
 //! and, per variable by name, `[sizing.bounds]` (`"P5.x" = [20.0, 21.0]`).
 
-use crate::decomposition::{Decomposition, Module};
+use crate::decomposition::Decomposition;
 use crate::problem::Problem;
 
 /// What a variable stands for.
@@ -93,11 +93,7 @@ pub fn variables_of(problem: &Problem, d: &Decomposition) -> Vec<Variable> {
                 upper: y1,
             });
         }
-        let positions: Vec<usize> = if s.choice.module == Module::Dyad4ChosenRotation {
-            vec![1]
-        } else {
-            (1..problem.precision_positions).collect()
-        };
+        let positions = s.chosen_positions();
         for &k in &s.choice.chosen_rotations {
             let link = s.links[k];
             for &j in &positions {

@@ -1,0 +1,284 @@
+//! What is known while simulating the solution of SOCs (step D2), and the effect of solving
+//! one SOC: its module, the motion data it takes, and the nodes, rotations and rigid link
+//! vectors it makes known.
+
+use linksyn_topology::LinkType;
+
+use super::soc::{Soc, SocShape, choose_module};
+use crate::nodes::{NodeKind, NodeModel};
+use crate::number_synthesis::Occurrence;
+use crate::problem::{BodyRole, Problem};
+
+/// What is known during the solvability simulation. Component labels are canonical (the
+/// smallest initial label of the component), so equal knowledge compares and hashes equal
+/// whatever order of SOCs produced it.
+#[derive(Clone, PartialEq, Eq, Hash)]
+pub(super) struct Knowledge {
+    /// Displacements at every position known.
+    pub(super) motion: Vec<bool>,
+    /// Position at the reference known.
+    pub(super) position: Vec<bool>,
+    /// Rotation at every position known, per vertex of the occurrence.
+    pub(super) rotation: Vec<bool>,
+    /// Per vertex: component label of each node of that body under enforced vectors.
+    component: Vec<Vec<(usize, usize)>>,
+}
+
+impl Knowledge {
+    fn comp(&self, body: usize, node: usize) -> usize {
+        self.component[body]
+            .iter()
+            .find(|(n, _)| *n == node)
+            .map(|(_, c)| *c)
+            .expect("node of body")
+    }
+    pub(super) fn connected(&self, body: usize, a: usize, b: usize) -> bool {
+        self.comp(body, a) == self.comp(body, b)
+    }
+    fn join(&mut self, body: usize, a: usize, b: usize) {
+        let (ca, cb) = (self.comp(body, a), self.comp(body, b));
+        let label = ca.min(cb);
+        for (_, c) in self.component[body].iter_mut() {
+            if *c == ca || *c == cb {
+                *c = label;
+            }
+        }
+    }
+    /// Whether the node's displacements and reference position are both known.
+    pub(super) fn determined(&self, node: usize) -> bool {
+        self.motion[node] && self.position[node]
+    }
+}
+
+/// The fixed data of one occurrence for the simulation.
+pub(super) struct Topology<'a> {
+    problem: &'a Problem,
+    pub(super) occurrence: &'a Occurrence,
+    pub(super) model: NodeModel,
+    /// Per node, the vertices (links) carrying it.
+    pub(super) links_of: Vec<Vec<usize>>,
+    pub(super) ground: usize,
+    pub(super) positions: usize,
+}
+
+impl<'a> Topology<'a> {
+    pub(super) fn new(problem: &'a Problem, occurrence: &'a Occurrence) -> Self {
+        let model = NodeModel::new(problem, occurrence);
+        let mut links_of = vec![Vec::new(); model.nodes.len()];
+        for (v, (_, nodes)) in model.bodies.iter().enumerate() {
+            for &x in nodes {
+                links_of[x].push(v);
+            }
+        }
+        let ground = (0..occurrence.links())
+            .find(|&v| occurrence.matrix.link(v) == LinkType::Ground)
+            .expect("ground");
+        Topology {
+            problem,
+            occurrence,
+            model,
+            links_of,
+            ground,
+            positions: problem.precision_positions,
+        }
+    }
+
+    fn body_role(&self, v: usize) -> Option<&BodyRole> {
+        self.problem
+            .body(self.occurrence.link_ids[v])
+            .map(|b| &b.role)
+    }
+
+    /// The state before any SOC: prescribed data only.
+    pub(super) fn initial_knowledge(&self) -> Knowledge {
+        let nn = self.model.nodes.len();
+        let nv = self.occurrence.links();
+        let mut k = Knowledge {
+            motion: vec![false; nn],
+            position: vec![false; nn],
+            rotation: vec![false; nv],
+            component: Vec::with_capacity(nv),
+        };
+        for v in 0..nv {
+            k.rotation[v] = match self.body_role(v) {
+                Some(BodyRole::Ground) => true,
+                Some(BodyRole::Guided(t)) => t.rotations.is_some(),
+                Some(BodyRole::Actuator { rotations }) => rotations.is_some(),
+                _ => false,
+            };
+        }
+        for (i, node) in self.model.nodes.iter().enumerate() {
+            k.position[i] = node.reference.is_some();
+            let on_ground = node.is_on(self.occurrence.link_ids[self.ground]);
+            let on_rbg = match &node.kind {
+                NodeKind::GuidedPoint { .. } => true,
+                NodeKind::Joint { bodies, .. } => bodies.iter().any(|&b| {
+                    let v = self.occurrence.vertex(b).expect("body");
+                    k.rotation[v] && matches!(self.body_role(v), Some(BodyRole::Guided(_)))
+                }),
+            };
+            k.motion[i] = on_ground || (on_rbg && node.reference.is_some());
+        }
+        for v in 0..nv {
+            let nodes = self.model.nodes_of(self.occurrence.link_ids[v]);
+            // Ground nodes are mutually rigid by definition; prescribed nodes of a body
+            // with prescribed motion are consistent by the data.
+            let fixed_together = v == self.ground || k.rotation[v];
+            let comps = nodes
+                .iter()
+                .map(|&i| {
+                    let together =
+                        fixed_together && k.motion[i] && (v == self.ground || k.position[i]);
+                    (i, if together { usize::MAX } else { i })
+                })
+                .collect();
+            k.component.push(comps);
+        }
+        k
+    }
+
+    /// Checks one SOC and applies its effect on the knowledge.
+    pub(super) fn solve_soc(
+        &self,
+        k: &mut Knowledge,
+        mut nodes: Vec<usize>,
+        mut links: Vec<usize>,
+    ) -> Result<Soc, String> {
+        let m = links.len();
+        // A new ground pivot (position unknown) is always the B end: reverse if needed.
+        if !k.position[nodes[0]] && k.position[nodes[m]] {
+            nodes.reverse();
+            links.reverse();
+        }
+        let a = nodes[0];
+        if let Some(&x) = nodes[1..m].iter().find(|&&x| k.position[x]) {
+            return Err(format!(
+                "the {} {} passes through node {}, whose position is prescribed but whose motion is not, which no module takes",
+                chain_kind(m),
+                self.names_nodes(&nodes),
+                self.model.nodes[x].name
+            ));
+        }
+        if !k.position[a] {
+            return Err(format!(
+                "the {} {} joins two new ground pivots, which no module takes",
+                chain_kind(m),
+                self.names_nodes(&nodes)
+            ));
+        }
+        let closure = k.position[nodes[m]];
+        let mut shape = SocShape {
+            positions: self.positions,
+            links: m,
+            closure,
+            ends_at_new_pivot: !closure,
+            unknown_rotation: links.iter().map(|&l| !k.rotation[l]).collect(),
+        };
+        // The dyad modules expect the unknown rotation on the A side when both ends are
+        // known; the equations are symmetric, so reverse to match.
+        if closure && m == 2 && shape.unknown_rotation == [false, true] {
+            nodes.reverse();
+            links.reverse();
+            shape.unknown_rotation.reverse();
+        }
+        let choice = choose_module(&shape).ok_or_else(|| {
+            let (equations, unknowns) = shape.balance();
+            format!(
+                "the {} {} ({}, {} unknown rotation set(s)) {}",
+                chain_kind(m),
+                self.names_nodes(&nodes),
+                if closure {
+                    "both end positions known"
+                } else {
+                    "ending at a new pivot"
+                },
+                shape.unknown_rotation.iter().filter(|&&u| u).count(),
+                if equations > unknowns {
+                    format!("is over-determined: {equations} equations for {unknowns} unknowns")
+                } else {
+                    format!(
+                        "has {equations} equations for {unknowns} unknowns, a freedom no module chooses"
+                    )
+                }
+            )
+        })?;
+        let np = self.positions - 1;
+        let mut motion_constraints = 0;
+        for &end in &[nodes[0], nodes[m]] {
+            if matches!(self.model.nodes[end].kind, NodeKind::GuidedPoint { .. }) {
+                motion_constraints += np;
+            }
+        }
+        for &l in &links {
+            if let Some(BodyRole::Guided(t)) = self.body_role(l)
+                && t.rotations.is_some()
+            {
+                motion_constraints += np;
+            }
+        }
+        // Effects: every node of the SOC known, every link's rotation known, segments enforced.
+        for &x in &nodes {
+            k.motion[x] = true;
+            k.position[x] = true;
+        }
+        for (t, &l) in links.iter().enumerate() {
+            k.rotation[l] = true;
+            k.join(l, nodes[t], nodes[t + 1]);
+        }
+        Ok(Soc {
+            links: links.iter().map(|&l| self.occurrence.link_ids[l]).collect(),
+            node_names: nodes
+                .iter()
+                .map(|&x| self.model.nodes[x].name.clone())
+                .collect(),
+            nodes,
+            shape,
+            choice,
+            motion_constraints,
+        })
+    }
+
+    pub(super) fn names_nodes(&self, nodes: &[usize]) -> String {
+        nodes
+            .iter()
+            .map(|&x| self.model.nodes[x].name.as_str())
+            .collect::<Vec<_>>()
+            .join(" → ")
+    }
+
+    /// A link with two determined nodes not joined by enforced link vectors: no later SOC
+    /// can join them (every SOC segment ends at a node not yet determined), so the link's
+    /// rigidity between them would never be imposed.
+    pub(super) fn broken_link(&self, k: &Knowledge) -> Option<String> {
+        for (v, (id, nodes)) in self.model.bodies.iter().enumerate() {
+            let determined: Vec<usize> =
+                nodes.iter().copied().filter(|&x| k.determined(x)).collect();
+            if let Some(&b) = determined
+                .iter()
+                .find(|&&b| !k.connected(v, determined[0], b))
+            {
+                return Some(format!(
+                    "nodes {} and {} of link {id} are determined by different chains, so the link's rigidity between them is not imposed",
+                    self.model.nodes[determined[0]].name, self.model.nodes[b].name
+                ));
+            }
+        }
+        None
+    }
+
+    /// Every node determined and every link rigid (no broken link): the sizing determines
+    /// the whole mechanism.
+    pub(super) fn complete(&self, k: &Knowledge) -> bool {
+        (0..self.model.nodes.len()).all(|x| k.determined(x)) && self.broken_link(k).is_none()
+    }
+}
+
+/// "dyad", "triad" or "m-link chain", for messages.
+pub(super) fn chain_kind(m: usize) -> String {
+    match m {
+        1 => "single link".to_string(),
+        2 => "dyad".to_string(),
+        3 => "triad".to_string(),
+        _ => format!("{m}-link chain"),
+    }
+}

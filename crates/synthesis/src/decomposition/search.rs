@@ -1,0 +1,275 @@
+//! The order search of step D2: which SOC to solve next, over every order.
+//!
+//! A *candidate chain* in a state of knowledge is a path A → x₁ → … → B through nodes whose
+//! motion is unknown, between two nodes whose motion is known, one distinct moving link per
+//! segment (consecutive nodes on a common link). Every stretch of a loop between known
+//! nodes is one, whatever the loop (minimum basis or not), and so is every chain whose
+//! loop closes through parts solved earlier. The search solves a chain a module accepts,
+//! marks what it makes known, and goes on; a state from which every node is determined
+//! and every link rigid ends a feasible decomposition.
+//!
+//! The result does not depend on the order in which independent chains are solved, only on
+//! the knowledge reached, so the best completion of each state of knowledge is computed
+//! once (memoised): the search visits every reachable state, which is few (hundreds for
+//! the flap-tab's eight-bars), instead of every sequence. The choice rules add up along a
+//! sequence (motion constraints and variables summed, branch combinations multiplied), so
+//! the best completion of a state is the best over its chains of the chain's score plus the
+//! best completion after it; ties keep the first chain in enumeration order (ascending
+//! start node, links and nodes in model order), which makes the choice deterministic.
+
+use std::cmp::Reverse;
+use std::collections::HashMap;
+
+use super::knowledge::{Knowledge, Topology, chain_kind};
+use super::soc::Soc;
+
+/// A candidate SOC: its nodes from A to B and the vertex (link) of each segment.
+pub(super) struct Chain {
+    nodes: Vec<usize>,
+    links: Vec<usize>,
+}
+
+/// The quantities of the choice rules, compared lexicographically: most motion
+/// constraints, then fewest variables, then fewest branch combinations.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub(super) struct Score {
+    motion_constraints: usize,
+    variables: Reverse<usize>,
+    combinations: Reverse<usize>,
+}
+
+impl Score {
+    const EMPTY: Score = Score {
+        motion_constraints: 0,
+        variables: Reverse(0),
+        combinations: Reverse(1),
+    };
+
+    /// This score followed by one more SOC.
+    fn with(self, soc: &Soc) -> Score {
+        Score {
+            motion_constraints: self.motion_constraints + soc.motion_constraints,
+            variables: Reverse(self.variables.0 + soc.variable_count()),
+            combinations: Reverse(self.combinations.0 * soc.choice.usable),
+        }
+    }
+}
+
+/// The best way to finish from a state: the SOCs in order and their score, and how many
+/// solving orders finish from there.
+#[derive(Clone)]
+pub(super) struct Plan {
+    pub(super) socs: Vec<Soc>,
+    score: Score,
+    pub(super) orders: u64,
+}
+
+/// A state from which no chain can be solved, with what blocks it.
+pub(super) struct Stuck {
+    /// Nodes determined there.
+    determined: usize,
+    /// The SOCs that led there, described.
+    path: Vec<String>,
+    /// Nodes still undetermined.
+    undetermined: Vec<String>,
+    /// Why each candidate chain fails there.
+    failures: Vec<String>,
+}
+
+impl Stuck {
+    /// The rejection reason: what the furthest order leaves undetermined and why every
+    /// chain into it fails.
+    pub(super) fn reason(&self, total_nodes: usize) -> String {
+        const SHOWN: usize = 3;
+        let mut failures: Vec<&String> = Vec::new();
+        for f in &self.failures {
+            if !failures.contains(&f) {
+                failures.push(f);
+            }
+        }
+        let more = failures.len().saturating_sub(SHOWN);
+        let mut why = if failures.is_empty() {
+            "no chain of unknown nodes joins two known nodes there".to_string()
+        } else {
+            failures
+                .iter()
+                .take(SHOWN)
+                .map(|s| s.as_str())
+                .collect::<Vec<_>>()
+                .join("; ")
+        };
+        if more > 0 {
+            why.push_str(&format!("; and {more} more"));
+        }
+        let after = if self.path.is_empty() {
+            "before any chain".to_string()
+        } else {
+            format!("after {}", self.path.join(", "))
+        };
+        format!(
+            "no order of chains determines node(s) {}: the furthest order ({} of {} nodes determined, {}) is blocked, every chain from there fails: {}",
+            self.undetermined.join(", "),
+            self.determined,
+            total_nodes,
+            after,
+            why
+        )
+    }
+}
+
+/// The memoised search over states of knowledge.
+pub(super) struct OrderSearch<'t, 'a> {
+    topo: &'t Topology<'a>,
+    memo: HashMap<Knowledge, Option<Plan>>,
+    /// The stuck state with the most nodes determined (the first such found).
+    pub(super) furthest: Option<Stuck>,
+}
+
+impl<'t, 'a> OrderSearch<'t, 'a> {
+    pub(super) fn new(topo: &'t Topology<'a>) -> Self {
+        OrderSearch {
+            topo,
+            memo: HashMap::new(),
+            furthest: None,
+        }
+    }
+
+    /// States of knowledge visited.
+    pub(super) fn states(&self) -> usize {
+        self.memo.len()
+    }
+
+    /// The best completion from `k` (None: no order finishes), `path` describing the SOCs
+    /// that led to `k`.
+    pub(super) fn best(&mut self, k: &Knowledge, path: &mut Vec<String>) -> Option<Plan> {
+        if let Some(known) = self.memo.get(k) {
+            return known.clone();
+        }
+        let plan = self.explore(k, path);
+        self.memo.insert(k.clone(), plan.clone());
+        plan
+    }
+
+    fn explore(&mut self, k: &Knowledge, path: &mut Vec<String>) -> Option<Plan> {
+        let topo = self.topo;
+        if topo.complete(k) {
+            return Some(Plan {
+                socs: Vec::new(),
+                score: Score::EMPTY,
+                orders: 1,
+            });
+        }
+        let mut best: Option<Plan> = None;
+        let mut orders = 0u64;
+        let mut failures = Vec::new();
+        let mut advanced = false;
+        for chain in topo.chains(k) {
+            let mut next = k.clone();
+            let soc = match topo.solve_soc(&mut next, chain.nodes, chain.links) {
+                Ok(soc) => soc,
+                Err(reason) => {
+                    failures.push(reason);
+                    continue;
+                }
+            };
+            let described = format!(
+                "{} {}",
+                chain_kind(soc.links.len()),
+                soc.node_names.join(" → ")
+            );
+            if let Some(broken) = topo.broken_link(&next) {
+                failures.push(format!("solving the {described} leaves {broken}"));
+                continue;
+            }
+            advanced = true;
+            path.push(described);
+            let rest = self.best(&next, path);
+            path.pop();
+            let Some(rest) = rest else { continue };
+            orders = orders.saturating_add(rest.orders);
+            let score = rest.score.with(&soc);
+            if best.as_ref().is_none_or(|b| score > b.score) {
+                let mut socs = Vec::with_capacity(rest.socs.len() + 1);
+                socs.push(soc);
+                socs.extend(rest.socs);
+                best = Some(Plan {
+                    socs,
+                    score,
+                    orders: 0,
+                });
+            }
+        }
+        if !advanced {
+            self.note_stuck(k, path, failures);
+        }
+        best.map(|b| Plan { orders, ..b })
+    }
+
+    fn note_stuck(&mut self, k: &Knowledge, path: &[String], failures: Vec<String>) {
+        let nodes = &self.topo.model.nodes;
+        let determined = (0..nodes.len()).filter(|&x| k.determined(x)).count();
+        if self
+            .furthest
+            .as_ref()
+            .is_some_and(|f| f.determined >= determined)
+        {
+            return;
+        }
+        self.furthest = Some(Stuck {
+            determined,
+            path: path.to_vec(),
+            undetermined: (0..nodes.len())
+                .filter(|&x| !k.determined(x))
+                .map(|x| nodes[x].name.clone())
+                .collect(),
+            failures,
+        });
+    }
+}
+
+impl Topology<'_> {
+    /// Every candidate chain in state `k`, in enumeration order (see the module docs).
+    pub(super) fn chains(&self, k: &Knowledge) -> Vec<Chain> {
+        let mut out = Vec::new();
+        for a in (0..self.model.nodes.len()).filter(|&a| k.motion[a]) {
+            let mut chain = Chain {
+                nodes: vec![a],
+                links: Vec::new(),
+            };
+            self.extend(k, &mut chain, &mut out);
+        }
+        out
+    }
+
+    /// Depth-first extension of a partial chain through unknown nodes.
+    fn extend(&self, k: &Knowledge, chain: &mut Chain, out: &mut Vec<Chain>) {
+        let x = *chain.nodes.last().expect("a chain has a start");
+        for &l in &self.links_of[x] {
+            if l == self.ground || chain.links.contains(&l) {
+                continue;
+            }
+            for &y in &self.model.bodies[l].1 {
+                if chain.nodes.contains(&y) {
+                    continue;
+                }
+                // One link between two determined nodes solves nothing: joined already, or
+                // a rigidity no chain imposes (the search rejects that state).
+                if chain.links.is_empty() && k.determined(x) && k.determined(y) {
+                    continue;
+                }
+                chain.nodes.push(y);
+                chain.links.push(l);
+                if k.motion[y] {
+                    out.push(Chain {
+                        nodes: chain.nodes.clone(),
+                        links: chain.links.clone(),
+                    });
+                } else {
+                    self.extend(k, chain, out);
+                }
+                chain.nodes.pop();
+                chain.links.pop();
+            }
+        }
+    }
+}
