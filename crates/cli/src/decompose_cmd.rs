@@ -6,7 +6,9 @@ use std::time::Instant;
 
 use clap::Args;
 use linksyn_synthesis::InitialGraph;
-use linksyn_synthesis::decomposition::{DecompositionOutcome, decompose, variables_of};
+use linksyn_synthesis::decomposition::{
+    DecompositionOutcome, decompose, successive_order, variables_of,
+};
 use linksyn_synthesis::number_synthesis::search;
 use rayon::prelude::*;
 use serde_json::json;
@@ -41,12 +43,21 @@ pub fn run(args: &DecomposeArgs) -> anyhow::Result<()> {
         .collect();
     let elapsed = start.elapsed();
     let feasible = outcomes.iter().filter(|o| o.best.is_some()).count();
+    // Section 5: which decomposable alternatives a task-by-task designer reaches too.
+    let successive: Vec<Option<Vec<u32>>> = result
+        .occurrences
+        .iter()
+        .zip(&outcomes)
+        .map(|(o, d)| d.best.as_ref().and_then(|_| successive_order(&problem, o)))
+        .collect();
+    let reached = successive.iter().filter(|s| s.is_some()).count();
     if args.json {
         let items: Vec<serde_json::Value> = result
             .occurrences
             .iter()
             .zip(&outcomes)
-            .map(|(o, d)| {
+            .zip(&successive)
+            .map(|((o, d), succ)| {
                 let mut item = json!({
                     "id": o.id,
                     "links": o.links(),
@@ -78,6 +89,7 @@ pub fn run(args: &DecomposeArgs) -> anyhow::Result<()> {
                         item["combinations"] = json!(best.combinations);
                         item["tabulated_combinations"] = json!(best.tabulated_combinations);
                         item["motion_constraints"] = json!(best.motion_constraints);
+                        item["successive"] = json!(succ);
                     }
                     None => {
                         item["reason"] = json!(d.reason);
@@ -90,11 +102,11 @@ pub fn run(args: &DecomposeArgs) -> anyhow::Result<()> {
             .collect();
         println!(
             "{}",
-            json!({"problem": problem.name, "decomposable": feasible, "occurrences": items})
+            json!({"problem": problem.name, "decomposable": feasible, "successive": reached, "occurrences": items})
         );
         return Ok(());
     }
-    for (o, d) in result.occurrences.iter().zip(&outcomes) {
+    for ((o, d), succ) in result.occurrences.iter().zip(&outcomes).zip(&successive) {
         match &d.best {
             None if args.feasible_only => {}
             None => println!(
@@ -105,11 +117,22 @@ pub fn run(args: &DecomposeArgs) -> anyhow::Result<()> {
             ),
             Some(best) => {
                 println!(
-                    "occurrence {:>3} ({} links): decomposable ({} solving orders, {} states explored)",
+                    "occurrence {:>3} ({} links): decomposable ({} solving orders, {} states explored); {}",
                     o.id,
                     o.links(),
                     d.orders,
-                    d.states
+                    d.states,
+                    match succ {
+                        Some(order) => format!(
+                            "successive synthesis reaches it (bodies {})",
+                            order
+                                .iter()
+                                .map(u32::to_string)
+                                .collect::<Vec<_>>()
+                                .join(" then ")
+                        ),
+                        None => "simultaneous synthesis only".to_string(),
+                    }
                 );
                 for (i, s) in best.socs.iter().enumerate() {
                     let links: Vec<String> = s.links.iter().map(u32::to_string).collect();
@@ -136,7 +159,7 @@ pub fn run(args: &DecomposeArgs) -> anyhow::Result<()> {
         }
     }
     eprintln!(
-        "{feasible} of {} occurrences decomposable; decomposition took {:.1} ms",
+        "{feasible} of {} occurrences decomposable ({reached} reachable by successive synthesis); decomposition took {:.1} ms",
         result.occurrences.len(),
         elapsed.as_secs_f64() * 1e3
     );

@@ -634,3 +634,45 @@ fn degenerate_individuals_give_no_solution_never_nan() {
         assert!(f.is_finite(), "fitness {f} for {x:?}");
     }
 }
+
+/// Section 5's successive strategy, checked by hand on two flap-tab topologies. The eq. (5)
+/// eight-bar (the paper's mechanisms 20/21) has no one-DOF sub-mechanism with the ground,
+/// the actuator 3 and one guided body: with the tab 2 left out, the flap 1 meets the rest
+/// only through 5 (links 7 and 8 need the tab); with the flap left out, the tab meets it
+/// only through 3. The paper: "this linkage cannot be produced by a successive synthesis
+/// strategy". The eight-bar with a Watt six-bar {0, 3, 2, 5, 6, 8} guiding the tab (7
+/// joints, 3·5 − 2·7 = 1, every link in two of them; the paper's mechanism 50 has one) and
+/// the dyad {1, 7} added for the flap (3·2 − 2·3 = 0) is reached tab first.
+#[test]
+fn successive_synthesis_reaches_the_watt_based_eight_bar_but_not_eq5() {
+    use linksyn_synthesis::decomposition::successive_order;
+    let p = load("flap-tab.toml");
+    let occ = all_occurrences(&p);
+    let find = |edges: &[(u32, u32)]| {
+        let mut e = edges.to_vec();
+        e.sort_unstable();
+        occ.iter().find(|o| o.edges() == e).expect("occurrence")
+    };
+    assert_eq!(successive_order(&p, find(&EQ5)), None);
+    let watt = [
+        (0, 3),
+        (0, 5),
+        (1, 5),
+        (1, 7),
+        (2, 3),
+        (2, 7),
+        (2, 8),
+        (3, 6),
+        (5, 6),
+        (6, 8),
+    ];
+    assert_eq!(successive_order(&p, find(&watt)), Some(vec![2, 1]));
+    // One guided body: every topology is reached (the task alone).
+    let q = parse(include_str!("fixtures/one-guided.toml"), "one.toml")
+        .unwrap()
+        .0;
+    let guided = q.guided_bodies()[0].id;
+    for o in occurrences(&q) {
+        assert_eq!(successive_order(&q, &o), Some(vec![guided]), "{}", o.id);
+    }
+}

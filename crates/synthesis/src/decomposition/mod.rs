@@ -33,6 +33,7 @@
 mod knowledge;
 pub mod search;
 pub mod soc;
+pub mod successive;
 pub mod variables;
 
 use crate::number_synthesis::Occurrence;
@@ -40,6 +41,7 @@ use crate::problem::Problem;
 use knowledge::Topology;
 use search::OrderSearch;
 pub use soc::{Module, ModuleChoice, Soc, SocShape, choose_module};
+pub use successive::successive_order;
 pub use variables::{Variable, VariableKind, variables_of};
 
 /// A feasible decomposition: SOCs in solving order.
