@@ -53,7 +53,8 @@ pub fn successive_order(problem: &Problem, occurrence: &Occurrence) -> Option<Ve
     sets.sort_by_key(|s| s.count_ones());
     for &s in &sets {
         let g = (s & guided_mask).count_ones();
-        if g == 1 && guided.len() > 1 || (g == 1 && s == full) {
+        // S₁: one guided body (the whole mechanism when there is only one).
+        if g == 1 && (guided.len() > 1 || s == full) {
             reached[s as usize] = Some(s);
             continue;
         }
