@@ -31,6 +31,7 @@
 //! equations than unknowns; or a freedom no module chooses).
 
 mod knowledge;
+mod remainder;
 pub mod search;
 pub mod soc;
 pub mod successive;

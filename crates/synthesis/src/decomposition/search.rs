@@ -21,6 +21,7 @@ use std::cmp::Reverse;
 use std::collections::HashMap;
 
 use super::knowledge::{Knowledge, Topology, chain_kind};
+use super::remainder::Part;
 use super::soc::Soc;
 
 /// A candidate SOC: its nodes from A to B and the vertex (link) of each segment.
@@ -74,12 +75,15 @@ pub(super) struct Stuck {
     undetermined: Vec<String>,
     /// Why each candidate chain fails there.
     failures: Vec<String>,
+    /// The undetermined part there.
+    parts: Vec<Part>,
 }
 
 impl Stuck {
     /// The rejection reason: what the furthest order leaves undetermined and why every
     /// chain into it fails.
     pub(super) fn reason(&self, total_nodes: usize) -> String {
+        let parts: Vec<String> = self.parts.iter().map(Part::describe).collect();
         const SHOWN: usize = 3;
         let mut failures: Vec<&String> = Vec::new();
         for f in &self.failures {
@@ -107,11 +111,12 @@ impl Stuck {
             format!("after {}", self.path.join(", "))
         };
         format!(
-            "no order of chains determines node(s) {}: the furthest order ({} of {} nodes determined, {}) is blocked, every chain from there fails: {}",
+            "no order of chains determines node(s) {}: the furthest order ({} of {} nodes determined, {}) leaves {}; every chain from there fails: {}",
             self.undetermined.join(", "),
             self.determined,
             total_nodes,
             after,
+            parts.join("; "),
             why
         )
     }
@@ -223,6 +228,7 @@ impl<'t, 'a> OrderSearch<'t, 'a> {
                 .map(|x| nodes[x].name.clone())
                 .collect(),
             failures,
+            parts: self.topo.remainder(k),
         });
     }
 }
