@@ -511,7 +511,9 @@ fn watt_and_stephenson_six_bar_decompositions_checked_by_hand() {
     let d = decompose(&p, &o);
     assert!(d.best.is_none());
     assert!(
-        d.reason.as_deref().unwrap().contains("4-link chain"),
+        d.reason.as_deref().unwrap().contains(
+            "links 2, 4, 5, 6 with nodes J2_6, J4_5, J5_6 (16 equations for 22 unknowns: a freedom no module chooses)"
+        ) && d.reason.as_deref().unwrap().contains("at most 3 links"),
         "{:?}",
         d.reason
     );

@@ -269,20 +269,34 @@ fn the_order_search_agrees_with_a_naive_exhaustive_search_on_all_272_flap_tab_oc
         .unwrap()
         .occurrences;
     assert_eq!(occ.len(), 272);
-    let mut decomposable = 0;
-    for o in &occ {
-        let (s, k) = setup(&p, o);
-        let naive = best(&s, &k);
-        let fast = decompose(&p, o).best.map(|d| {
-            (
-                d.motion_constraints,
-                variables_of(&p, &d).len(),
-                d.combinations,
-            )
-        });
-        assert_eq!(fast, naive, "occurrence {}", o.id);
-        decomposable += usize::from(naive.is_some());
-    }
+    // The naive search is slow by design: two threads, every other occurrence each.
+    let check = |part: Vec<&Occurrence>| {
+        part.into_iter()
+            .map(|o| {
+                let (s, k) = setup(&p, o);
+                let naive = best(&s, &k);
+                let fast = decompose(&p, o).best.map(|d| {
+                    (
+                        d.motion_constraints,
+                        variables_of(&p, &d).len(),
+                        d.combinations,
+                    )
+                });
+                assert_eq!(fast, naive, "occurrence {}", o.id);
+                usize::from(naive.is_some())
+            })
+            .sum::<usize>()
+    };
+    let (first, second): (Vec<(usize, &Occurrence)>, Vec<_>) =
+        occ.iter().enumerate().partition(|(i, _)| i % 2 == 0);
+    let (first, second): (Vec<&Occurrence>, Vec<&Occurrence>) = (
+        first.into_iter().map(|(_, o)| o).collect(),
+        second.into_iter().map(|(_, o)| o).collect(),
+    );
+    let decomposable = std::thread::scope(|scope| {
+        let other = scope.spawn(|| check(second));
+        check(first) + other.join().unwrap()
+    });
     eprintln!("{decomposable} of 272 decomposable");
     assert!(decomposable > 20, "more than the loop-by-loop search found");
 }

@@ -82,7 +82,7 @@ pub fn decompose(problem: &Problem, occurrence: &Occurrence) -> DecompositionOut
     let states = search.states();
     let Some(plan) = plan else {
         let reason = match &search.furthest {
-            Some(stuck) => stuck.reason(topo.model.nodes.len()),
+            Some(stuck) => stuck.reason(topo.model.nodes.len(), topo.positions),
             None => "no order of chains solves it".to_string(),
         };
         return DecompositionOutcome {

@@ -27,14 +27,14 @@ impl Part {
     pub(super) fn describe(&self) -> String {
         let (e, u) = (self.equations, self.unknowns);
         let what = if e == u {
-            "form a rigid system at the positions, with isolated solutions no closed-form module computes"
+            "a rigid system at the positions, isolated solutions no closed-form module computes"
         } else if e > u {
-            "are over-determined"
+            "over-determined"
         } else {
-            "keep a freedom no module chooses"
+            "a freedom no module chooses"
         };
         format!(
-            "links {} with nodes {} {what} ({e} equations for {u} unknowns)",
+            "links {} with nodes {} ({e} equations for {u} unknowns: {what})",
             self.links
                 .iter()
                 .map(u32::to_string)

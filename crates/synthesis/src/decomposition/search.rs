@@ -2,7 +2,8 @@
 //!
 //! A *candidate chain* in a state of knowledge is a path A → x₁ → … → B through nodes whose
 //! motion is unknown, between two nodes whose motion is known, one distinct moving link per
-//! segment (consecutive nodes on a common link). Every stretch of a loop between known
+//! segment (consecutive nodes on a common link), no longer than the longest chain a module
+//! takes ([`max_chain_links`]). Every stretch of a loop between known
 //! nodes is one, whatever the loop (minimum basis or not), and so is every chain whose
 //! loop closes through parts solved earlier. The search solves a chain a module accepts,
 //! marks what it makes known, and goes on; a state from which every node is determined
@@ -22,7 +23,7 @@ use std::collections::HashMap;
 
 use super::knowledge::{Knowledge, Topology, chain_kind};
 use super::remainder::Part;
-use super::soc::Soc;
+use super::soc::{Soc, max_chain_links};
 
 /// A candidate SOC: its nodes from A to B and the vertex (link) of each segment.
 pub(super) struct Chain {
@@ -82,7 +83,7 @@ pub(super) struct Stuck {
 impl Stuck {
     /// The rejection reason: what the furthest order leaves undetermined and why every
     /// chain into it fails.
-    pub(super) fn reason(&self, total_nodes: usize) -> String {
+    pub(super) fn reason(&self, total_nodes: usize, positions: usize) -> String {
         let parts: Vec<String> = self.parts.iter().map(Part::describe).collect();
         const SHOWN: usize = 3;
         let mut failures: Vec<&String> = Vec::new();
@@ -93,7 +94,10 @@ impl Stuck {
         }
         let more = failures.len().saturating_sub(SHOWN);
         let mut why = if failures.is_empty() {
-            "no chain of unknown nodes joins two known nodes there".to_string()
+            format!(
+                "no chain of at most {} links through unknown nodes joins two known nodes (no module takes a longer one at {positions} positions)",
+                max_chain_links(positions)
+            )
         } else {
             failures
                 .iter()
@@ -144,9 +148,9 @@ impl<'t, 'a> OrderSearch<'t, 'a> {
         self.memo.len()
     }
 
-    /// The best completion from `k` (None: no order finishes), `path` describing the SOCs
+    /// The best completion from `k` (None: no order finishes), `path` the nodes of the SOCs
     /// that led to `k`.
-    pub(super) fn best(&mut self, k: &Knowledge, path: &mut Vec<String>) -> Option<Plan> {
+    pub(super) fn best(&mut self, k: &Knowledge, path: &mut Vec<Vec<usize>>) -> Option<Plan> {
         if let Some(known) = self.memo.get(k) {
             return known.clone();
         }
@@ -155,7 +159,7 @@ impl<'t, 'a> OrderSearch<'t, 'a> {
         plan
     }
 
-    fn explore(&mut self, k: &Knowledge, path: &mut Vec<String>) -> Option<Plan> {
+    fn explore(&mut self, k: &Knowledge, path: &mut Vec<Vec<usize>>) -> Option<Plan> {
         let topo = self.topo;
         if topo.complete(k) {
             return Some(Plan {
@@ -166,28 +170,17 @@ impl<'t, 'a> OrderSearch<'t, 'a> {
         }
         let mut best: Option<Plan> = None;
         let mut orders = 0u64;
-        let mut failures = Vec::new();
         let mut advanced = false;
         for chain in topo.chains(k) {
             let mut next = k.clone();
-            let soc = match topo.solve_soc(&mut next, chain.nodes, chain.links) {
-                Ok(soc) => soc,
-                Err(reason) => {
-                    failures.push(reason);
-                    continue;
-                }
+            let Ok(soc) = topo.solve_soc(&mut next, chain.nodes, chain.links) else {
+                continue;
             };
-            let described = format!(
-                "{} {}",
-                chain_kind(soc.links.len()),
-                soc.node_names.join(" → ")
-            );
-            if let Some(broken) = topo.broken_link(&next) {
-                failures.push(format!("solving the {described} leaves {broken}"));
+            if topo.broken_link(&next).is_some() {
                 continue;
             }
             advanced = true;
-            path.push(described);
+            path.push(soc.nodes.clone());
             let rest = self.best(&next, path);
             path.pop();
             let Some(rest) = rest else { continue };
@@ -205,13 +198,16 @@ impl<'t, 'a> OrderSearch<'t, 'a> {
             }
         }
         if !advanced {
-            self.note_stuck(k, path, failures);
+            self.note_stuck(k, path);
         }
         best.map(|b| Plan { orders, ..b })
     }
 
-    fn note_stuck(&mut self, k: &Knowledge, path: &[String], failures: Vec<String>) {
-        let nodes = &self.topo.model.nodes;
+    /// Records a stuck state if it is the furthest so far, with why every chain fails
+    /// there (recomputed here: only the furthest state's messages are ever shown).
+    fn note_stuck(&mut self, k: &Knowledge, path: &[Vec<usize>]) {
+        let topo = self.topo;
+        let nodes = &topo.model.nodes;
         let determined = (0..nodes.len()).filter(|&x| k.determined(x)).count();
         if self
             .furthest
@@ -220,15 +216,37 @@ impl<'t, 'a> OrderSearch<'t, 'a> {
         {
             return;
         }
+        let describe = |chain: &[usize]| {
+            format!(
+                "{} {}",
+                chain_kind(chain.len() - 1),
+                topo.names_nodes(chain)
+            )
+        };
+        let failures = topo
+            .chains(k)
+            .into_iter()
+            .map(|chain| {
+                let mut next = k.clone();
+                match topo.solve_soc(&mut next, chain.nodes, chain.links) {
+                    Err(reason) => reason,
+                    Ok(soc) => format!(
+                        "solving the {} leaves {}",
+                        describe(&soc.nodes),
+                        topo.broken_link(&next).unwrap_or_default()
+                    ),
+                }
+            })
+            .collect();
         self.furthest = Some(Stuck {
             determined,
-            path: path.to_vec(),
+            path: path.iter().map(|c| describe(c)).collect(),
             undetermined: (0..nodes.len())
                 .filter(|&x| !k.determined(x))
                 .map(|x| nodes[x].name.clone())
                 .collect(),
             failures,
-            parts: self.topo.remainder(k),
+            parts: topo.remainder(k),
         });
     }
 }
@@ -250,6 +268,9 @@ impl Topology<'_> {
     /// Depth-first extension of a partial chain through unknown nodes.
     fn extend(&self, k: &Knowledge, chain: &mut Chain, out: &mut Vec<Chain>) {
         let x = *chain.nodes.last().expect("a chain has a start");
+        if chain.links.len() == max_chain_links(self.positions) {
+            return;
+        }
         for &l in &self.links_of[x] {
             if l == self.ground || chain.links.contains(&l) {
                 continue;

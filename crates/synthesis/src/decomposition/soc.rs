@@ -118,6 +118,13 @@ impl SocShape {
     }
 }
 
+/// The longest chain any module of the catalogue takes at `n` positions: `Linear` takes
+/// n − 1 + closure links, the triad three, the others fewer. The order search does not
+/// grow chains beyond it.
+pub fn max_chain_links(n: usize) -> usize {
+    n.max(3)
+}
+
 /// The module for a SOC shape, or `None` when no available module solves it. Rows are tried
 /// in the order of the table in the module docs, after the specialised ones.
 pub fn choose_module(s: &SocShape) -> Option<ModuleChoice> {
