@@ -8,6 +8,7 @@
 //! Pipeline position: atlas → **problem → initial graph** → number synthesis → decomposition
 //! → sizing → motion → report.
 
+pub mod build_data;
 pub mod chain_solver;
 pub mod decomposition;
 pub mod initial_graph;
@@ -18,6 +19,7 @@ pub mod optimize;
 pub mod pipeline;
 pub mod problem;
 pub mod results;
+pub mod shard;
 pub mod sizing;
 
 pub use initial_graph::InitialGraph;
