@@ -7,7 +7,7 @@ use std::time::Instant;
 use clap::Args;
 use linksyn_synthesis::InitialGraph;
 use linksyn_synthesis::decomposition::{
-    DecompositionOutcome, decompose, successive_order, variables_of,
+    DecompositionOutcome, decompose, numeric_would_decompose, successive_order, variables_of,
 };
 use linksyn_synthesis::number_synthesis::search;
 use rayon::prelude::*;
@@ -51,13 +51,28 @@ pub fn run(args: &DecomposeArgs) -> anyhow::Result<()> {
         .map(|(o, d)| d.best.as_ref().and_then(|_| successive_order(&problem, o)))
         .collect();
     let reached = successive.iter().filter(|s| s.is_some()).count();
+    // Issue 12's numeric module is not implemented: how many rejected occurrences it
+    // would finish (rigid links solved numerically), as an analysis.
+    let numeric_start = Instant::now();
+    let numeric: Vec<Option<Vec<u32>>> = result
+        .occurrences
+        .par_iter()
+        .zip(&outcomes)
+        .map(|(o, d)| match d.best {
+            None => numeric_would_decompose(&problem, o),
+            Some(_) => None,
+        })
+        .collect();
+    let unlocked = numeric.iter().filter(|n| n.is_some()).count();
+    let numeric_elapsed = numeric_start.elapsed();
     if args.json {
         let items: Vec<serde_json::Value> = result
             .occurrences
             .iter()
             .zip(&outcomes)
             .zip(&successive)
-            .map(|((o, d), succ)| {
+            .zip(&numeric)
+            .map(|(((o, d), succ), num)| {
                 let mut item = json!({
                     "id": o.id,
                     "links": o.links(),
@@ -93,6 +108,7 @@ pub fn run(args: &DecomposeArgs) -> anyhow::Result<()> {
                     }
                     None => {
                         item["reason"] = json!(d.reason);
+                        item["numeric_rigid_links"] = json!(num);
                         item["socs"] = json!([]);
                         item["variables"] = json!([]);
                     }
@@ -102,19 +118,37 @@ pub fn run(args: &DecomposeArgs) -> anyhow::Result<()> {
             .collect();
         println!(
             "{}",
-            json!({"problem": problem.name, "decomposable": feasible, "successive": reached, "occurrences": items})
+            json!({"problem": problem.name, "decomposable": feasible, "successive": reached, "numeric_would_decompose": unlocked, "occurrences": items})
         );
         return Ok(());
     }
-    for ((o, d), succ) in result.occurrences.iter().zip(&outcomes).zip(&successive) {
+    for (((o, d), succ), num) in result
+        .occurrences
+        .iter()
+        .zip(&outcomes)
+        .zip(&successive)
+        .zip(&numeric)
+    {
         match &d.best {
             None if args.feasible_only => {}
-            None => println!(
-                "occurrence {:>3} ({} links): not decomposable: {}",
-                o.id,
-                o.links(),
-                d.reason.as_deref().unwrap_or("")
-            ),
+            None => {
+                println!(
+                    "occurrence {:>3} ({} links): not decomposable: {}",
+                    o.id,
+                    o.links(),
+                    d.reason.as_deref().unwrap_or("")
+                );
+                if let Some(links) = num {
+                    println!(
+                        "  a numeric module for rigid links (not implemented) would finish it, solving link(s) {}",
+                        links
+                            .iter()
+                            .map(u32::to_string)
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    );
+                }
+            }
             Some(best) => {
                 println!(
                     "occurrence {:>3} ({} links): decomposable ({} solving orders, {} states explored); {}",
@@ -159,9 +193,10 @@ pub fn run(args: &DecomposeArgs) -> anyhow::Result<()> {
         }
     }
     eprintln!(
-        "{feasible} of {} occurrences decomposable ({reached} reachable by successive synthesis); decomposition took {:.1} ms",
+        "{feasible} of {} occurrences decomposable ({reached} reachable by successive synthesis); decomposition took {:.1} ms; {unlocked} more would decompose with a numeric module for rigid links (not implemented; analysis {:.1} ms)",
         result.occurrences.len(),
-        elapsed.as_secs_f64() * 1e3
+        elapsed.as_secs_f64() * 1e3,
+        numeric_elapsed.as_secs_f64() * 1e3
     );
     Ok(())
 }

@@ -678,3 +678,33 @@ fn successive_synthesis_reaches_the_watt_based_eight_bar_but_not_eq5() {
         assert_eq!(successive_order(&q, &o), Some(vec![guided]), "{}", o.id);
     }
 }
+
+/// The analysis for the numeric module (not implemented): the flap-tab occurrences that a
+/// rigid link would finish are rejected by the closed-form search, and each such link is
+/// the paper's "link joined to the ground, the flap and the tab": its three joints P, J1_,
+/// J2_ are undetermined, each on a body of known motion (ground, flap, tab), so 2·3
+/// coordinates and 2 rotations against 2 pairs × 2 positions × 2 equations, 8 and 8.
+#[test]
+fn rigid_links_a_numeric_module_would_solve_join_the_ground_flap_and_tab() {
+    use linksyn_synthesis::decomposition::numeric_would_decompose;
+    let p = load("flap-tab.toml");
+    let mut unlocked = 0;
+    for o in occurrences(&p) {
+        let Some(links) = numeric_would_decompose(&p, &o) else {
+            continue;
+        };
+        assert!(decompose(&p, &o).best.is_none(), "occurrence {}", o.id);
+        for l in links {
+            let mut neighbours: Vec<u32> = o
+                .edges()
+                .iter()
+                .filter_map(|&(a, b)| (a == l).then_some(b).or((b == l).then_some(a)))
+                .collect();
+            neighbours.sort_unstable();
+            assert_eq!(neighbours, vec![0, 1, 2], "occurrence {} link {l}", o.id);
+        }
+        unlocked += 1;
+    }
+    // Five of the ten six-bars and 13 eight-bars.
+    assert_eq!(unlocked, 18);
+}

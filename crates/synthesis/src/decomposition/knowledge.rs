@@ -35,7 +35,7 @@ impl Knowledge {
     pub(super) fn connected(&self, body: usize, a: usize, b: usize) -> bool {
         self.comp(body, a) == self.comp(body, b)
     }
-    fn join(&mut self, body: usize, a: usize, b: usize) {
+    pub(super) fn join(&mut self, body: usize, a: usize, b: usize) {
         let (ca, cb) = (self.comp(body, a), self.comp(body, b));
         let label = ca.min(cb);
         for (_, c) in self.component[body].iter_mut() {

@@ -32,6 +32,7 @@
 
 mod knowledge;
 mod remainder;
+pub mod rigid;
 pub mod search;
 pub mod soc;
 pub mod successive;
@@ -40,6 +41,7 @@ pub mod variables;
 use crate::number_synthesis::Occurrence;
 use crate::problem::Problem;
 use knowledge::Topology;
+pub use rigid::numeric_would_decompose;
 use search::OrderSearch;
 pub use soc::{Module, ModuleChoice, Soc, SocShape, choose_module};
 pub use successive::successive_order;

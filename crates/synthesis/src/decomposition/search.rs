@@ -27,8 +27,8 @@ use super::soc::{Soc, max_chain_links};
 
 /// A candidate SOC: its nodes from A to B and the vertex (link) of each segment.
 pub(super) struct Chain {
-    nodes: Vec<usize>,
-    links: Vec<usize>,
+    pub(super) nodes: Vec<usize>,
+    pub(super) links: Vec<usize>,
 }
 
 /// The quantities of the choice rules, compared lexicographically: most motion
