@@ -32,6 +32,7 @@ mod finite;
 mod linalg;
 pub mod linear;
 pub mod position;
+pub mod rigid;
 pub mod tasks;
 pub mod triad;
 
