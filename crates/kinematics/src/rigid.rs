@@ -78,11 +78,12 @@ fn det(mut m: Vec<Vec<Complex>>) -> Complex {
             d = -d;
         }
         d *= m[c][c];
-        for r in c + 1..n {
-            let f = m[r][c] / m[c][c];
-            for k in c..n {
-                let v = m[c][k];
-                m[r][k] -= f * v;
+        let (top, rest) = m.split_at_mut(c + 1);
+        let pivot = &top[c];
+        for row in rest.iter_mut() {
+            let f = row[c] / pivot[c];
+            for (x, &v) in row[c..].iter_mut().zip(&pivot[c..]) {
+                *x -= f * v;
             }
         }
     }
