@@ -6,10 +6,11 @@ use std::time::Instant;
 
 use clap::Args;
 use linksyn_synthesis::InitialGraph;
+use linksyn_synthesis::Problem;
 use linksyn_synthesis::decomposition::{
     DecompositionOutcome, decompose, numeric_would_decompose, successive_order, variables_of,
 };
-use linksyn_synthesis::number_synthesis::search;
+use linksyn_synthesis::number_synthesis::{Occurrence, search};
 use rayon::prelude::*;
 use serde_json::json;
 
@@ -30,6 +31,20 @@ pub struct DecomposeArgs {
     feasible_only: bool,
 }
 
+/// One occurrence's decomposition with the two analyses of issue 12.
+struct Analysed {
+    outcome: DecompositionOutcome,
+    /// Order of the guided bodies in which successive synthesis reaches it (decomposable
+    /// ones only).
+    successive: Option<Vec<u32>>,
+    /// Links a numeric module for rigid links would solve to finish it (rejected ones).
+    numeric: Option<Vec<u32>>,
+}
+
+fn joined(ids: &[u32], sep: &str) -> String {
+    ids.iter().map(u32::to_string).collect::<Vec<_>>().join(sep)
+}
+
 pub fn run(args: &DecomposeArgs) -> anyhow::Result<()> {
     let problem = load_sizable_problem(&args.problem)?;
     let ini = InitialGraph::new(&problem);
@@ -42,79 +57,38 @@ pub fn run(args: &DecomposeArgs) -> anyhow::Result<()> {
         .map(|o| decompose(&problem, o))
         .collect();
     let elapsed = start.elapsed();
-    let feasible = outcomes.iter().filter(|o| o.best.is_some()).count();
-    // Section 5: which decomposable alternatives a task-by-task designer reaches too.
-    let successive: Vec<Option<Vec<u32>>> = result
-        .occurrences
-        .iter()
-        .zip(&outcomes)
-        .map(|(o, d)| d.best.as_ref().and_then(|_| successive_order(&problem, o)))
-        .collect();
-    let reached = successive.iter().filter(|s| s.is_some()).count();
-    // Issue 12's numeric module is not implemented: how many rejected occurrences it
-    // would finish (rigid links solved numerically), as an analysis.
+    // Section 5: which decomposable alternatives a task-by-task designer reaches too; and
+    // (issue 12's numeric module is not wired in) which rejected ones rigid links solved
+    // numerically would finish.
     let numeric_start = Instant::now();
-    let numeric: Vec<Option<Vec<u32>>> = result
+    let analysed: Vec<Analysed> = result
         .occurrences
         .par_iter()
-        .zip(&outcomes)
-        .map(|(o, d)| match d.best {
-            None => numeric_would_decompose(&problem, o),
-            Some(_) => None,
+        .zip(outcomes)
+        .map(|(o, outcome)| {
+            let decomposable = outcome.best.is_some();
+            Analysed {
+                successive: decomposable
+                    .then(|| successive_order(&problem, o))
+                    .flatten(),
+                numeric: (!decomposable)
+                    .then(|| numeric_would_decompose(&problem, o))
+                    .flatten(),
+                outcome,
+            }
         })
         .collect();
-    let unlocked = numeric.iter().filter(|n| n.is_some()).count();
     let numeric_elapsed = numeric_start.elapsed();
+    let count = |f: fn(&Analysed) -> bool| analysed.iter().filter(|a| f(a)).count();
+    let feasible = count(|a| a.outcome.best.is_some());
+    let reached = count(|a| a.successive.is_some());
+    let unlocked = count(|a| a.numeric.is_some());
     if args.json {
         let items: Vec<serde_json::Value> = result
             .occurrences
             .iter()
-            .zip(&outcomes)
-            .zip(&successive)
-            .zip(&numeric)
-            .map(|(((o, d), succ), num)| {
-                let mut item = json!({
-                    "id": o.id,
-                    "links": o.links(),
-                    "joints": o.joints(),
-                    "decomposable": d.best.is_some(),
-                    "states_explored": d.states,
-                    "solving_orders": d.orders,
-                });
-                match &d.best {
-                    Some(best) => {
-                        item["socs"] = best
-                            .socs
-                            .iter()
-                            .map(|s| {
-                                json!({
-                                    "type": s.kind(),
-                                    "links": s.links,
-                                    "nodes": s.node_names,
-                                    "module": s.choice.module.name(),
-                                    "closure": s.shape.closure,
-                                    "multiplicity": s.choice.multiplicity,
-                                })
-                            })
-                            .collect();
-                        item["variables"] = variables_of(&problem, best)
-                            .iter()
-                            .map(|v| json!({"name": v.name, "soc": v.soc, "lower": v.lower, "upper": v.upper}))
-                            .collect();
-                        item["combinations"] = json!(best.combinations);
-                        item["tabulated_combinations"] = json!(best.tabulated_combinations);
-                        item["motion_constraints"] = json!(best.motion_constraints);
-                        item["successive"] = json!(succ);
-                    }
-                    None => {
-                        item["reason"] = json!(d.reason);
-                        item["numeric_rigid_links"] = json!(num);
-                        item["socs"] = json!([]);
-                        item["variables"] = json!([]);
-                    }
-                }
-                item
-            })
+            .zip(&analysed)
+            .map(|(o, a)| json_item(&problem, o, a))
             .collect();
         println!(
             "{}",
@@ -122,74 +96,9 @@ pub fn run(args: &DecomposeArgs) -> anyhow::Result<()> {
         );
         return Ok(());
     }
-    for (((o, d), succ), num) in result
-        .occurrences
-        .iter()
-        .zip(&outcomes)
-        .zip(&successive)
-        .zip(&numeric)
-    {
-        match &d.best {
-            None if args.feasible_only => {}
-            None => {
-                println!(
-                    "occurrence {:>3} ({} links): not decomposable: {}",
-                    o.id,
-                    o.links(),
-                    d.reason.as_deref().unwrap_or("")
-                );
-                if let Some(links) = num {
-                    println!(
-                        "  a numeric module for rigid links (not implemented) would finish it, solving link(s) {}",
-                        links
-                            .iter()
-                            .map(u32::to_string)
-                            .collect::<Vec<_>>()
-                            .join(", ")
-                    );
-                }
-            }
-            Some(best) => {
-                println!(
-                    "occurrence {:>3} ({} links): decomposable ({} solving orders, {} states explored); {}",
-                    o.id,
-                    o.links(),
-                    d.orders,
-                    d.states,
-                    match succ {
-                        Some(order) => format!(
-                            "successive synthesis reaches it (bodies {})",
-                            order
-                                .iter()
-                                .map(u32::to_string)
-                                .collect::<Vec<_>>()
-                                .join(" then ")
-                        ),
-                        None => "simultaneous synthesis only".to_string(),
-                    }
-                );
-                for (i, s) in best.socs.iter().enumerate() {
-                    let links: Vec<String> = s.links.iter().map(u32::to_string).collect();
-                    println!(
-                        "  SOC {i}: {:<6} links {:<8} {:<28} {} (x{})",
-                        s.kind(),
-                        links.join(","),
-                        s.node_names.join(" → "),
-                        s.choice.module,
-                        s.choice.multiplicity
-                    );
-                }
-                let vars = variables_of(&problem, best);
-                let names: Vec<String> = vars
-                    .iter()
-                    .map(|v| format!("{} ∈ [{:.4}, {:.4}]", v.name, v.lower, v.upper))
-                    .collect();
-                println!("  variables ({}): {}", vars.len(), names.join(", "));
-                println!(
-                    "  branch combinations: {} ({} with trivial roots)",
-                    best.combinations, best.tabulated_combinations
-                );
-            }
+    for (o, a) in result.occurrences.iter().zip(&analysed) {
+        if a.outcome.best.is_some() || !args.feasible_only {
+            print_item(&problem, o, a);
         }
     }
     eprintln!(
@@ -199,4 +108,104 @@ pub fn run(args: &DecomposeArgs) -> anyhow::Result<()> {
         numeric_elapsed.as_secs_f64() * 1e3
     );
     Ok(())
+}
+
+/// The JSON object of one occurrence.
+fn json_item(problem: &Problem, o: &Occurrence, a: &Analysed) -> serde_json::Value {
+    let d = &a.outcome;
+    let mut item = json!({
+        "id": o.id,
+        "links": o.links(),
+        "joints": o.joints(),
+        "decomposable": d.best.is_some(),
+        "states_explored": d.states,
+        "solving_orders": d.orders,
+    });
+    match &d.best {
+        Some(best) => {
+            item["socs"] = best
+                .socs
+                .iter()
+                .map(|s| {
+                    json!({
+                        "type": s.kind(),
+                        "links": s.links,
+                        "nodes": s.node_names,
+                        "module": s.choice.module.name(),
+                        "closure": s.shape.closure,
+                        "multiplicity": s.choice.multiplicity,
+                    })
+                })
+                .collect();
+            item["variables"] = variables_of(problem, best)
+                .iter()
+                .map(|v| json!({"name": v.name, "soc": v.soc, "lower": v.lower, "upper": v.upper}))
+                .collect();
+            item["combinations"] = json!(best.combinations);
+            item["tabulated_combinations"] = json!(best.tabulated_combinations);
+            item["motion_constraints"] = json!(best.motion_constraints);
+            item["successive"] = json!(a.successive);
+        }
+        None => {
+            item["reason"] = json!(d.reason);
+            item["numeric_rigid_links"] = json!(a.numeric);
+            item["socs"] = json!([]);
+            item["variables"] = json!([]);
+        }
+    }
+    item
+}
+
+/// The report lines of one occurrence.
+fn print_item(problem: &Problem, o: &Occurrence, a: &Analysed) {
+    let d = &a.outcome;
+    let Some(best) = &d.best else {
+        println!(
+            "occurrence {:>3} ({} links): not decomposable: {}",
+            o.id,
+            o.links(),
+            d.reason.as_deref().unwrap_or("")
+        );
+        if let Some(links) = &a.numeric {
+            println!(
+                "  a numeric module for rigid links (not implemented) would finish it, solving link(s) {}",
+                joined(links, ", ")
+            );
+        }
+        return;
+    };
+    println!(
+        "occurrence {:>3} ({} links): decomposable ({} solving orders, {} states explored); {}",
+        o.id,
+        o.links(),
+        d.orders,
+        d.states,
+        match &a.successive {
+            Some(order) => format!(
+                "successive synthesis reaches it (bodies {})",
+                joined(order, " then ")
+            ),
+            None => "simultaneous synthesis only".to_string(),
+        }
+    );
+    for (i, s) in best.socs.iter().enumerate() {
+        println!(
+            "  SOC {i}: {:<6} links {:<8} {:<28} {} (x{})",
+            s.kind(),
+            joined(&s.links, ","),
+            s.node_names.join(" → "),
+            s.choice.module,
+            s.choice.multiplicity
+        );
+    }
+    let vars = variables_of(problem, best);
+    let names: Vec<String> = vars
+        .iter()
+        .map(|v| format!("{} ∈ [{:.4}, {:.4}]", v.name, v.lower, v.upper))
+        .collect();
+    println!("  variables ({}): {}", vars.len(), names.join(", "));
+    println!(
+        "  branch combinations: {} ({} with trivial roots)",
+        best.combinations, best.tabulated_combinations
+    );
 }

@@ -271,6 +271,15 @@ fn decompose_json_contract() {
     }
     assert_eq!(v["decomposable"], feasible);
     assert!(feasible > 0);
+    // Issue 12's analyses: the successive order (decomposable ones) and the rigid links a
+    // numeric module would solve (rejected ones), counted at the top.
+    let count = |key: &str| occ.iter().filter(|o| o[key].is_array()).count();
+    assert_eq!(v["successive"], count("successive"));
+    assert_eq!(v["numeric_would_decompose"], count("numeric_rigid_links"));
+    for o in occ {
+        assert!(o["successive"].is_null() || o["decomposable"] == true);
+        assert!(o["numeric_rigid_links"].is_null() || o["decomposable"] == false);
+    }
 }
 
 /// A request too large to finish is refused at once, with the estimate.
