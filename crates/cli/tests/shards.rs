@@ -2,7 +2,7 @@
 //! merged give the files of an unsharded run, byte for byte; a shard killed half way and
 //! resumed gives the same; merge refuses shards of different runs and reports missing ones.
 //!
-//! The problem is the flap-tab with `--limit 0` (all 272 occurrences, 20 decomposable), with
+//! The problem is the flap-tab with `--limit 0` (all 272 occurrences, 110 decomposable), with
 //! a smaller optimiser budget than the paper's so that four whole runs fit the test time: the
 //! property under test (the split and the merge change nothing) does not depend on the budget.
 
