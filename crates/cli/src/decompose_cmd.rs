@@ -5,11 +5,12 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use clap::Args;
+use linksyn_synthesis::InitialGraph;
+use linksyn_synthesis::Problem;
 use linksyn_synthesis::decomposition::{
-    Decomposition, DecompositionOutcome, decompose, variables_of,
+    DecompositionOutcome, decompose, numeric_would_decompose, successive_order, variables_of,
 };
 use linksyn_synthesis::number_synthesis::{Occurrence, search};
-use linksyn_synthesis::{InitialGraph, Problem};
 use rayon::prelude::*;
 use serde_json::json;
 
@@ -30,6 +31,20 @@ pub struct DecomposeArgs {
     feasible_only: bool,
 }
 
+/// One occurrence's decomposition with the two analyses of issue 12.
+struct Analysed {
+    outcome: DecompositionOutcome,
+    /// Order of the guided bodies in which successive synthesis reaches it (decomposable
+    /// ones only).
+    successive: Option<Vec<u32>>,
+    /// Links a numeric module for rigid links would solve to finish it (rejected ones).
+    numeric: Option<Vec<u32>>,
+}
+
+fn joined(ids: &[u32], sep: &str) -> String {
+    ids.iter().map(u32::to_string).collect::<Vec<_>>().join(sep)
+}
+
 pub fn run(args: &DecomposeArgs) -> anyhow::Result<()> {
     let problem = load_sizable_problem(&args.problem)?;
     let ini = InitialGraph::new(&problem);
@@ -42,54 +57,72 @@ pub fn run(args: &DecomposeArgs) -> anyhow::Result<()> {
         .map(|o| decompose(&problem, o))
         .collect();
     let elapsed = start.elapsed();
-    let feasible = outcomes.iter().filter(|o| o.best.is_some()).count();
+    // Section 5: which decomposable alternatives a task-by-task designer reaches too; and
+    // (issue 12's numeric module is not wired in) which rejected ones rigid links solved
+    // numerically would finish.
+    let numeric_start = Instant::now();
+    let analysed: Vec<Analysed> = result
+        .occurrences
+        .par_iter()
+        .zip(outcomes)
+        .map(|(o, outcome)| {
+            let decomposable = outcome.best.is_some();
+            Analysed {
+                successive: decomposable
+                    .then(|| successive_order(&problem, o))
+                    .flatten(),
+                numeric: (!decomposable)
+                    .then(|| numeric_would_decompose(&problem, o))
+                    .flatten(),
+                outcome,
+            }
+        })
+        .collect();
+    let numeric_elapsed = numeric_start.elapsed();
+    let count = |f: fn(&Analysed) -> bool| analysed.iter().filter(|a| f(a)).count();
+    let feasible = count(|a| a.outcome.best.is_some());
+    let reached = count(|a| a.successive.is_some());
+    let unlocked = count(|a| a.numeric.is_some());
     if args.json {
         let items: Vec<serde_json::Value> = result
             .occurrences
             .iter()
-            .zip(&outcomes)
-            .map(|(o, d)| json_item(&problem, o, d))
+            .zip(&analysed)
+            .map(|(o, a)| json_item(&problem, o, a))
             .collect();
         println!(
             "{}",
-            json!({"problem": problem.name, "decomposable": feasible, "occurrences": items})
+            json!({"problem": problem.name, "decomposable": feasible, "successive": reached, "numeric_would_decompose": unlocked, "occurrences": items})
         );
         return Ok(());
     }
-    for (o, d) in result.occurrences.iter().zip(&outcomes) {
-        match &d.best {
-            None if args.feasible_only => {}
-            None => println!(
-                "occurrence {:>3} ({} links): not decomposable: {}",
-                o.id,
-                o.links(),
-                d.reason.as_deref().unwrap_or("")
-            ),
-            Some(best) => print_decomposable(&problem, o, d, best),
+    for (o, a) in result.occurrences.iter().zip(&analysed) {
+        if a.outcome.best.is_some() || !args.feasible_only {
+            print_item(&problem, o, a);
         }
     }
     eprintln!(
-        "{feasible} of {} occurrences decomposable; decomposition took {:.1} ms",
+        "{feasible} of {} occurrences decomposable ({reached} reachable by successive synthesis); decomposition took {:.1} ms; {unlocked} more would decompose with a numeric module for rigid links (not implemented; analysis {:.1} ms)",
         result.occurrences.len(),
-        elapsed.as_secs_f64() * 1e3
+        elapsed.as_secs_f64() * 1e3,
+        numeric_elapsed.as_secs_f64() * 1e3
     );
     Ok(())
 }
 
-/// One occurrence of the JSON report.
-fn json_item(problem: &Problem, o: &Occurrence, d: &DecompositionOutcome) -> serde_json::Value {
+/// The JSON object of one occurrence.
+fn json_item(problem: &Problem, o: &Occurrence, a: &Analysed) -> serde_json::Value {
+    let d = &a.outcome;
     let mut item = json!({
         "id": o.id,
         "links": o.links(),
         "joints": o.joints(),
         "decomposable": d.best.is_some(),
-        "decompositions_tried": d.tried,
-        "decompositions_feasible": d.feasible,
-        "cycle_bases": d.bases,
+        "states_explored": d.states,
+        "solving_orders": d.orders,
     });
     match &d.best {
         Some(best) => {
-            item["loops"] = json!(best.loops);
             item["socs"] = best
                 .socs
                 .iter()
@@ -111,9 +144,11 @@ fn json_item(problem: &Problem, o: &Occurrence, d: &DecompositionOutcome) -> ser
             item["combinations"] = json!(best.combinations);
             item["tabulated_combinations"] = json!(best.tabulated_combinations);
             item["motion_constraints"] = json!(best.motion_constraints);
+            item["successive"] = json!(a.successive);
         }
         None => {
             item["reason"] = json!(d.reason);
+            item["numeric_rigid_links"] = json!(a.numeric);
             item["socs"] = json!([]);
             item["variables"] = json!([]);
         }
@@ -121,33 +156,43 @@ fn json_item(problem: &Problem, o: &Occurrence, d: &DecompositionOutcome) -> ser
     item
 }
 
-/// One decomposable occurrence of the text report: loops, SOCs, variables, combinations.
-fn print_decomposable(
-    problem: &Problem,
-    o: &Occurrence,
-    d: &DecompositionOutcome,
-    best: &Decomposition,
-) {
+/// The report lines of one occurrence.
+fn print_item(problem: &Problem, o: &Occurrence, a: &Analysed) {
+    let d = &a.outcome;
+    let Some(best) = &d.best else {
+        println!(
+            "occurrence {:>3} ({} links): not decomposable: {}",
+            o.id,
+            o.links(),
+            d.reason.as_deref().unwrap_or("")
+        );
+        if let Some(links) = &a.numeric {
+            println!(
+                "  a numeric module for rigid links (not implemented) would finish it, solving link(s) {}",
+                joined(links, ", ")
+            );
+        }
+        return;
+    };
     println!(
-        "occurrence {:>3} ({} links): decomposable ({} of {} decompositions feasible, {} cycle bases)",
+        "occurrence {:>3} ({} links): decomposable ({} solving orders, {} states explored); {}",
         o.id,
         o.links(),
-        d.feasible,
-        d.tried,
-        d.bases
+        d.orders,
+        d.states,
+        match &a.successive {
+            Some(order) => format!(
+                "successive synthesis reaches it (bodies {})",
+                joined(order, " then ")
+            ),
+            None => "simultaneous synthesis only".to_string(),
+        }
     );
-    let loops: Vec<String> = best
-        .loops
-        .iter()
-        .map(|l| l.iter().map(u32::to_string).collect::<Vec<_>>().join("-"))
-        .collect();
-    println!("  loops: {}", loops.join(", "));
     for (i, s) in best.socs.iter().enumerate() {
-        let links: Vec<String> = s.links.iter().map(u32::to_string).collect();
         println!(
             "  SOC {i}: {:<6} links {:<8} {:<28} {} (x{})",
             s.kind(),
-            links.join(","),
+            joined(&s.links, ","),
             s.node_names.join(" → "),
             s.choice.module,
             s.choice.multiplicity

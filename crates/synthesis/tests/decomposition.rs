@@ -49,6 +49,15 @@ fn occurrences(p: &Problem) -> Vec<Occurrence> {
         .occurrences
 }
 
+/// Every occurrence, without the problem's limit (`--limit 0`): 272 for the flap-tab.
+fn all_occurrences(p: &Problem) -> Vec<Occurrence> {
+    let mut settings = SearchSettings::from_problem(p);
+    settings.max_occurrences = None;
+    search(&InitialGraph::new(p), &settings)
+        .unwrap()
+        .occurrences
+}
+
 /// The paper (section 4.1): the six-link occurrences are over-constrained, and the eq. (5)
 /// eight-bar decomposes into five SOCs, three triads and two dyads, the dyads with two
 /// solutions each and the triads with one.
@@ -63,7 +72,7 @@ fn flap_tab_decompositions_follow_the_paper() {
             "six-link occurrence {} must be rejected",
             o.id
         );
-        assert!(d.reason.as_deref().unwrap().contains("no decomposition"));
+        assert!(d.reason.as_deref().unwrap().contains("no order of chains"));
     }
     let eq5: Vec<(u32, u32)> = EQ5.to_vec();
     let o = occ
@@ -347,42 +356,55 @@ fn every_decomposable_flap_tab_topology_round_trips_through_forward_kinematics()
     use linksyn_synthesis::problem::BodyRole;
     let p = load("flap-tab.toml");
     let mut rnd = uniform(777);
-    let mut checked = 0;
-    for o in occurrences(&p) {
+    let (mut checked, mut decomposable, mut driven_out) = (0, 0, 0);
+    for o in all_occurrences(&p) {
         let Some(best) = decompose(&p, &o).best else {
             continue;
         };
+        decomposable += 1;
         let model = NodeModel::new(&p, &o);
         let vars = variables_of(&p, &best);
         let solver = Alternative::new(&p, &o, NodeModel::new(&p, &o), best.clone());
-        // A mechanism of this topology.
-        let reference: Vec<Complex> = (0..500)
-            .find_map(|_| {
-                let values: Vec<f64> = vars
-                    .iter()
-                    .map(|v| v.lower + rnd() * (v.upper - v.lower))
-                    .collect();
-                solver.solve(&values, &vec![0; best.socs.len()]).ok()
-            })
-            .expect("a sized individual")
-            .positions
-            .iter()
-            .map(|p| p[0])
-            .collect();
+        // A mechanism of this topology that the forward kinematics can drive through two
+        // more poses (a random one may sit next to a dead point): up to 20 are tried.
         let linkage = solver.linkage.clone().unwrap();
-        let fk = PositionSolver::new(&linkage, &reference, SolverOptions::default()).unwrap();
-        let start = fk.reference_configuration();
-        let Some(configs) = [(0.08, 0.16), (-0.08, -0.16), (0.04, 0.08), (-0.04, -0.08)]
-            .iter()
-            .find_map(|&(a, b)| {
-                let c1 = fk.drive(&start, a).ok()?;
-                let c2 = fk.drive(&c1, b).ok()?;
-                Some(vec![start.clone(), c1, c2])
-            })
-        else {
+        let driven = (0..20).find_map(|_| {
+            let reference: Vec<Complex> = (0..500)
+                .find_map(|_| {
+                    let values: Vec<f64> = vars
+                        .iter()
+                        .map(|v| v.lower + rnd() * (v.upper - v.lower))
+                        .collect();
+                    solver.solve(&values, &vec![0; best.socs.len()]).ok()
+                })
+                .expect("a sized individual")
+                .positions
+                .iter()
+                .map(|p| p[0])
+                .collect();
+            let fk = PositionSolver::new(&linkage, &reference, SolverOptions::default()).ok()?;
+            let start = fk.reference_configuration();
+            [(0.08, 0.16), (-0.08, -0.16), (0.04, 0.08), (-0.04, -0.08)]
+                .iter()
+                .find_map(|&(a, b)| {
+                    let c1 = fk.drive(&start, a).ok()?;
+                    let c2 = fk.drive(&c1, b).ok()?;
+                    Some(vec![start.clone(), c1, c2])
+                })
+                .map(|configs| {
+                    (
+                        configs
+                            .iter()
+                            .map(|c| fk.node_positions(c))
+                            .collect::<Vec<Vec<Complex>>>(),
+                        configs,
+                    )
+                })
+        });
+        let Some((at, configs)) = driven else {
+            driven_out += 1;
             continue;
         };
-        let at: Vec<Vec<Complex>> = configs.iter().map(|c| fk.node_positions(c)).collect();
         // The new task: the flap and tab as the forward kinematics put them.
         let mut q = p.clone();
         for b in &mut q.bodies {
@@ -410,18 +432,28 @@ fn every_decomposable_flap_tab_topology_round_trips_through_forward_kinematics()
             })
             .collect();
         let s = Alternative::new(&q, &o, NodeModel::new(&q, &o), d.clone());
+        // Relative to the mechanism's size: a triad between the two guided bodies is
+        // ill-conditioned when its links turn almost alike, and amplifies the forward
+        // kinematics' residuals (1e-12) to about 1e-7 there; a wrong decomposition is off
+        // by the size of a link.
+        let size = at[0].iter().map(|c| c.norm()).fold(1.0, f64::max);
         let found = linksyn_synthesis::sizing::branch_combinations(&s.branch_counts(), None)
             .into_iter()
             .any(|b| {
                 s.solve(&truth, &b).is_ok_and(|m| {
-                    (0..model.nodes.len())
-                        .all(|k| (0..3).all(|j| (m.positions[k][j] - at[j][k]).norm() < 1e-7))
+                    (0..model.nodes.len()).all(|k| {
+                        (0..3).all(|j| (m.positions[k][j] - at[j][k]).norm() < 1e-7 * size)
+                    })
                 })
             });
         assert!(found, "occurrence {}: the mechanism is not recovered", o.id);
         checked += 1;
     }
-    assert!(checked >= 10, "round trips on {checked} topologies");
+    assert_eq!(
+        (checked, driven_out),
+        (decomposable, 0),
+        "round trips on every decomposable topology"
+    );
 }
 
 /// Hand-checked decomposition of a Watt six-bar (one guided body, the problem of the
@@ -479,7 +511,9 @@ fn watt_and_stephenson_six_bar_decompositions_checked_by_hand() {
     let d = decompose(&p, &o);
     assert!(d.best.is_none());
     assert!(
-        d.reason.as_deref().unwrap().contains("4-link chain"),
+        d.reason.as_deref().unwrap().contains(
+            "links 2, 4, 5, 6 with nodes J2_6, J4_5, J5_6 (16 equations for 22 unknowns: a freedom no module chooses)"
+        ) && d.reason.as_deref().unwrap().contains("at most 3 links"),
         "{:?}",
         d.reason
     );
@@ -599,4 +633,76 @@ fn degenerate_individuals_give_no_solution_never_nan() {
         let f = objective.evaluate(x);
         assert!(f.is_finite(), "fitness {f} for {x:?}");
     }
+}
+
+/// Section 5's successive strategy, checked by hand on two flap-tab topologies. The eq. (5)
+/// eight-bar (the paper's mechanisms 20/21) has no one-DOF sub-mechanism with the ground,
+/// the actuator 3 and one guided body: with the tab 2 left out, the flap 1 meets the rest
+/// only through 5 (links 7 and 8 need the tab); with the flap left out, the tab meets it
+/// only through 3. The paper: "this linkage cannot be produced by a successive synthesis
+/// strategy". The eight-bar with a Watt six-bar {0, 3, 2, 5, 6, 8} guiding the tab (7
+/// joints, 3·5 − 2·7 = 1, every link in two of them; the paper's mechanism 50 has one) and
+/// the dyad {1, 7} added for the flap (3·2 − 2·3 = 0) is reached tab first.
+#[test]
+fn successive_synthesis_reaches_the_watt_based_eight_bar_but_not_eq5() {
+    use linksyn_synthesis::decomposition::successive_order;
+    let p = load("flap-tab.toml");
+    let occ = all_occurrences(&p);
+    let find = |edges: &[(u32, u32)]| {
+        let mut e = edges.to_vec();
+        e.sort_unstable();
+        occ.iter().find(|o| o.edges() == e).expect("occurrence")
+    };
+    assert_eq!(successive_order(&p, find(&EQ5)), None);
+    let watt = [
+        (0, 3),
+        (0, 5),
+        (1, 5),
+        (1, 7),
+        (2, 3),
+        (2, 7),
+        (2, 8),
+        (3, 6),
+        (5, 6),
+        (6, 8),
+    ];
+    assert_eq!(successive_order(&p, find(&watt)), Some(vec![2, 1]));
+    // One guided body: every topology is reached (the task alone).
+    let q = parse(include_str!("fixtures/one-guided.toml"), "one.toml")
+        .unwrap()
+        .0;
+    let guided = q.guided_bodies()[0].id;
+    for o in occurrences(&q) {
+        assert_eq!(successive_order(&q, &o), Some(vec![guided]), "{}", o.id);
+    }
+}
+
+/// The analysis for the numeric module (not implemented): the flap-tab occurrences that a
+/// rigid link would finish are rejected by the closed-form search, and each such link is
+/// the paper's "link joined to the ground, the flap and the tab": its three joints P, J1_,
+/// J2_ are undetermined, each on a body of known motion (ground, flap, tab), so 2·3
+/// coordinates and 2 rotations against 2 pairs × 2 positions × 2 equations, 8 and 8.
+#[test]
+fn rigid_links_a_numeric_module_would_solve_join_the_ground_flap_and_tab() {
+    use linksyn_synthesis::decomposition::numeric_would_decompose;
+    let p = load("flap-tab.toml");
+    let mut unlocked = 0;
+    for o in occurrences(&p) {
+        let Some(links) = numeric_would_decompose(&p, &o) else {
+            continue;
+        };
+        assert!(decompose(&p, &o).best.is_none(), "occurrence {}", o.id);
+        for l in links {
+            let mut neighbours: Vec<u32> = o
+                .edges()
+                .iter()
+                .filter_map(|&(a, b)| (a == l).then_some(b).or((b == l).then_some(a)))
+                .collect();
+            neighbours.sort_unstable();
+            assert_eq!(neighbours, vec![0, 1, 2], "occurrence {} link {l}", o.id);
+        }
+        unlocked += 1;
+    }
+    // Five of the ten six-bars and 13 eight-bars.
+    assert_eq!(unlocked, 18);
 }

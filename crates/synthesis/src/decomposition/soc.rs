@@ -76,6 +76,26 @@ impl<'de> Deserialize<'de> for SocKind {
     }
 }
 
+impl SocShape {
+    /// Real equations and real unknowns of the SOC's loop equations: two per complex
+    /// equation ((n − 1) displacement equations, plus the closure), against two per link
+    /// vector, n − 1 per unknown rotation set and two for a new pivot's coordinates.
+    pub fn balance(&self) -> (usize, usize) {
+        let np = self.positions - 1;
+        let equations = 2 * (np + usize::from(self.closure));
+        let rotations = self.unknown_rotation.iter().filter(|&&u| u).count();
+        let unknowns = 2 * self.links + np * rotations + 2 * usize::from(self.ends_at_new_pivot);
+        (equations, unknowns)
+    }
+}
+
+/// The longest chain any module of the catalogue takes at `n` positions: `Linear` takes
+/// n − 1 + closure links, the triad three, the others fewer. The order search does not
+/// grow chains beyond it.
+pub fn max_chain_links(n: usize) -> usize {
+    n.max(3)
+}
+
 /// The module for a SOC shape, or `None` when no available module solves it (the first
 /// of [`crate::catalogue::MODULES`] that does).
 pub fn choose_module(s: &SocShape) -> Option<ModuleChoice> {
@@ -101,6 +121,22 @@ pub struct Soc {
 }
 
 impl Soc {
+    /// The precision positions (1-based) at which each chosen rotation is a variable: all
+    /// but the reference, or only the first for the four-position dyad.
+    pub fn chosen_positions(&self) -> Vec<usize> {
+        if self.choice.module == Module::Dyad4ChosenRotation {
+            vec![1]
+        } else {
+            (1..self.shape.positions).collect()
+        }
+    }
+
+    /// Number of design variables this SOC adds (see [`crate::decomposition::variables_of`]).
+    pub fn variable_count(&self) -> usize {
+        2 * usize::from(self.choice.chosen_pivot)
+            + self.choice.chosen_rotations.len() * self.chosen_positions().len()
+    }
+
     /// Single, dyad, triad or longer chain, by its number of links.
     pub fn kind(&self) -> SocKind {
         SocKind::of(self.links.len())
