@@ -758,10 +758,10 @@ fn watt_six_bar_round_trip() {
     )
     .unwrap();
     assert!(rep.defect_free(), "{:?}", rep.defects);
-    // Joints between moving links, not the input: A, B, C, D; T2 is ternary so B and C
-    // give two angles each (through O4/C resp. B/O4 … ), A one, D one.
+    // Watched: one angle per joint between moving links and loop (the two four-bar loops;
+    // the checks by hand are in tests/transmission.rs).
     let nodes: Vec<usize> = rep.transmission.iter().map(|t| t.joint.node).collect();
-    assert_eq!(nodes.len(), 6, "{:?}", rep.transmission);
+    assert_eq!(nodes, vec![1, 2, 4, 5], "{:?}", rep.transmission);
     assert!(rep.min_transmission.unwrap().1 > 0.0);
 }
 

@@ -8,7 +8,10 @@
 //!   joint; no topology types are needed. Body-local coordinates are the reference node
 //!   positions, so a pose is the rigid displacement of a body from the reference.
 //! * [`solver`]: [`PositionSolver`] — `solve_at`, `drive` (continuation), dead points.
+//! * [`transmission`]: the one transmission angle — which joints are watched, through which
+//!   joints, folded to `[0, π/2]`, and q_T's admissible interval.
 //! * [`motion`]: [`simulate`] → [`MotionReport`] with [`Defect`]s and transmission angles.
+//! * [`sweep`](mod@sweep): [`sweep()`] → [`SweepReport`], the coarse check with early exit.
 //!
 //! Angles are radians; the input angle is the rotation of the input joint from the reference.
 //! Nothing here returns NaN: failures are typed ([`StepFailure`], [`DriveStop`], [`Defect`])
@@ -18,10 +21,17 @@ mod dense;
 pub mod model;
 pub mod motion;
 pub mod solver;
+pub mod sweep;
+pub mod transmission;
 
 pub use model::{BodyDef, Configuration, InputJoint, Linkage, Pose};
 pub use motion::{
     BranchReason, Defect, MotionReport, PositionReport, Sample, SimOptions, Target,
-    TransmissionJoint, TransmissionSummary, simulate, transmission_joints,
+    TransmissionSummary, simulate,
 };
 pub use solver::{DriveStop, Method, PositionSolver, SolverOptions, StepFailure, StopKind};
+pub use sweep::{SweepOptions, SweepReport, sweep};
+pub use transmission::{
+    TransmissionJoint, TransmissionRange, fold, loops, outside_interval, signed_angle,
+    transmission_joints,
+};

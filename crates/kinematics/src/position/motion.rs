@@ -29,19 +29,21 @@
 //!
 //! ## Transmission angles
 //!
-//! For every revolute joint `n` between two moving bodies `b1`, `b2`, other than the input
-//! joint, and every pair of other joints `j1` of `b1` and `j2` of `b2` (nodes carried by two
-//! or more bodies; points carried by one body are not joints), the transmission angle is the
-//! angle at `n` between the lines `n → j1` and `n → j2` (the paper's Fig. 8: for a four-bar,
-//! at the coupler–rocker joint `B`, the angle between `B → A` and `B → O4`). Its unsigned
-//! value `μ ∈ [0, π]` is the classical transmission angle (best at 90°); the signed value
-//! `arg((j2 − n)/(j1 − n)) ∈ (−π, π]` changes sign only when the two lines become collinear.
-//! A binary link has one other joint; a ternary or higher link has several, and *every pair*
-//! is reported (no loop structure is assumed here, so "the adjacent joint in the loop" is not
-//! chosen for the caller; filter [`MotionReport::transmission`] by `through` if needed).
+//! The watched angles and their definition are those of [`super::transmission`]: at every
+//! joint between two moving links, once per loop, the angle between the lines to the joints
+//! carrying the loop's force on each link. [`MotionReport::transmission`] has the range of
+//! each over the samples, [`MotionReport::min_transmission`] the smallest folded angle of
+//! those not on the input link.
+//!
+//! ## Coarse and fine
+//!
+//! [`simulate`] records every sample (fine, for reports and trajectories); [`super::sweep`]
+//! walks the same way with a coarser step and stops at the first defect (for a search that
+//! checks many candidates). Both share [`walk`], so they find the same defects.
 
 use super::model::{Configuration, Linkage};
 use super::solver::{PositionSolver, SolverOptions, StopKind};
+use super::transmission::{TransmissionJoint, TransmissionRange, loops, transmission_joints};
 use crate::complex::{Complex, is_finite};
 use crate::error::ModuleError;
 
@@ -79,6 +81,10 @@ pub struct SimOptions {
     pub match_tol: f64,
     /// Position-solver options.
     pub solver: SolverOptions,
+    /// The loops whose transmission angles are watched (links in order around each, see
+    /// [`super::transmission::transmission_joints`]); `None`: the minimum cycle basis of
+    /// [`super::transmission::loops`].
+    pub loops: Option<Vec<Vec<usize>>>,
 }
 
 impl Default for SimOptions {
@@ -88,6 +94,7 @@ impl Default for SimOptions {
             trace: Vec::new(),
             match_tol: 1e-6,
             solver: SolverOptions::default(),
+            loops: None,
         }
     }
 }
@@ -143,79 +150,6 @@ pub enum Defect {
     },
 }
 
-/// A transmission angle: at `node`, between `bodies.0` (line to `through.0`) and `bodies.1`
-/// (line to `through.1`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct TransmissionJoint {
-    /// The joint.
-    pub node: usize,
-    /// The two moving bodies it joins.
-    pub bodies: (usize, usize),
-    /// The other joint of each body defining its line.
-    pub through: (usize, usize),
-    /// One of the two bodies is an input body (driven by the actuator, e.g. the crank): the
-    /// angle is reported but left out of [`MotionReport::min_transmission`], since the input
-    /// link's motion is imposed and its collinearity with the next link is no dead point
-    /// (it is one only when the linkage is driven from the other side).
-    pub on_input: bool,
-}
-
-impl TransmissionJoint {
-    /// Signed angle `arg((P[through.1] − P[node]) / (P[through.0] − P[node]))` in `(−π, π]`
-    /// (0 when a line is degenerate).
-    pub fn signed_angle(&self, positions: &[Complex]) -> f64 {
-        let o = positions[self.node];
-        let u = positions[self.through.0] - o;
-        let v = positions[self.through.1] - o;
-        if u.norm() == 0.0 || v.norm() == 0.0 || !is_finite(u) || !is_finite(v) {
-            return 0.0;
-        }
-        (v / u).arg()
-    }
-}
-
-/// Every transmission angle of a linkage (see the module documentation).
-pub fn transmission_joints(linkage: &Linkage) -> Vec<TransmissionJoint> {
-    let nb = linkage.node_bodies();
-    let is_joint = |n: usize| nb[n].len() >= 2;
-    let mut out = Vec::new();
-    for (n, bodies) in nb.iter().enumerate() {
-        let inp = linkage.input;
-        for (i, &b1) in bodies.iter().enumerate() {
-            for &b2 in &bodies[i + 1..] {
-                if b1 == linkage.ground || b2 == linkage.ground {
-                    continue;
-                }
-                if n == inp.node
-                    && ((b1, b2) == (inp.body_a, inp.body_b)
-                        || (b2, b1) == (inp.body_a, inp.body_b))
-                {
-                    continue;
-                }
-                let others = |b: usize| -> Vec<usize> {
-                    linkage.bodies[b]
-                        .nodes
-                        .iter()
-                        .copied()
-                        .filter(|&m| m != n && is_joint(m))
-                        .collect()
-                };
-                for &j1 in &others(b1) {
-                    for &j2 in &others(b2) {
-                        out.push(TransmissionJoint {
-                            node: n,
-                            bodies: (b1, b2),
-                            through: (j1, j2),
-                            on_input: [b1, b2].iter().any(|&b| b == inp.body_a || b == inp.body_b),
-                        });
-                    }
-                }
-            }
-        }
-    }
-    out
-}
-
 /// One sample of the motion.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Sample {
@@ -250,6 +184,8 @@ pub struct TransmissionSummary {
     pub worst_at: usize,
     /// `true` when the signed angle changes sign along the motion.
     pub sign_change: bool,
+    /// The range on the reference's side (q_T's view of the same samples).
+    pub range: TransmissionRange,
 }
 
 /// The outcome at one precision position.
@@ -301,6 +237,17 @@ impl MotionReport {
     pub fn defect_free(&self) -> bool {
         self.defects.is_empty()
     }
+
+    /// q_T along this motion: the sum, over the angles not on the input link, of the
+    /// largest distance outside the admissible interval of δ (see
+    /// [`TransmissionRange::outside`]).
+    pub fn transmission_outside(&self, delta: f64) -> f64 {
+        self.transmission
+            .iter()
+            .filter(|t| !t.joint.on_input)
+            .map(|t| t.range.outside(delta))
+            .sum()
+    }
 }
 
 /// Drives the linkage from the reference (position 0, input 0) through `targets`
@@ -315,11 +262,90 @@ pub fn simulate(
     options: &SimOptions,
 ) -> Result<MotionReport, ModuleError> {
     let solver = PositionSolver::new(linkage, reference, options.solver)?;
-    if !(options.step.is_finite() && options.step > 0.0) {
-        return Err(ModuleError::InvalidInput("step must be positive".into()));
-    }
+    check_request(linkage, targets, options.step)?;
     if options.trace.iter().any(|&n| n >= linkage.nodes) {
         return Err(ModuleError::InvalidInput("trace node out of range".into()));
+    }
+    let tol = options.match_tol * solver.scale();
+    let joints = watched(linkage, options.loops.as_deref());
+    let mut defects = Vec::new();
+    let expected_tr = expected_transmissions(&solver, targets, &joints, tol, &mut defects);
+    let (direction, angles) = input_angles(targets, &mut defects);
+
+    let mut samples: Vec<Sample> = Vec::new();
+    let reference_defects = defects.len();
+    let mut record = |cfg: &Configuration, position: Option<usize>| -> Vec<Complex> {
+        let p = solver.node_positions(cfg);
+        samples.push(Sample {
+            input: cfg.input,
+            position,
+            nodes: options.trace.iter().map(|&n| p[n]).collect(),
+            transmission: joints.iter().map(|j| j.signed_angle(&p)).collect(),
+            conditioning: solver.conditioning(cfg),
+        });
+        p
+    };
+    record(&solver.reference_configuration(), Some(0));
+    let walked = walk(
+        &solver,
+        targets,
+        &angles,
+        options.step,
+        tol,
+        false,
+        &mut |cfg, position| record(cfg, position),
+    );
+    let c0 = samples[0].conditioning;
+    if c0 < options.solver.dead_point {
+        defects.push(Defect::DeadPoint {
+            at_input: 0.0,
+            conditioning: c0,
+        });
+    }
+    let reference_is_dead = defects.len() > reference_defects;
+    for d in walked.defects {
+        // (Already reported when the reference itself is the dead point.)
+        let repeated =
+            reference_is_dead && matches!(d, Defect::DeadPoint { at_input, .. } if at_input == 0.0);
+        if !repeated {
+            defects.push(d);
+        }
+    }
+    let positions = position_reports(&angles, expected_tr, walked.reached, &samples);
+    let transmission = summaries(&joints, &samples);
+    let min_transmission = transmission
+        .iter()
+        .enumerate()
+        .filter(|(_, s)| !s.joint.on_input)
+        .map(|(i, s)| (i, s.worst))
+        .min_by(|a, b| a.1.total_cmp(&b.1));
+    Ok(MotionReport {
+        direction,
+        method: solver.method(),
+        positions,
+        defects,
+        samples,
+        transmission,
+        min_transmission,
+    })
+}
+
+/// The watched transmission angles: of the given loops, or of the minimum cycle basis.
+pub(crate) fn watched(linkage: &Linkage, given: Option<&[Vec<usize>]>) -> Vec<TransmissionJoint> {
+    match given {
+        Some(l) => transmission_joints(linkage, l),
+        None => transmission_joints(linkage, &loops(linkage)),
+    }
+}
+
+/// Invalid requests: a non-positive step, non-finite targets, expected nodes out of range.
+pub(crate) fn check_request(
+    linkage: &Linkage,
+    targets: &[Target],
+    step: f64,
+) -> Result<(), ModuleError> {
+    if !(step.is_finite() && step > 0.0) {
+        return Err(ModuleError::InvalidInput("step must be positive".into()));
     }
     for t in targets {
         if !t.input.is_finite()
@@ -332,21 +358,29 @@ pub fn simulate(
             ));
         }
     }
-    let scale = solver.scale();
-    let tol = options.match_tol * scale;
-    let joints = transmission_joints(linkage);
-    let mut defects = Vec::new();
+    Ok(())
+}
 
-    // Expected configurations: rigidity and their transmission angles.
-    let mut expected_tr: Vec<Vec<Option<f64>>> = Vec::with_capacity(targets.len() + 1);
-    expected_tr.push(
+/// Checks that every target's expected nodes are a rigid placement of the bodies (a
+/// [`Defect::NotAssembled`] otherwise) and returns the signed transmission angles of every
+/// expected configuration (position 0: the reference).
+fn expected_transmissions(
+    solver: &PositionSolver,
+    targets: &[Target],
+    joints: &[TransmissionJoint],
+    tol: f64,
+    defects: &mut Vec<Defect>,
+) -> Vec<Vec<Option<f64>>> {
+    let linkage = solver.linkage();
+    let reference = solver.reference();
+    let mut out: Vec<Vec<Option<f64>>> = Vec::with_capacity(targets.len() + 1);
+    out.push(
         joints
             .iter()
             .map(|j| Some(j.signed_angle(reference)))
             .collect(),
     );
     for (k, t) in targets.iter().enumerate() {
-        let pos = k + 1;
         // Ground nodes are where the reference has them.
         let lookup = |n: usize| {
             t.expected
@@ -373,11 +407,11 @@ pub fn simulate(
         }
         if err > tol {
             defects.push(Defect::NotAssembled {
-                position: pos,
+                position: k + 1,
                 error: err,
             });
         }
-        expected_tr.push(
+        out.push(
             joints
                 .iter()
                 .map(|j| {
@@ -388,8 +422,12 @@ pub fn simulate(
                 .collect(),
         );
     }
+    out
+}
 
-    // Order.
+/// The input angle of every position (0 first) and the direction of travel (the sign of
+/// the first target); a [`Defect::Order`] for every step against it.
+pub(crate) fn input_angles(targets: &[Target], defects: &mut Vec<Defect>) -> (f64, Vec<f64>) {
     let angles: Vec<f64> = std::iter::once(0.0)
         .chain(targets.iter().map(|t| t.input))
         .collect();
@@ -404,51 +442,65 @@ pub fn simulate(
             });
         }
     }
+    (direction, angles)
+}
 
-    // Motion.
-    let mut samples = Vec::new();
-    let mut positions: Vec<PositionReport> = angles
-        .iter()
-        .enumerate()
-        .map(|(j, &input)| PositionReport {
-            input,
-            reached: false,
-            matches: None,
-            error: None,
-            sample: None,
-            configuration: None,
-            nodes: None,
-            expected_transmission: expected_tr[j].clone(),
-        })
-        .collect();
-    let record = |cfg: &Configuration, position: Option<usize>, samples: &mut Vec<Sample>| {
-        let p = solver.node_positions(cfg);
-        samples.push(Sample {
-            input: cfg.input,
-            position,
-            nodes: options.trace.iter().map(|&n| p[n]).collect(),
-            transmission: joints.iter().map(|j| j.signed_angle(&p)).collect(),
-            conditioning: solver.conditioning(cfg),
-        });
-        p
-    };
+/// A precision position reached by [`walk`].
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Reached {
+    /// The configuration at the position's input angle.
+    pub configuration: Configuration,
+    /// All node positions there.
+    pub nodes: Vec<Complex>,
+    /// Largest distance between an expected node and where it is (when expected nodes were
+    /// given).
+    pub error: Option<f64>,
+    /// Whether that error is within the matching tolerance (`None` without expected nodes).
+    pub matches: Option<bool>,
+}
+
+/// What [`walk`] found.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Walked {
+    /// Dead points, branch defects and stalls, in the order met.
+    pub defects: Vec<Defect>,
+    /// Per position (0 = the reference), the configuration reached, if reached.
+    pub reached: Vec<Option<Reached>>,
+    /// Fraction of the whole input travel covered before the walk stopped or met its first
+    /// branch defect (1 when it reached the last position on the reference's branch).
+    pub progress: f64,
+}
+
+/// Drives the input from the reference through `angles[1..]` in steps of at most `step`,
+/// calling `record(configuration, position)` at every sample after the reference (which
+/// returns the node positions), matching each position's expected nodes within `tol`.
+/// Stops at a dead point or stall; with `first_only` also at the first branch defect.
+pub(crate) fn walk(
+    solver: &PositionSolver,
+    targets: &[Target],
+    angles: &[f64],
+    step: f64,
+    tol: f64,
+    first_only: bool,
+    record: &mut dyn FnMut(&Configuration, Option<usize>) -> Vec<Complex>,
+) -> Walked {
+    let total: f64 = angles.windows(2).map(|w| (w[1] - w[0]).abs()).sum();
+    let mut travelled = 0.0;
+    let mut defects = Vec::new();
+    let mut reached: Vec<Option<Reached>> = vec![None; angles.len()];
     let mut cur = solver.reference_configuration();
-    let p0 = record(&cur, Some(0), &mut samples);
-    if samples[0].conditioning < options.solver.dead_point {
-        defects.push(Defect::DeadPoint {
-            at_input: 0.0,
-            conditioning: samples[0].conditioning,
-        });
-    }
-    positions[0].reached = true;
-    positions[0].sample = Some(0);
-    positions[0].configuration = Some(cur.clone());
-    positions[0].nodes = Some(p0);
+    reached[0] = Some(Reached {
+        nodes: solver.node_positions(&cur),
+        configuration: cur.clone(),
+        error: None,
+        matches: None,
+    });
     let mut last_good = 0;
+    let mut progress = None;
     'segments: for j in 1..angles.len() {
         let (a, b) = (angles[j - 1], angles[j]);
         // (The 1e-9 keeps an exact multiple of the step from gaining a sample by rounding.)
-        let n = ((b - a).abs() / options.step - 1e-9).ceil().max(1.0) as usize;
+        let n = ((b - a).abs() / step - 1e-9).ceil().max(1.0) as usize;
         for k in 1..=n {
             let to = if k == n {
                 b
@@ -457,49 +509,50 @@ pub fn simulate(
             };
             match solver.drive(&cur, to) {
                 Ok(next) => {
+                    travelled += (next.input - cur.input).abs();
                     cur = next;
-                    let p = record(&cur, (k == n).then_some(j), &mut samples);
-                    if k == n {
-                        let pr = &mut positions[j];
-                        pr.reached = true;
-                        pr.sample = Some(samples.len() - 1);
-                        pr.configuration = Some(cur.clone());
-                        let expected = &targets[j - 1].expected;
-                        if !expected.is_empty() {
-                            let err = expected
-                                .iter()
-                                .fold(0.0, |m: f64, &(n, z)| m.max((p[n] - z).norm()));
-                            pr.error = Some(err);
-                            pr.matches = Some(err <= tol);
-                            if err <= tol {
-                                last_good = j;
-                            } else {
-                                defects.push(Defect::Branch {
-                                    between: (last_good, j),
-                                    reason: BranchReason::ModeChange { error: err },
-                                });
-                            }
-                        } else {
-                            last_good = j;
+                    let p = record(&cur, (k == n).then_some(j));
+                    if k < n {
+                        continue;
+                    }
+                    let expected = &targets[j - 1].expected;
+                    let error = (!expected.is_empty()).then(|| {
+                        expected
+                            .iter()
+                            .fold(0.0, |m: f64, &(n, z)| m.max((p[n] - z).norm()))
+                    });
+                    match error {
+                        Some(err) if err > tol => {
+                            defects.push(Defect::Branch {
+                                between: (last_good, j),
+                                reason: BranchReason::ModeChange { error: err },
+                            });
+                            progress.get_or_insert(travelled / total.max(f64::MIN_POSITIVE));
                         }
-                        pr.nodes = Some(p);
+                        _ => last_good = j,
+                    }
+                    reached[j] = Some(Reached {
+                        configuration: cur.clone(),
+                        nodes: p,
+                        error,
+                        matches: error.map(|e| e <= tol),
+                    });
+                    if first_only && !defects.is_empty() {
+                        break 'segments;
                     }
                 }
                 Err(stop) => {
+                    travelled += (stop.last.input - cur.input).abs();
                     cur = stop.last;
-                    record(&cur, None, &mut samples);
+                    record(&cur, None);
                     let at_input = cur.input;
+                    progress.get_or_insert(travelled / total.max(f64::MIN_POSITIVE));
                     match stop.kind {
                         StopKind::DeadPoint => {
-                            // (Already reported when the reference itself is the dead point.)
-                            if !(at_input == 0.0
-                                && matches!(defects.first(), Some(Defect::DeadPoint { .. })))
-                            {
-                                defects.push(Defect::DeadPoint {
-                                    at_input,
-                                    conditioning: stop.conditioning,
-                                });
-                            }
+                            defects.push(Defect::DeadPoint {
+                                at_input,
+                                conditioning: stop.conditioning,
+                            });
                             defects.push(Defect::Branch {
                                 between: (last_good, j),
                                 reason: BranchReason::DeadPoint { at_input },
@@ -512,9 +565,54 @@ pub fn simulate(
             }
         }
     }
+    Walked {
+        defects,
+        reached,
+        progress: progress.unwrap_or(1.0).min(1.0),
+    }
+}
 
-    // Transmission summaries.
-    let transmission: Vec<TransmissionSummary> = joints
+/// The per-position reports from what the walk reached and the samples recorded.
+fn position_reports(
+    angles: &[f64],
+    expected_tr: Vec<Vec<Option<f64>>>,
+    reached: Vec<Option<Reached>>,
+    samples: &[Sample],
+) -> Vec<PositionReport> {
+    angles
+        .iter()
+        .zip(expected_tr)
+        .zip(reached)
+        .enumerate()
+        .map(|(j, ((&input, expected_transmission), r))| {
+            let sample = samples.iter().rposition(|s| s.position == Some(j));
+            let (reached, configuration, nodes, error, matches) = match r {
+                Some(r) => (
+                    true,
+                    Some(r.configuration),
+                    Some(r.nodes),
+                    r.error,
+                    r.matches,
+                ),
+                None => (false, None, None, None, None),
+            };
+            PositionReport {
+                input,
+                reached,
+                matches,
+                error,
+                sample: sample.filter(|_| reached),
+                configuration,
+                nodes,
+                expected_transmission,
+            }
+        })
+        .collect()
+}
+
+/// The range of every transmission angle over the samples.
+fn summaries(joints: &[TransmissionJoint], samples: &[Sample]) -> Vec<TransmissionSummary> {
+    joints
         .iter()
         .enumerate()
         .map(|(i, &joint)| {
@@ -527,10 +625,11 @@ pub fn simulate(
                 worst: f64::INFINITY,
                 worst_at: 0,
                 sign_change: false,
+                range: TransmissionRange::new(joint),
             };
-            let first = samples.first().map_or(0.0, |x| x.transmission[i]);
             for (k, smp) in samples.iter().enumerate() {
                 let t = smp.transmission[i];
+                s.range.observe_angle(t, smp.input);
                 let mu = t.abs();
                 if mu < s.min {
                     (s.min, s.min_at) = (mu, k);
@@ -538,30 +637,13 @@ pub fn simulate(
                 if mu > s.max {
                     (s.max, s.max_at) = (mu, k);
                 }
-                let w = mu.min(std::f64::consts::PI - mu);
+                let w = super::transmission::fold(t);
                 if w < s.worst {
                     (s.worst, s.worst_at) = (w, k);
                 }
-                if t != 0.0 && first != 0.0 && t.signum() != first.signum() {
-                    s.sign_change = true;
-                }
             }
+            s.sign_change = s.range.sign_change;
             s
         })
-        .collect();
-    let min_transmission = transmission
-        .iter()
-        .enumerate()
-        .filter(|(_, s)| !s.joint.on_input)
-        .map(|(i, s)| (i, s.worst))
-        .min_by(|a, b| a.1.total_cmp(&b.1));
-    Ok(MotionReport {
-        direction,
-        method: solver.method(),
-        positions,
-        defects,
-        samples,
-        transmission,
-        min_transmission,
-    })
+        .collect()
 }

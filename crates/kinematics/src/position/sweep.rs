@@ -1,0 +1,126 @@
+//! The fast coarse check of a candidate's motion, for a search that checks many: the same
+//! continuation and defects as [`super::simulate`] (both use one walk), with a coarser step,
+//! no per-sample conditioning or trace, and an early exit at the first defect. What it
+//! keeps is what a search needs: whether the motion is defect-free, how far it got, and the
+//! range of every watched transmission angle. Finalists are confirmed with
+//! [`super::simulate`] at its fine step.
+//!
+//! The targets' expected nodes are trusted to be a rigid placement of the bodies (a sizing
+//! builds them so); [`super::simulate`] checks that ([`Defect::NotAssembled`]).
+
+use super::model::Linkage;
+use super::motion::{Defect, Target, check_request, input_angles, walk, watched};
+use super::solver::{PositionSolver, SolverOptions};
+use super::transmission::{TransmissionRange, smallest};
+use crate::complex::Complex;
+use crate::error::ModuleError;
+
+/// Options of [`sweep`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepOptions {
+    /// Largest input increment between samples (default 6°; the continuation inside a step
+    /// still halves down to dead points, so only the transmission angles are sampled
+    /// coarsely).
+    pub step: f64,
+    /// Matching tolerance of the expected nodes, relative to `L` (default `1e-6`).
+    pub match_tol: f64,
+    /// Position-solver options.
+    pub solver: SolverOptions,
+    /// Loops of the watched transmission angles (`None`: the minimum cycle basis).
+    pub loops: Option<Vec<Vec<usize>>>,
+}
+
+impl Default for SweepOptions {
+    fn default() -> Self {
+        Self {
+            step: 6f64.to_radians(),
+            match_tol: 1e-6,
+            solver: SolverOptions::default(),
+            loops: None,
+        }
+    }
+}
+
+/// What [`sweep`] found.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepReport {
+    /// The first defect, where the sweep stopped (`None`: defect-free).
+    pub defect: Option<Defect>,
+    /// Fraction of the whole input travel covered before the first defect (1 when
+    /// defect-free, 0 for an order defect).
+    pub progress: f64,
+    /// The range of every watched transmission angle over the samples swept.
+    pub transmission: Vec<TransmissionRange>,
+}
+
+impl SweepReport {
+    /// `true` when the motion reached every position on the reference's branch.
+    pub fn defect_free(&self) -> bool {
+        self.defect.is_none()
+    }
+
+    /// q_T along the swept motion for margin `delta` (as
+    /// [`super::MotionReport::transmission_outside`]).
+    pub fn transmission_outside(&self, delta: f64) -> f64 {
+        self.transmission
+            .iter()
+            .filter(|t| !t.joint.on_input)
+            .map(|t| t.outside(delta))
+            .sum()
+    }
+
+    /// The smallest folded transmission angle not on the input link: (index into
+    /// `transmission`, angle, input angle where it occurs).
+    pub fn smallest(&self) -> Option<(usize, f64, f64)> {
+        smallest(&self.transmission)
+    }
+}
+
+/// Sweeps the motion from the reference through `targets` in order (see the module
+/// documentation). Errors only for invalid input, as [`super::simulate`].
+pub fn sweep(
+    linkage: &Linkage,
+    reference: &[Complex],
+    targets: &[Target],
+    options: &SweepOptions,
+) -> Result<SweepReport, ModuleError> {
+    let solver = PositionSolver::new(linkage, reference, options.solver)?;
+    check_request(linkage, targets, options.step)?;
+    let mut transmission: Vec<TransmissionRange> = watched(linkage, options.loops.as_deref())
+        .into_iter()
+        .map(TransmissionRange::new)
+        .collect();
+    for t in &mut transmission {
+        t.observe(reference, 0.0);
+    }
+    let mut order = Vec::new();
+    let (_, angles) = input_angles(targets, &mut order);
+    if let Some(&first) = order.first() {
+        return Ok(SweepReport {
+            defect: Some(first),
+            progress: 0.0,
+            transmission,
+        });
+    }
+    let tol = options.match_tol * solver.scale();
+    let walked = walk(
+        &solver,
+        targets,
+        &angles,
+        options.step,
+        tol,
+        true,
+        &mut |cfg, _| {
+            let p = solver.node_positions(cfg);
+            for t in &mut transmission {
+                t.observe(&p, cfg.input);
+            }
+            p
+        },
+    );
+    Ok(SweepReport {
+        defect: walked.defects.first().copied(),
+        progress: walked.progress,
+        transmission,
+    })
+}

@@ -1,0 +1,354 @@
+//! Transmission angles: the one definition used everywhere (motion analysis, the sizing's
+//! q_T, `min_transmission_deg`, the report).
+//!
+//! ## Which angle
+//!
+//! Force passes joint to joint. At a revolute joint `n` between two *moving* links `b1` and
+//! `b2`, link `b1` carries the loop's force along the line from `n` to the joint where the
+//! loop enters `b1`, and `b2` along the line from `n` to the joint where the loop leaves
+//! `b2`. For a binary link that is its other joint; for a ternary (or higher) link it is the
+//! joint of the same loop. The transmission angle is the angle at `n` between those two
+//! lines:
+//!
+//! ```text
+//!          j1 (the joint where the loop enters b1)
+//!           \
+//!        b1  \   ψ
+//!             n ─────────── j2 (the joint where the loop leaves b2)
+//!                   b2
+//! ```
+//!
+//! Its signed value `ψ = arg((P[j2] − P[n]) / (P[j1] − P[n])) ∈ (−π, π]` changes sign only
+//! when the two lines become collinear; its *folded* value `min(|ψ|, π − |ψ|) ∈ [0, π/2]`
+//! is the distance from that alignment (π/2 best, 0 a dead point of the joint). For a
+//! four-bar this is the classical angle at the coupler–rocker joint `B`, between `B → A`
+//! and `B → O4` (law of cosines: `cos μ = (b² + c² − (a² + d² − 2ad cos θ)) / (2bc)`).
+//!
+//! ## Which joints are watched
+//!
+//! * Every joint between two moving links, once per loop of the mechanism it lies in
+//!   (a joint in two loops through a ternary link has two angles; equal ones are merged).
+//!   The loops are a minimum cycle basis of the link graph ([`loops`]), the independent
+//!   loops the paper's decomposition also uses.
+//! * Not the joints on the ground: a ground pivot joins a moving link to the frame, which
+//!   takes any force.
+//! * Reported but *not* counted ([`TransmissionJoint::on_input`]): the input joint and the
+//!   other joints of the input link. The actuator imposes that link's motion; its
+//!   alignment with the next link (a crank-rocker's crank and coupler in line) is a limit of
+//!   the *output*, not a dead point of the input, as in the classical transmission angle,
+//!   which is taken on the driven side.
+
+use super::model::Linkage;
+use crate::complex::{Complex, is_finite};
+
+/// A watched transmission angle: at `node`, between the line to `through.0` on
+/// `bodies.0` and the line to `through.1` on `bodies.1` (see the module documentation).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub struct TransmissionJoint {
+    /// The joint.
+    pub node: usize,
+    /// The two moving bodies it joins (`bodies.0 < bodies.1`).
+    pub bodies: (usize, usize),
+    /// The joint of each body that carries the loop's force to `node`.
+    pub through: (usize, usize),
+    /// The angle involves the input link (driven by the actuator): reported, but left out
+    /// of the smallest transmission angle and of q_T.
+    pub on_input: bool,
+}
+
+impl TransmissionJoint {
+    /// Signed angle `arg((P[through.1] − P[node]) / (P[through.0] − P[node]))` in `(−π, π]`
+    /// (0 when a line is degenerate).
+    pub fn signed_angle(&self, positions: &[Complex]) -> f64 {
+        signed_angle(
+            positions[self.node],
+            positions[self.through.0],
+            positions[self.through.1],
+        )
+    }
+
+    /// The folded angle `min(|ψ|, π − |ψ|) ∈ [0, π/2]`.
+    pub fn folded_angle(&self, positions: &[Complex]) -> f64 {
+        fold(self.signed_angle(positions))
+    }
+}
+
+/// `arg((b − o) / (a − o))`, the signed angle at `o` from `o → a` to `o → b`; 0 when a line
+/// is degenerate or not finite.
+pub fn signed_angle(o: Complex, a: Complex, b: Complex) -> f64 {
+    let (u, v) = (a - o, b - o);
+    if u.norm() == 0.0 || v.norm() == 0.0 || !is_finite(u) || !is_finite(v) {
+        return 0.0;
+    }
+    (v / u).arg()
+}
+
+/// The distance of a signed angle from alignment: `min(|ψ|, π − |ψ|) ∈ [0, π/2]`.
+pub fn fold(psi: f64) -> f64 {
+    let m = psi.abs();
+    m.min(std::f64::consts::PI - m)
+}
+
+/// How far a signed angle lies outside the admissible interval of the sizing's q_T
+/// (Fig. 8): `[δ, π − δ]` when the angle is positive at the reference (`reference_sign >
+/// 0`), `[−π + δ, −δ]` otherwise. Zero inside; a passage through alignment (a change of
+/// sign) is always outside by more than δ.
+pub fn outside_interval(psi: f64, reference_sign: f64, delta: f64) -> f64 {
+    let s = if reference_sign >= 0.0 { psi } else { -psi };
+    (delta - s).max(0.0) + (s - (std::f64::consts::PI - delta)).max(0.0)
+}
+
+/// The joints as edges of the link graph, like the position solver's equations: a node
+/// carried by bodies `b0 < b1 < …` joins `b0` to each other one. `(node, b0, bi)`.
+fn joint_edges(linkage: &Linkage) -> Vec<(usize, usize, usize)> {
+    let mut out = Vec::new();
+    for (n, bodies) in linkage.node_bodies().iter().enumerate() {
+        for &b in bodies.iter().skip(1) {
+            out.push((n, bodies[0], b));
+        }
+    }
+    out
+}
+
+/// The joint node between two bodies (the first in node order), if any.
+fn joint_between(edges: &[(usize, usize, usize)], a: usize, b: usize) -> Option<usize> {
+    edges
+        .iter()
+        .find(|&&(_, x, y)| (x, y) == (a, b) || (x, y) == (b, a))
+        .map(|e| e.0)
+}
+
+/// The independent loops of the linkage: a minimum cycle basis of its link graph (links as
+/// vertices, joints as edges), each loop as its links in order around it, starting from its
+/// smallest link and continuing to the smaller of its two neighbours. Horton's candidates
+/// (a shortest path from a link to each end of a joint) sorted by length, then by their edge
+/// set, then kept greedily when independent over GF(2), so ties are broken the same way
+/// every time. Empty for a tree or for more than 64 joints.
+pub fn loops(linkage: &Linkage) -> Vec<Vec<usize>> {
+    let edges = joint_edges(linkage);
+    let nb = linkage.bodies.len();
+    if edges.len() > 64 || nb == 0 {
+        return Vec::new();
+    }
+    let mut adjacency = vec![Vec::new(); nb];
+    for (e, &(_, a, b)) in edges.iter().enumerate() {
+        adjacency[a].push((b, e));
+        adjacency[b].push((a, e));
+    }
+    let mut candidates: Vec<u64> = Vec::new();
+    for root in 0..nb {
+        // Breadth-first tree: the edge set of the path from `root` to every link.
+        let mut path: Vec<Option<u64>> = vec![None; nb];
+        path[root] = Some(0);
+        let mut queue = std::collections::VecDeque::from([root]);
+        while let Some(v) = queue.pop_front() {
+            for &(w, e) in &adjacency[v] {
+                if path[w].is_none() {
+                    path[w] = Some(path[v].unwrap_or(0) | 1 << e);
+                    queue.push_back(w);
+                }
+            }
+        }
+        for (e, &(_, a, b)) in edges.iter().enumerate() {
+            if let (Some(pa), Some(pb)) = (path[a], path[b])
+                && pa & pb == 0
+                && (pa | pb) & (1 << e) == 0
+            {
+                candidates.push(pa | pb | 1 << e);
+            }
+        }
+    }
+    candidates.sort_by_key(|&m| (m.count_ones(), m));
+    candidates.dedup();
+    let components = linkage.bodies.len() - spanning_edges(nb, &edges);
+    let wanted = edges.len() + components - nb;
+    let mut basis: Vec<u64> = Vec::new();
+    let mut reduced: Vec<u64> = Vec::new();
+    for m in candidates {
+        if basis.len() == wanted {
+            break;
+        }
+        let mut r = m;
+        for &p in &reduced {
+            r = r.min(r ^ p);
+        }
+        if r != 0 {
+            reduced.push(r);
+            reduced.sort_unstable_by(|a, b| b.cmp(a));
+            basis.push(m);
+        }
+    }
+    basis.iter().map(|&m| cycle_order(&edges, m)).collect()
+}
+
+/// Number of edges of a spanning forest (union–find).
+fn spanning_edges(n: usize, edges: &[(usize, usize, usize)]) -> usize {
+    let mut parent: Vec<usize> = (0..n).collect();
+    fn find(p: &mut [usize], x: usize) -> usize {
+        let mut r = x;
+        while p[r] != r {
+            r = p[r];
+        }
+        p[x] = r;
+        r
+    }
+    let mut count = 0;
+    for &(_, a, b) in edges {
+        let (ra, rb) = (find(&mut parent, a), find(&mut parent, b));
+        if ra != rb {
+            parent[ra] = rb;
+            count += 1;
+        }
+    }
+    count
+}
+
+/// The links of a simple cycle (edge set `mask`) in order around it.
+fn cycle_order(edges: &[(usize, usize, usize)], mask: u64) -> Vec<usize> {
+    let used: Vec<(usize, usize)> = (0..edges.len())
+        .filter(|e| mask & (1 << e) != 0)
+        .map(|e| (edges[e].1, edges[e].2))
+        .collect();
+    let neighbours = |v: usize| -> Vec<usize> {
+        let mut n: Vec<usize> = used
+            .iter()
+            .filter_map(|&(a, b)| (a == v).then_some(b).or((b == v).then_some(a)))
+            .collect();
+        n.sort_unstable();
+        n
+    };
+    let start = used.iter().map(|&(a, b)| a.min(b)).min().unwrap_or(0);
+    let mut order = vec![start];
+    let mut prev = start;
+    let mut cur = neighbours(start).first().copied().unwrap_or(start);
+    while cur != start && order.len() <= used.len() {
+        order.push(cur);
+        let next = neighbours(cur).into_iter().find(|&w| w != prev);
+        prev = cur;
+        cur = next.unwrap_or(start);
+    }
+    order
+}
+
+/// Every watched transmission angle of a linkage, given its loops (each loop its links in
+/// order around it, as [`loops`] gives them); see the module documentation. Sorted by joint,
+/// then by the two force joints; no duplicates.
+pub fn transmission_joints(linkage: &Linkage, loops: &[Vec<usize>]) -> Vec<TransmissionJoint> {
+    let edges = joint_edges(linkage);
+    let inp = linkage.input;
+    let on_input_link = |b: usize| b == inp.body_b || (b == inp.body_a && b != linkage.ground);
+    let mut out = Vec::new();
+    for cycle in loops {
+        let k = cycle.len();
+        if k < 3 {
+            continue;
+        }
+        for i in 0..k {
+            let (prev, b1, b2, next) = (
+                cycle[(i + k - 1) % k],
+                cycle[i],
+                cycle[(i + 1) % k],
+                cycle[(i + 2) % k],
+            );
+            if b1 == linkage.ground || b2 == linkage.ground {
+                continue;
+            }
+            let (Some(n), Some(j1), Some(j2)) = (
+                joint_between(&edges, b1, b2),
+                joint_between(&edges, prev, b1),
+                joint_between(&edges, b2, next),
+            ) else {
+                continue;
+            };
+            let (bodies, through) = if b1 < b2 {
+                ((b1, b2), (j1, j2))
+            } else {
+                ((b2, b1), (j2, j1))
+            };
+            out.push(TransmissionJoint {
+                node: n,
+                bodies,
+                through,
+                on_input: n == inp.node || on_input_link(b1) || on_input_link(b2),
+            });
+        }
+    }
+    out.sort();
+    out.dedup();
+    out
+}
+
+/// The range of one watched angle along a motion, accumulated sample by sample.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TransmissionRange {
+    /// Which angle.
+    pub joint: TransmissionJoint,
+    /// Sign of the angle at the first sample (+1 or −1): the side q_T keeps it on.
+    pub reference_sign: f64,
+    /// Smallest and largest `reference_sign · ψ` over the samples.
+    pub oriented: (f64, f64),
+    /// Smallest folded angle and the input angle where it occurs.
+    pub worst: f64,
+    /// Input angle of `worst` (radians from the reference).
+    pub worst_at: f64,
+    /// `true` when the signed angle changed sign along the motion.
+    pub sign_change: bool,
+}
+
+impl TransmissionRange {
+    /// An empty range (no sample yet).
+    pub fn new(joint: TransmissionJoint) -> Self {
+        Self {
+            joint,
+            reference_sign: 0.0,
+            oriented: (f64::INFINITY, f64::NEG_INFINITY),
+            worst: f64::INFINITY,
+            worst_at: 0.0,
+            sign_change: false,
+        }
+    }
+
+    /// Takes one sample of the motion into account.
+    pub fn observe(&mut self, positions: &[Complex], input: f64) {
+        self.observe_angle(self.joint.signed_angle(positions), input);
+    }
+
+    /// Takes one sample's signed angle `psi` at input angle `input` into account.
+    pub fn observe_angle(&mut self, psi: f64, input: f64) {
+        if self.reference_sign == 0.0 {
+            self.reference_sign = if psi < 0.0 { -1.0 } else { 1.0 };
+        }
+        let s = self.reference_sign * psi;
+        if s < 0.0 {
+            self.sign_change = true;
+        }
+        self.oriented = (self.oriented.0.min(s), self.oriented.1.max(s));
+        let f = fold(psi);
+        if f < self.worst {
+            (self.worst, self.worst_at) = (f, input);
+        }
+    }
+
+    /// The largest distance of the angle outside the admissible interval `[δ, π − δ]` (on
+    /// the reference's side) over the samples: this angle's term of q_T.
+    pub fn outside(&self, delta: f64) -> f64 {
+        if self.oriented.0 > self.oriented.1 {
+            return 0.0;
+        }
+        outside_interval(self.oriented.0, 1.0, delta).max(outside_interval(
+            self.oriented.1,
+            1.0,
+            delta,
+        ))
+    }
+}
+
+/// The smallest folded angle over the ranges not on the input link: (index, angle, input).
+pub fn smallest(ranges: &[TransmissionRange]) -> Option<(usize, f64, f64)> {
+    ranges
+        .iter()
+        .enumerate()
+        .filter(|(_, r)| !r.joint.on_input && r.worst.is_finite())
+        .map(|(i, r)| (i, r.worst, r.worst_at))
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+}
