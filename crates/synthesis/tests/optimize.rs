@@ -437,3 +437,45 @@ fn compare_same_budget() {
         }
     }
 }
+
+/// An objective that, like the sizing, has a cheap lower bound (here the function itself)
+/// and an expensive exact part it skips above the cutoff: DE gives the bit-identical result
+/// with fewer exact evaluations.
+#[test]
+fn evaluate_below_changes_nothing_but_the_work() {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    struct Lazy<'a> {
+        f: &'a TestFunction,
+        exact: AtomicUsize,
+    }
+    impl Objective for Lazy<'_> {
+        fn bounds(&self) -> &[(f64, f64)] {
+            self.f.bounds()
+        }
+        fn evaluate(&self, x: &[f64]) -> f64 {
+            self.exact.fetch_add(1, Ordering::Relaxed);
+            self.f.evaluate(x)
+        }
+        fn evaluate_below(&self, x: &[f64], cutoff: f64) -> f64 {
+            let bound = self.f.evaluate(x) - 1e-3;
+            if bound > cutoff {
+                return bound;
+            }
+            self.evaluate(x)
+        }
+    }
+    for f in [TestFunction::rosenbrock(4), TestFunction::rastrigin(3)] {
+        let lazy = Lazy {
+            f: &f,
+            exact: AtomicUsize::new(0),
+        };
+        for seed in [1, 2] {
+            lazy.exact.store(0, Ordering::Relaxed);
+            let a = differential_evolution(&lazy, &DeSettings::with_seed(seed));
+            let b = differential_evolution(&f, &DeSettings::with_seed(seed));
+            assert_eq!(a, b);
+            let exact = lazy.exact.load(Ordering::Relaxed);
+            assert!(exact < a.evaluations / 2, "{exact} of {}", a.evaluations);
+        }
+    }
+}

@@ -12,7 +12,8 @@
 //! * **Bounds**: bounce-back (Price, Storn & Lampinen 2005): a component below `lower` becomes
 //!   `lower + U(0,1) (base_j − lower)`, above `upper` becomes `upper − U(0,1) (upper − base_j)`.
 //! * **Selection**: the trial replaces its target if `f(u) ≤ f(x_i)` (so the population drifts
-//!   across plateaus such as the "no solution" penalty). Generations are synchronous: all
+//!   across plateaus such as the "no solution" penalty); trials are evaluated with
+//!   [`Objective::evaluate_below`] and the target's value as cutoff. Generations are synchronous: all
 //!   trials of a generation are built from the population at its start.
 //!
 //! Defaults: `F = 0.5`, `CR = 0.9`, 10 individuals per variable, 120 generations, i.e. the
@@ -164,7 +165,8 @@ pub fn differential_evolution<O: Objective + ?Sized>(
                     x[j]
                 };
             }
-            let f = counter.eval(&trial);
+            // Only whether the trial beats its target matters: a cheaper value above it will do.
+            let f = counter.eval_below(&trial, key(fit[i]));
             if key(f) <= key(fit[i]) {
                 next[i].copy_from_slice(&trial);
                 next_fit[i] = f;

@@ -10,7 +10,12 @@
 //!   generations, crossover probability 0.5, mutation probability 0.01; §6.2);
 //! * [`differential_evolution`]: DE/rand/1/bin (or current-to-best/1/bin), a robust alternative;
 //! * [`random_search`]: uniform sampling, the baseline;
-//! * [`polish`]: a bounded Nelder–Mead to finish the best point of any of them.
+//! * [`polish`]: a bounded Nelder–Mead to finish the best point of any of them;
+//! * [`restarts`]: several independent runs of any of them on shares of one budget, each
+//!   finished by its own refinement (any objective: the sizing passes a motion-aware one).
+//!
+//! Optimisers know nothing of the sizing: an [`Objective`] is a box and a value, with an
+//! optional cheaper [`Objective::evaluate_below`] for selections that only compare.
 //!
 //! ## Determinism
 //! Every optimiser is **sequential** and draws all its randomness from one
@@ -38,12 +43,14 @@ pub mod de;
 pub mod ga;
 pub mod nelder_mead;
 pub mod random;
+pub mod restarts;
 pub mod test_functions;
 
 pub use de::{DeSettings, DeStrategy, differential_evolution};
 pub use ga::{GaSettings, genetic_algorithm};
 pub use nelder_mead::{PolishSettings, polish};
 pub use random::random_search;
+pub use restarts::{Restarts, restarts};
 
 use rand::rngs::ChaCha8Rng;
 use rand::{Rng, SeedableRng};
@@ -64,6 +71,17 @@ pub trait Objective: Sync {
     fn bounds(&self) -> &[(f64, f64)];
     /// The fitness of `x` (`x.len() == bounds().len()`, each component inside its bounds).
     fn evaluate(&self, x: &[f64]) -> f64;
+    /// The fitness of `x` when it is at most `cutoff`; otherwise any value above `cutoff`.
+    ///
+    /// An optimiser that only needs to know whether `x` beats `cutoff` (DE's selection
+    /// against its target) calls this, so that an objective with an expensive part (the
+    /// sizing's motion check) can skip it when a cheap lower bound already exceeds the
+    /// cutoff. The default evaluates fully. Since the value is exact whenever it is kept,
+    /// an optimiser gives the same result with either.
+    fn evaluate_below(&self, x: &[f64], cutoff: f64) -> f64 {
+        let _ = cutoff;
+        self.evaluate(x)
+    }
 }
 
 impl<T: Objective + ?Sized> Objective for &T {
@@ -72,6 +90,9 @@ impl<T: Objective + ?Sized> Objective for &T {
     }
     fn evaluate(&self, x: &[f64]) -> f64 {
         (**self).evaluate(x)
+    }
+    fn evaluate_below(&self, x: &[f64], cutoff: f64) -> f64 {
+        (**self).evaluate_below(x, cutoff)
     }
 }
 
@@ -169,8 +190,19 @@ impl<'a, O: Objective + ?Sized> Counter<'a, O> {
 
     /// Evaluate (the caller checks [`Self::exhausted`] first), record the best, return `f`.
     pub fn eval(&mut self, x: &[f64]) -> f64 {
+        self.eval_below(x, f64::INFINITY)
+    }
+
+    /// As [`Self::eval`] through [`Objective::evaluate_below`]: exact when `≤ cutoff`. A value
+    /// above the cutoff can only be a new best when the cutoff is above the best so far,
+    /// which the callers never ask.
+    pub fn eval_below(&mut self, x: &[f64], cutoff: f64) -> f64 {
         self.evaluations += 1;
-        let f = self.obj.evaluate(x);
+        let f = if cutoff == f64::INFINITY {
+            self.obj.evaluate(x)
+        } else {
+            self.obj.evaluate_below(x, cutoff)
+        };
         if better(f, self.best_f) || self.evaluations == 1 {
             self.best_f = f;
             self.best_x.clear();
