@@ -8,10 +8,10 @@ use std::path::PathBuf;
 use anyhow::{Context, anyhow, bail};
 use clap::Args;
 use linksyn_kinematics::Complex;
-use linksyn_kinematics::position::{BodyDef, InputJoint, Linkage};
-use linksyn_synthesis::motion::{MotionInput, analyse_input};
+use linksyn_kinematics::position::{BodyDef, InputJoint, Linkage, TransmissionJoint};
+use linksyn_synthesis::motion::{MotionInput, analyse_input, watched_of};
+use linksyn_synthesis::problem::SizingSettings;
 use linksyn_synthesis::results::{Alternative, Results, Solution};
-use linksyn_synthesis::sizing::fitness::TransmissionJoint;
 
 use crate::output::write_atomic;
 use crate::problem_input::load_problem;
@@ -69,9 +69,9 @@ pub fn find(
 
 /// The motion input of a solution, from the file's bodies, nodes, joints and SOCs.
 pub fn motion_input(
-    alt: &Alternative,
     sol: &Solution,
     polygon: Option<Vec<[f64; 2]>>,
+    delta: f64,
 ) -> anyhow::Result<MotionInput> {
     let index: HashMap<&str, usize> = sol
         .nodes
@@ -116,31 +116,43 @@ pub fn motion_input(
             )
         })?;
     let (a, b) = (body(input_joint.bodies[0])?, body(input_joint.bodies[1])?);
-    let input_link = &sol.bodies[b].nodes;
-    let mut watched = Vec::new();
-    for s in &alt.socs {
-        for w in s.nodes.windows(3) {
-            let is_joint = sol.joints.iter().any(|j| j.node == w[1]);
-            if is_joint && !input_link.contains(&w[1]) {
-                watched.push(TransmissionJoint {
-                    node: node(&w[1])?,
-                    a: node(&w[0])?,
-                    b: node(&w[2])?,
-                });
-            }
-        }
-    }
-    Ok(MotionInput {
-        linkage: Linkage {
-            bodies,
-            nodes: sol.nodes.len(),
-            ground,
-            input: InputJoint {
-                node: node(&sol.input.joint)?,
-                body_a: a,
-                body_b: b,
-            },
+    let linkage = Linkage {
+        bodies,
+        nodes: sol.nodes.len(),
+        ground,
+        input: InputJoint {
+            node: node(&sol.input.joint)?,
+            body_a: a,
+            body_b: b,
         },
+    };
+    // The file's watched angles when it lists them, otherwise the rule itself.
+    let watched = if sol.transmission_joints.is_empty() {
+        watched_of(&linkage)
+    } else {
+        sol.transmission_joints
+            .iter()
+            .map(|w| -> anyhow::Result<TransmissionJoint> {
+                let n = node(&w.joint)?;
+                let (t0, t1) = (node(&w.through[0])?, node(&w.through[1])?);
+                let on = |x: usize, y: usize| {
+                    linkage
+                        .bodies
+                        .iter()
+                        .position(|bd| bd.nodes.contains(&x) && bd.nodes.contains(&y))
+                        .ok_or_else(|| anyhow!("{} and {} share no body", w.joint, x))
+                };
+                Ok(TransmissionJoint {
+                    node: n,
+                    bodies: (on(n, t0)?, on(n, t1)?),
+                    through: (t0, t1),
+                    on_input: !w.counted,
+                })
+            })
+            .collect::<anyhow::Result<Vec<_>>>()?
+    };
+    Ok(MotionInput {
+        linkage,
         positions: sol
             .nodes
             .iter()
@@ -158,6 +170,7 @@ pub fn motion_input(
             .map(|d| d.to_radians())
             .collect(),
         watched,
+        delta,
         joints: sol
             .joints
             .iter()
@@ -170,11 +183,14 @@ pub fn motion_input(
 pub fn run(args: &SimulateArgs) -> anyhow::Result<()> {
     let results = read_results(&args.results)?;
     let (alt, sol) = find(&results, args.alternative, args.solution)?;
-    let polygon = match &args.problem {
-        Some(p) => load_problem(p)?.allowed_space,
-        None => None,
+    let (polygon, delta) = match &args.problem {
+        Some(p) => {
+            let problem = load_problem(p)?;
+            (problem.allowed_space, problem.sizing.delta)
+        }
+        None => (None, SizingSettings::default().delta),
     };
-    let input = motion_input(alt, sol, polygon)?;
+    let input = motion_input(sol, polygon, delta)?;
     let Some(f) = analyse_input(&input) else {
         bail!(
             "the position solver refused this linkage (it is not a one-DOF mechanism with a revolute input)"

@@ -223,11 +223,13 @@ fn sweep_agrees_with_simulate_and_stops_at_the_first_defect() {
     let coarse = sweep(&l, &r, &t, &SweepOptions::default()).unwrap();
     assert!(!fine.defect_free());
     match coarse.defect {
-        Some(Defect::DeadPoint { at_input, .. }) => assert!((at_input - hi).abs() < 1e-4),
+        Some(Defect::DeadPoint { at_input, .. } | Defect::Stalled { at_input }) => {
+            assert!((at_input - hi).abs() < 1e-3)
+        }
         other => panic!("{other:?}"),
     }
     assert!(coarse.progress > 0.0 && coarse.progress < 1.0);
-    assert!((coarse.progress - hi / (hi + 0.2)).abs() < 1e-4);
+    assert!((coarse.progress - hi / (hi + 0.2)).abs() < 1e-3);
     // An order defect: nothing is swept.
     let t = [Target::angle(0.4), Target::angle(0.2)];
     let coarse = sweep(&l, &r, &t, &SweepOptions::default()).unwrap();

@@ -14,7 +14,8 @@
 
 use linksyn_kinematics::Complex;
 use linksyn_kinematics::position::{
-    BodyDef, Defect, InputJoint, Linkage, MotionReport, SimOptions, Target, simulate,
+    BodyDef, Defect, InputJoint, Linkage, MotionReport, SimOptions, Target, TransmissionJoint,
+    loops, outside_interval, simulate, transmission_joints,
 };
 
 use crate::chain_solver::SizedMechanism;
@@ -22,7 +23,6 @@ use crate::nodes::{NodeKind, NodeModel};
 use crate::number_synthesis::Occurrence;
 use crate::problem::{Problem, outer_distance};
 use crate::results::Trajectories;
-use crate::sizing::fitness::TransmissionJoint;
 
 /// What the motion analysis found for one solution.
 #[derive(Clone, Debug, PartialEq)]
@@ -32,11 +32,14 @@ pub struct MotionFindings {
     pub input_angles: Vec<f64>,
     /// Defects in words (empty when none).
     pub defects: Vec<String>,
-    /// The smallest transmission angle along the motion, degrees: over the joints the
-    /// fitness watches (see `sizing::fitness`, q_T) and every sample, the angle ψ between
-    /// the two SOC vectors meeting at the joint, as its distance from alignment
-    /// min(|ψ|, 180° − |ψ|). `None` when no joint is watched.
+    /// The smallest transmission angle along the motion, degrees: over the watched angles
+    /// not on the input link ([`watched_of`]) and every sample, the folded angle
+    /// min(|ψ|, 180° − |ψ|). `None` when no angle is watched.
     pub min_transmission_deg: Option<f64>,
+    /// q_T along the motion (radians): per counted watched angle, the largest distance
+    /// outside its admissible interval over the samples and the precision positions,
+    /// summed (see `sizing::fitness`).
+    pub transmission_outside: f64,
     /// Where the smallest transmission angle occurs: the input angle (degrees from
     /// position 0) and the joint's node name index.
     pub min_transmission_at: Option<(f64, usize)>,
@@ -109,6 +112,13 @@ fn relative_input(m: &SizedMechanism, linkage: &Linkage) -> Vec<f64> {
         .collect()
 }
 
+/// The input angles turning on in the direction of the first step (the first of
+/// [`unwrappings`]).
+pub(crate) fn turning_on(rel: &[f64]) -> Vec<f64> {
+    let [monotone, _] = unwrappings(rel);
+    monotone
+}
+
 /// Both unwrappings: turning on in the first step's direction, and smallest turns.
 fn unwrappings(rel: &[f64]) -> [Vec<f64>; 2] {
     let tau = std::f64::consts::TAU;
@@ -135,6 +145,10 @@ fn describe(d: &Defect) -> String {
                 between.0,
                 at_input.to_degrees()
             ),
+            linksyn_kinematics::position::BranchReason::Fold => format!(
+                "branch defect: positions {} and {} lie on opposite sides of a singularity",
+                between.0, between.1
+            ),
             linksyn_kinematics::position::BranchReason::ModeChange { error } => format!(
                 "branch defect: at the input angle of position {} the mechanism is in another assembly (off by {:.3e}) than synthesized; reached from position {}",
                 between.1, error, between.0
@@ -158,25 +172,55 @@ fn describe(d: &Defect) -> String {
     }
 }
 
-/// The smallest distance from alignment of the watched angles over the samples, degrees,
+/// The transmission angles a mechanism's motion watches: those of
+/// `linksyn_kinematics::position::transmission` over the minimum cycle basis of its links.
+pub fn watched_of(linkage: &Linkage) -> Vec<TransmissionJoint> {
+    transmission_joints(linkage, &loops(linkage))
+}
+
+/// The smallest folded angle of the counted watched angles over the samples, degrees,
 /// with where it occurs (input angle in degrees, joint node).
 fn min_transmission(
     report: &MotionReport,
     watched: &[TransmissionJoint],
 ) -> Option<(f64, f64, usize)> {
-    let pi = std::f64::consts::PI;
     watched
         .iter()
+        .filter(|t| !t.on_input)
         .flat_map(|t| {
-            report.samples.iter().map(move |s| {
-                let (o, a, b) = (s.nodes[t.node], s.nodes[t.a], s.nodes[t.b]);
-                let psi = ((a - o) / (b - o)).arg().abs();
-                (psi.min(pi - psi), s.input, t.node)
-            })
+            report
+                .samples
+                .iter()
+                .map(move |s| (t.folded_angle(&s.nodes), s.input, t.node))
         })
         .filter(|x| x.0.is_finite())
         .min_by(|x, y| x.0.total_cmp(&y.0))
         .map(|(m, at, node)| (m.to_degrees(), at.to_degrees(), node))
+}
+
+/// q_T along the motion: per counted watched angle, the largest distance outside its
+/// admissible interval over the samples and the precision positions `positions[node][j]`.
+fn transmission_outside(
+    report: &MotionReport,
+    watched: &[TransmissionJoint],
+    positions: &[Vec<Complex>],
+    delta: f64,
+) -> f64 {
+    watched
+        .iter()
+        .filter(|t| !t.on_input)
+        .map(|t| {
+            let at = |j: usize| -> Vec<Complex> { positions.iter().map(|p| p[j]).collect() };
+            let sign = t.signed_angle(&at(0));
+            let along = report
+                .samples
+                .iter()
+                .map(|s| outside_interval(t.signed_angle(&s.nodes), sign, delta));
+            let at_positions = (0..positions.first().map_or(0, Vec::len))
+                .map(|j| outside_interval(t.signed_angle(&at(j)), sign, delta));
+            along.chain(at_positions).fold(0.0, f64::max)
+        })
+        .sum()
 }
 
 /// A mechanism ready for the motion analysis, independent of where it comes from (the
@@ -189,8 +233,10 @@ pub struct MotionInput {
     pub positions: Vec<Vec<Complex>>,
     /// Input rotation (second body relative to the first) at each position, any turn.
     pub input_rotation: Vec<f64>,
-    /// Joints whose transmission angle is watched.
+    /// Transmission angles watched ([`watched_of`]).
     pub watched: Vec<TransmissionJoint>,
+    /// δ of q_T, radians.
+    pub delta: f64,
     /// Joint nodes (for the continuous space violation).
     pub joints: Vec<usize>,
     /// The allowed space, if any.
@@ -211,6 +257,7 @@ pub fn input_of(
         linkage,
         positions: m.positions.clone(),
         watched: watched.to_vec(),
+        delta: problem.sizing.delta,
         joints: (0..model.nodes.len())
             .filter(|&k| matches!(model.nodes[k].kind, NodeKind::Joint { .. }))
             .collect(),
@@ -283,11 +330,13 @@ pub fn analyse_input(input: &MotionInput) -> Option<MotionFindings> {
             .collect(),
     };
     let worst = min_transmission(&report, &input.watched);
+    let transmission = transmission_outside(&report, &input.watched, &input.positions, input.delta);
     Some(MotionFindings {
         input_angles: angles,
         defects: report.defects.iter().map(describe).collect(),
         min_transmission_deg: worst.map(|w| w.0),
         min_transmission_at: worst.map(|w| (w.1, w.2)),
+        transmission_outside: transmission,
         space_violation_continuous: space,
         trajectories,
     })

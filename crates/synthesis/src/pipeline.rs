@@ -13,11 +13,11 @@ use crate::motion::{MotionFindings, input_joint};
 use crate::nodes::{NodeKind, NodeModel};
 use crate::number_synthesis::{Occurrence, SearchSettings, search};
 use crate::problem::{BodyRole, Problem};
-use crate::results::TransmissionAt;
 use crate::results::{
     Alternative, BodyOut, InputOut, JointOut, NodeOut, Results, SCHEMA, SocSummary, Solution,
     Violations,
 };
+use crate::results::{TransmissionAt, WatchedOut};
 use crate::sizing::{AlternativeSizing, SizedSolution, size_alternative};
 use linksyn_topology::atlas::AtlasError;
 
@@ -91,6 +91,9 @@ pub fn process(problem: &Problem, occurrence: &Occurrence, seed: u64) -> Alterna
         .into_iter()
         .map(|v| v.name)
         .collect();
+    let watched = crate::motion::linkage(problem, occurrence, &model)
+        .map(|l| crate::motion::watched_of(&l))
+        .unwrap_or_default();
     // Sizing ranks defect-free solutions first: a defective one never ranks above them.
     alt.solutions = sizing
         .solutions
@@ -98,6 +101,17 @@ pub fn process(problem: &Problem, occurrence: &Occurrence, seed: u64) -> Alterna
         .enumerate()
         .map(|(r, s)| {
             let mut out = solution_out(problem, occurrence, &model, s, r + 1, &names);
+            out.transmission_joints = watched
+                .iter()
+                .map(|t| WatchedOut {
+                    joint: out.nodes[t.node].name.clone(),
+                    through: [
+                        out.nodes[t.through.0].name.clone(),
+                        out.nodes[t.through.1].name.clone(),
+                    ],
+                    counted: !t.on_input,
+                })
+                .collect();
             apply_motion(&mut out, s.motion.clone());
             out
         })
@@ -227,6 +241,7 @@ pub fn solution_out(
         defects: Vec::new(),
         min_transmission_deg: None,
         min_transmission_at: None,
+        transmission_joints: Vec::new(),
         space_violation_continuous: None,
         trajectories: None,
     }
@@ -262,15 +277,17 @@ fn input_out(
     }
 }
 
-/// Orders alternatives as the contract asks, best solutions first: sized ones with a
-/// defect-free best solution by its fitness, then sized ones whose solutions all have
-/// defects, then the others by id.
-pub fn rank_alternatives(alts: &mut [Alternative]) {
+/// Orders alternatives as the contract asks, best solutions first: sized ones by their
+/// best solution, defect-free first, among those the ones whose smallest transmission
+/// angle along the motion is at least δ (`delta_deg`), then by fitness; then the others by
+/// id.
+pub fn rank_alternatives(alts: &mut [Alternative], delta_deg: f64) {
     alts.sort_by(|a, b| {
         let key = |x: &Alternative| {
-            x.solutions
-                .first()
-                .map(|s| (!s.defects.is_empty(), s.fitness))
+            x.solutions.first().map(|s| {
+                let below = s.min_transmission_deg.is_some_and(|t| t < delta_deg);
+                ((!s.defects.is_empty(), below), s.fitness)
+            })
         };
         match (key(a), key(b)) {
             (Some(fa), Some(fb)) => {
@@ -292,7 +309,7 @@ pub fn results(
     seed: u64,
     complete: bool,
 ) -> Results {
-    rank_alternatives(&mut alternatives);
+    rank_alternatives(&mut alternatives, problem.sizing.delta.to_degrees());
     Results {
         schema: SCHEMA.into(),
         problem: problem.name.clone(),

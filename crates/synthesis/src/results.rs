@@ -137,6 +137,12 @@ pub struct Solution {
     /// input angle (degrees from position 0).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub min_transmission_at: Option<TransmissionAt>,
+    /// *Extension*: the watched transmission angles (the definition of q_T and of
+    /// `min_transmission_deg`): at `joint`, between the lines to the two joints `through`
+    /// that carry the loop's force on each of its links; `counted` is false for the angles
+    /// of the input link, reported but not constrained.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub transmission_joints: Vec<WatchedOut>,
     /// *Extension*: the largest outer distance of any joint to the allowed space along the
     /// whole motion (not only at the precision positions).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -188,6 +194,17 @@ pub struct InputOut {
     /// Rotation of the second body relative to the first, degrees, from position 0,
     /// unwrapped along the motion.
     pub angles_deg: Vec<f64>,
+}
+
+/// *Extension*: a watched transmission angle (see [`Solution::transmission_joints`]).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct WatchedOut {
+    /// The joint's node name.
+    pub joint: String,
+    /// The node names of the joints carrying the loop's force on its two links.
+    pub through: [String; 2],
+    /// Counted in q_T and in the smallest transmission angle (not on the input link).
+    pub counted: bool,
 }
 
 /// *Extension*: where along the motion a transmission angle is smallest.

@@ -554,7 +554,7 @@ fn five_position_four_bar_finds_the_v1_pivots() {
 #[test]
 fn degenerate_individuals_give_no_solution_never_nan() {
     use linksyn_synthesis::optimize::Objective;
-    use linksyn_synthesis::sizing::{FitnessModel, SizingObjective};
+    use linksyn_synthesis::sizing::{FitnessModel, MotionCheck, SizingObjective};
     let p = load("flap-tab.toml");
     let eq5: Vec<(u32, u32)> = EQ5.to_vec();
     let o = occurrences(&p)
@@ -565,8 +565,11 @@ fn degenerate_individuals_give_no_solution_never_nan() {
     let vars = variables_of(&p, &d);
     let solver = ChainSolver::new(&p, &o, &d);
     let model = NodeModel::new(&p, &o);
-    let fitness = FitnessModel::new(&p, &model, &d);
-    let objective = SizingObjective::new(&p, &solver, &fitness, vec![0; d.socs.len()]);
+    let linkage = linksyn_synthesis::motion::linkage(&p, &o, &model).unwrap();
+    let check = MotionCheck::new(linkage, p.sizing.delta);
+    let fitness = FitnessModel::new(&p, &model, check.watched());
+    let objective =
+        SizingObjective::new(&p, &solver, &fitness, Some(&check), vec![0; d.socs.len()]);
     let n1 = [20.0481, 2.5553];
     let mut cases: Vec<Vec<f64>> = vec![
         vec![0.0; vars.len()],

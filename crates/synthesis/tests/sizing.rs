@@ -36,6 +36,17 @@ fn decomposable(p: &Problem) -> Vec<(Occurrence, Decomposition)> {
     .collect()
 }
 
+/// The watched transmission angles of an occurrence's mechanism.
+fn watched(
+    p: &Problem,
+    o: &Occurrence,
+    model: &NodeModel,
+) -> Vec<linksyn_kinematics::position::TransmissionJoint> {
+    linksyn_synthesis::motion::linkage(p, o, model)
+        .map(|l| linksyn_synthesis::motion::watched_of(&l))
+        .unwrap_or_default()
+}
+
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
     v[v.len() / 2]
@@ -49,8 +60,8 @@ fn ga_improves_on_random_sampling_of_the_same_budget() {
     for (o, d) in decomposable(&p).iter().take(4) {
         let solver = ChainSolver::new(&p, o, d);
         let model = NodeModel::new(&p, o);
-        let fitness = FitnessModel::new(&p, &model, d);
-        let obj = SizingObjective::new(&p, &solver, &fitness, vec![0; d.socs.len()]);
+        let fitness = FitnessModel::new(&p, &model, &watched(&p, o, &model));
+        let obj = SizingObjective::new(&p, &solver, &fitness, None, vec![0; d.socs.len()]);
         let (mut ga, mut rs) = (Vec::new(), Vec::new());
         for seed in 1..=3 {
             let settings = ga_settings(&p, seed);
@@ -96,8 +107,8 @@ fn default_sizing_is_no_worse_than_ten_times_random_search() {
             .fold(f64::INFINITY, f64::min);
         let solver = ChainSolver::new(&p, &o, &d);
         let model = NodeModel::new(&p, &o);
-        let fitness = FitnessModel::new(&p, &model, &d);
-        let obj = SizingObjective::new(&p, &solver, &fitness, vec![0; d.socs.len()]);
+        let fitness = FitnessModel::new(&p, &model, &watched(&p, &o, &model));
+        let obj = SizingObjective::new(&p, &solver, &fitness, None, vec![0; d.socs.len()]);
         let budget = same_budget(&obj, &ga_settings(&p, 0));
         let random = random_search(&obj, 10 * budget, derive_seed(99, o.id, 0)).f;
         assert!(
@@ -121,8 +132,8 @@ fn optimiser_comparison() {
     for (o, d) in decomposable(&p) {
         let solver = ChainSolver::new(&p, &o, &d);
         let model = NodeModel::new(&p, &o);
-        let fitness = FitnessModel::new(&p, &model, &d);
-        let obj = SizingObjective::new(&p, &solver, &fitness, vec![0; d.socs.len()]);
+        let fitness = FitnessModel::new(&p, &model, &watched(&p, &o, &model));
+        let obj = SizingObjective::new(&p, &solver, &fitness, None, vec![0; d.socs.len()]);
         for seed in 1..=5u64 {
             let settings = ga_settings(&p, seed);
             let budget = same_budget(&obj, &settings);

@@ -112,6 +112,10 @@ pub enum BranchReason {
         /// Largest distance between an expected node and where it is.
         error: f64,
     },
+    /// The expected configurations of the two positions lie on opposite sides of a
+    /// singularity: `det J` has opposite signs there, and the continuation never changes
+    /// it (found by [`super::sweep`] without driving).
+    Fold,
 }
 
 /// A defect of the motion through the precision positions.
@@ -495,6 +499,7 @@ pub(crate) fn walk(
         error: None,
         matches: None,
     });
+    let mut previous: Option<Configuration> = None;
     let mut last_good = 0;
     let mut progress = None;
     'segments: for j in 1..angles.len() {
@@ -507,10 +512,10 @@ pub(crate) fn walk(
             } else {
                 a + (b - a) * k as f64 / n as f64
             };
-            match solver.drive(&cur, to) {
+            match solver.drive_from(&cur, previous.as_ref(), to) {
                 Ok(next) => {
                     travelled += (next.input - cur.input).abs();
-                    cur = next;
+                    previous = Some(std::mem::replace(&mut cur, next));
                     let p = record(&cur, (k == n).then_some(j));
                     if k < n {
                         continue;

@@ -296,7 +296,21 @@ impl PositionSolver {
     /// Continuation from `from` to input `to`: steps of at most `to − from.input`, halved on
     /// failure (see the module documentation), so the assembly mode of `from` is followed.
     pub fn drive(&self, from: &Configuration, to: f64) -> Result<Configuration, DriveStop> {
+        self.drive_from(from, None, to)
+    }
+
+    /// As [`Self::drive`], with the configuration reached before `from` (if any): Newton
+    /// then starts each step from the secant extrapolation through the last two
+    /// configurations rather than from the last one, which saves iterations (the guards
+    /// against jumps and fold crossings are the same, so the branch followed is too).
+    pub fn drive_from(
+        &self,
+        from: &Configuration,
+        previous: Option<&Configuration>,
+        to: f64,
+    ) -> Result<Configuration, DriveStop> {
         let mut cur = from.clone();
+        let mut prev = previous.cloned();
         let mut cur_sign = self.det_sign(&cur);
         let mut h = to - cur.input;
         while cur.input != to {
@@ -305,9 +319,10 @@ impl PositionSolver {
                 h = remaining;
             }
             let trial = if h == remaining { to } else { cur.input + h };
-            match self.guarded_step(&cur, cur_sign, trial) {
+            let guess = prev.as_ref().and_then(|p| self.secant(p, &cur, trial));
+            match self.guarded_step(&cur, cur_sign, trial, guess) {
                 Ok((next, sign)) => {
-                    cur = next;
+                    prev = Some(std::mem::replace(&mut cur, next));
                     if sign != 0.0 {
                         cur_sign = sign;
                     }
@@ -335,13 +350,29 @@ impl PositionSolver {
         Ok(cur)
     }
 
+    /// The unknowns extrapolated linearly through `prev` and `cur` to input `to` (`None`
+    /// when the two share their input).
+    fn secant(&self, prev: &Configuration, cur: &Configuration, to: f64) -> Option<Vec<f64>> {
+        let span = cur.input - prev.input;
+        if span == 0.0 || !span.is_finite() {
+            return None;
+        }
+        let t = (to - cur.input) / span;
+        let (a, b) = (self.to_q(prev), self.to_q(cur));
+        Some(b.iter().zip(&a).map(|(y, x)| y + t * (y - x)).collect())
+    }
+
     fn guarded_step(
         &self,
         cur: &Configuration,
         cur_sign: f64,
         input: f64,
+        guess: Option<Vec<f64>>,
     ) -> Result<(Configuration, f64), StepFailure> {
-        let next = self.solve_at(cur, input)?;
+        let (next, newton_sign) = match self.method {
+            Method::ClosedForm => (self.closed_form(cur, input)?, 0.0),
+            _ => self.newton_from(guess.unwrap_or_else(|| self.to_q(cur)), input)?,
+        };
         if next
             .poses
             .iter()
@@ -359,11 +390,53 @@ impl PositionSolver {
         if moved > self.options.max_node_move * self.scale {
             return Err(StepFailure::Jump);
         }
-        let sign = self.det_sign(&next);
+        let sign = if newton_sign != 0.0 {
+            newton_sign
+        } else {
+            self.det_sign(&next)
+        };
         if sign != 0.0 && cur_sign != 0.0 && sign != cur_sign {
             return Err(StepFailure::FoldCrossed);
         }
         Ok((next, sign))
+    }
+
+    /// The configuration that places every node at `positions` (one per node; each moving
+    /// body's pose from its first two nodes at distinct reference positions), `None` when a
+    /// body has no such pair.
+    pub fn configuration_of(&self, positions: &[Complex], input: f64) -> Option<Configuration> {
+        let poses = self
+            .linkage
+            .bodies
+            .iter()
+            .enumerate()
+            .map(|(b, body)| {
+                if b == self.linkage.ground {
+                    return Some(Pose::IDENTITY);
+                }
+                let n0 = body.nodes[0];
+                let n1 = *body
+                    .nodes
+                    .iter()
+                    .find(|&&n| (self.reference[n] - self.reference[n0]).norm() > 0.0)?;
+                let phi = ((positions[n1] - positions[n0])
+                    / (self.reference[n1] - self.reference[n0]))
+                    .arg();
+                let t = positions[n0] - cis(phi) * self.reference[n0];
+                Some(Pose {
+                    x: t.re,
+                    y: t.im,
+                    phi,
+                })
+            })
+            .collect::<Option<Vec<Pose>>>()?;
+        Some(Configuration { input, poses })
+    }
+
+    /// The sign of `det J` at a configuration (0 when a pivot vanishes): the continuation
+    /// keeps it, so configurations with opposite signs are on different branches.
+    pub fn det_sign_at(&self, cfg: &Configuration) -> f64 {
+        self.det_sign(cfg)
     }
 
     fn det_sign(&self, cfg: &Configuration) -> f64 {
@@ -467,8 +540,20 @@ impl PositionSolver {
     }
 
     fn newton(&self, from: &Configuration, input: f64) -> Result<Configuration, StepFailure> {
-        let mut q = self.to_q(from);
+        self.newton_from(self.to_q(from), input).map(|(c, _)| c)
+    }
+
+    /// Newton from the unknowns `q`; with the configuration, the sign of `det J` of the last
+    /// factorisation (taken at the last iterate before convergence, a residual of the
+    /// tolerance's order away, so its sign is the solution's unless the Jacobian there is
+    /// singular to that order), 0 when none was needed.
+    fn newton_from(
+        &self,
+        mut q: Vec<f64>,
+        input: f64,
+    ) -> Result<(Configuration, f64), StepFailure> {
         let tol = self.options.residual * self.scale;
+        let mut sign = 0.0;
         for _ in 0..=self.options.max_iterations {
             let f = self.f(&q, input);
             let fmax = f.iter().fold(0.0, |m: f64, x| m.max(x.abs()));
@@ -476,9 +561,10 @@ impl PositionSolver {
                 return Err(StepFailure::NoConvergence);
             }
             if fmax <= tol {
-                return Ok(self.config_of(&q, input));
+                return Ok((self.config_of(&q, input), sign));
             }
             let lu = lu(&self.jac(&q));
+            sign = lu.det_sign;
             let rhs: Vec<f64> = f.iter().map(|x| -x).collect();
             let Some(mut dx) = lu.solve(&rhs, 1e-14) else {
                 return Err(StepFailure::Singular);

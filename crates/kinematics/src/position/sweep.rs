@@ -7,9 +7,15 @@
 //!
 //! The targets' expected nodes are trusted to be a rigid placement of the bodies (a sizing
 //! builds them so); [`super::simulate`] checks that ([`Defect::NotAssembled`]).
+//!
+//! Before driving, when every target gives every node, the sweep compares the sign of
+//! `det J` at the expected configurations: the continuation never changes it (a step that
+//! would is refused), so a change between positions `j − 1` and `j` proves a branch defect
+//! there ([`BranchReason::Fold`]) at the cost of one factorisation per position; the
+//! progress reported is then the travel up to position `j − 1`.
 
 use super::model::Linkage;
-use super::motion::{Defect, Target, check_request, input_angles, walk, watched};
+use super::motion::{BranchReason, Defect, Target, check_request, input_angles, walk, watched};
 use super::solver::{PositionSolver, SolverOptions};
 use super::transmission::{TransmissionRange, smallest};
 use crate::complex::Complex;
@@ -24,7 +30,10 @@ pub struct SweepOptions {
     pub step: f64,
     /// Matching tolerance of the expected nodes, relative to `L` (default `1e-6`).
     pub match_tol: f64,
-    /// Position-solver options.
+    /// Position-solver options (default: those of the solver, but the continuation gives up
+    /// at steps below `1e-3` rad, Newton after 8 iterations and at residuals of `1e-10 · L`: a search needs to know
+    /// that the motion stops, not where to ten digits, and locating a dead point to `1e-10`
+    /// rad costs most of a sweep).
     pub solver: SolverOptions,
     /// Loops of the watched transmission angles (`None`: the minimum cycle basis).
     pub loops: Option<Vec<Vec<usize>>>,
@@ -35,7 +44,12 @@ impl Default for SweepOptions {
         Self {
             step: 6f64.to_radians(),
             match_tol: 1e-6,
-            solver: SolverOptions::default(),
+            solver: SolverOptions {
+                min_step: 1e-3,
+                max_iterations: 8,
+                residual: 1e-10,
+                ..SolverOptions::default()
+            },
             loops: None,
         }
     }
@@ -44,7 +58,9 @@ impl Default for SweepOptions {
 /// What [`sweep`] found.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SweepReport {
-    /// The first defect, where the sweep stopped (`None`: defect-free).
+    /// The first defect, where the sweep stopped (`None`: defect-free). With the coarse
+    /// default solver options a dead point may be reported as [`Defect::Stalled`] (the
+    /// continuation stops before the Jacobian's conditioning falls below the threshold).
     pub defect: Option<Defect>,
     /// Fraction of the whole input travel covered before the first defect (1 when
     /// defect-free, 0 for an order defect).
@@ -102,6 +118,16 @@ pub fn sweep(
             transmission,
         });
     }
+    if let Some((j, progress)) = fold_between(&solver, linkage, reference, targets, &angles) {
+        return Ok(SweepReport {
+            defect: Some(Defect::Branch {
+                between: (j - 1, j),
+                reason: BranchReason::Fold,
+            }),
+            progress,
+            transmission,
+        });
+    }
     let tol = options.match_tol * solver.scale();
     let walked = walk(
         &solver,
@@ -123,4 +149,35 @@ pub fn sweep(
         progress: walked.progress,
         transmission,
     })
+}
+
+/// The first position `j` whose expected configuration has the opposite `det J` sign of
+/// position `j − 1`, with the fraction of the travel up to `j − 1` (`None` when the signs
+/// agree or the targets do not give every node).
+fn fold_between(
+    solver: &PositionSolver,
+    linkage: &Linkage,
+    reference: &[Complex],
+    targets: &[Target],
+    angles: &[f64],
+) -> Option<(usize, f64)> {
+    let total: f64 = angles.windows(2).map(|w| (w[1] - w[0]).abs()).sum();
+    let mut last = solver.det_sign_at(&solver.reference_configuration());
+    let mut travelled = 0.0;
+    for (k, t) in targets.iter().enumerate() {
+        if t.expected.len() != linkage.nodes {
+            return None;
+        }
+        let mut positions = reference.to_vec();
+        for &(n, z) in &t.expected {
+            positions[n] = z;
+        }
+        let sign = solver.det_sign_at(&solver.configuration_of(&positions, t.input)?);
+        if sign != 0.0 && last != 0.0 && sign != last {
+            return Some((k + 1, travelled / total.max(f64::MIN_POSITIVE)));
+        }
+        travelled += (angles[k + 1] - angles[k]).abs();
+        last = sign;
+    }
+    None
 }

@@ -218,6 +218,9 @@ pub struct SizingSettings {
     /// At most this many combinations of solution branches are sized per alternative
     /// (`None`: all).
     pub max_combinations: Option<usize>,
+    /// Independent optimiser runs per branch combination, sharing its budget
+    /// (`optimize::restarts`); 1.
+    pub restarts: usize,
 }
 
 /// The optimiser of the sizing stage.
@@ -244,6 +247,7 @@ impl Default for SizingSettings {
             rotation_bounds: [-std::f64::consts::PI, std::f64::consts::PI],
             variable_bounds: Vec::new(),
             max_combinations: None,
+            restarts: 1,
         }
     }
 }

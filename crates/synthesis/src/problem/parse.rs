@@ -55,6 +55,7 @@ const SIZING_FIELDS: &[&str] = &[
     "rotation_bounds_deg",
     "bounds",
     "max_combinations",
+    "restarts",
 ];
 const OPTIMIZERS: &[&str] = &["ga", "de"];
 
@@ -581,6 +582,9 @@ fn read_sizing(t: &TableView<'_, '_>) -> Result<SizingSettings, ProblemError> {
     }
     if let Some(f) = t.get("max_combinations") {
         s.max_combinations = Some(f.count(1)?);
+    }
+    if let Some(f) = t.get("restarts") {
+        s.restarts = f.count(1)?;
     }
     Ok(s)
 }

@@ -14,25 +14,22 @@
 //!   shortfall below L_min (the results contract's definition).
 //! * **q_A**: the largest outer distance of any joint to the allowed polygon over the
 //!   precision positions (guided points are the task, not the mechanism, and are left out).
-//! * **q_T** (Fig. 8): the significant dimensions of two links at a joint are the two SOC
-//!   vectors that meet there: every joint inside a SOC of the decomposition (not at its
-//!   ends) joins the segment of the link before it and the segment of the link after it,
-//!   as a dyad's moving joint joins its two links. The angle ψ between those two vectors
-//!   must keep the sign it has at the reference position and stay at least δ from 0 and
-//!   from π: the admissible interval is [δ, π − δ] when ψ⁰ > 0 and [−π + δ, −δ] otherwise.
-//!   q_T sums, over those joints and the precision positions, the distance of ψ outside
-//!   the interval (radians). Joints at SOC ends (ground pivots, the input joint, guided
-//!   points) have no such pair of vectors and are not watched; neither are the joints of
-//!   the input link (the actuator), whose alignment with its neighbour is no dead point
-//!   while it drives (a crank passes through it), as in the classical transmission angle,
-//!   taken on the driven side. δ = 15° by default
-//!   (`delta_deg`). Taking the SOC vectors, rather than an arbitrary pair of a ternary
-//!   link's joints, makes the definition independent of node numbering.
+//! * **q_T** (Fig. 8): the watched transmission angles are those of
+//!   `linksyn_kinematics::position::transmission` (at every joint between two moving links,
+//!   once per loop, between the lines to the joints that carry the loop's force on each
+//!   link; not counted on the input link). Each signed angle ψ must keep the sign it has at
+//!   the reference position and stay at least δ from 0 and from π: the admissible interval
+//!   is [δ, π − δ] when ψ⁰ > 0 and [−π + δ, −δ] otherwise. q_T sums, over the watched
+//!   angles, the largest distance of ψ outside the interval (radians). Here, at the
+//!   precision positions ([`FitnessModel::evaluate`]); the search and the reported
+//!   solutions take the largest along the whole motion instead
+//!   ([`super::motion_search`], [`crate::motion`]), of which this is a lower bound.
+//!   δ = 15° by default (`delta_deg`).
 
 use linksyn_kinematics::Complex;
+use linksyn_kinematics::position::{TransmissionJoint, outside_interval, signed_angle};
 
 use crate::chain_solver::SizedMechanism;
-use crate::decomposition::Decomposition;
 use crate::nodes::{NodeKind, NodeModel};
 use crate::problem::{Problem, outer_distance};
 use crate::results::Violations;
@@ -46,18 +43,6 @@ pub struct Evaluation {
     pub size: f64,
     /// q_L, q_T, q_A.
     pub violations: Violations,
-}
-
-/// A joint whose transmission angle is watched: the joint node and the nodes before and
-/// after it in its SOC (the ends of the two significant dimensions).
-#[derive(Clone, Debug, PartialEq)]
-pub struct TransmissionJoint {
-    /// The joint node.
-    pub node: usize,
-    /// Reference node on the first body.
-    pub a: usize,
-    /// Reference node on the second body.
-    pub b: usize,
 }
 
 /// Everything needed to evaluate mechanisms of one topology.
@@ -82,32 +67,18 @@ pub struct FitnessModel {
 }
 
 impl FitnessModel {
-    /// The model for an occurrence of a problem.
-    pub fn new(problem: &Problem, model: &NodeModel, decomposition: &Decomposition) -> Self {
+    /// The model for an occurrence of a problem, with its watched transmission angles.
+    pub fn new(problem: &Problem, model: &NodeModel, watched: &[TransmissionJoint]) -> Self {
         let c_h = problem.characteristic_length();
         let lambda_max = problem.sizing.lambda_max;
         let ground = problem.ground().id;
         let bodies: Vec<Vec<usize>> = model.bodies.iter().map(|(_, n)| n.clone()).collect();
         let is_joint = |i: usize| matches!(model.nodes[i].kind, NodeKind::Joint { .. });
-        let driven = crate::motion::input_node(problem, model).map(|(_, _, b)| b);
-        let on_input_link = |i: usize| driven.is_some_and(|b| model.nodes[i].is_on(b));
-        let transmission = decomposition
-            .socs
-            .iter()
-            .flat_map(|s| {
-                s.nodes.windows(3).map(|w| TransmissionJoint {
-                    node: w[1],
-                    a: w[0],
-                    b: w[2],
-                })
-            })
-            .filter(|t| is_joint(t.node) && !on_input_link(t.node))
-            .collect();
         FitnessModel {
             is_ground: model.bodies.iter().map(|(id, _)| *id == ground).collect(),
             joints: (0..model.nodes.len()).filter(|&i| is_joint(i)).collect(),
             bodies,
-            transmission,
+            transmission: watched.to_vec(),
             polygon: problem.allowed_space.clone(),
             l_min: c_h / 10.0,
             lambdas: [lambda_max / (2.0 * c_h), lambda_max / 2.0, lambda_max / c_h],
@@ -132,16 +103,12 @@ impl FitnessModel {
             transmission: self.transmission_term(m, |_| true),
             space: self.space_term(m, |_| true),
         };
-        let [ll, lt, la] = self.lambdas;
-        let fitness = size
-            + ll * violations.min_length
-            + lt * violations.transmission
-            + la * violations.space;
-        Evaluation {
-            fitness,
+        let e = Evaluation {
+            fitness: 0.0,
             size,
             violations,
-        }
+        };
+        self.with_transmission(e, violations.transmission)
     }
 
     /// q_L over the node pairs for which `keep(node)` holds for both nodes.
@@ -175,39 +142,44 @@ impl FitnessModel {
             .fold(0.0, f64::max)
     }
 
-    /// q_T over the watched joints whose three nodes all satisfy `keep`.
+    /// q_T at the precision positions over the counted watched angles whose three nodes
+    /// all satisfy `keep`: for each, the largest distance outside its interval.
     pub fn transmission_term(&self, m: &SizedMechanism, keep: impl Fn(usize) -> bool) -> f64 {
-        let mut q = 0.0;
-        for t in self
-            .transmission
+        self.transmission
             .iter()
-            .filter(|t| keep(t.node) && keep(t.a) && keep(t.b))
-        {
-            let psi = |j: usize| {
-                let (o, a, b) = (
-                    m.positions[t.node][j],
-                    m.positions[t.a][j],
-                    m.positions[t.b][j],
-                );
-                ((a - o) / (b - o)).arg()
-            };
-            let psi0 = psi(0);
-            let (lo, hi) = if psi0 >= 0.0 {
-                (self.delta, std::f64::consts::PI - self.delta)
-            } else {
-                (-std::f64::consts::PI + self.delta, -self.delta)
-            };
-            for j in 0..m.positions[t.node].len() {
-                let s = psi(j);
-                if s.is_finite() {
-                    q += (lo - s).max(0.0) + (s - hi).max(0.0);
-                } else {
-                    q += std::f64::consts::PI;
-                }
-            }
-        }
-        q
+            .filter(|t| !t.on_input && keep(t.node) && keep(t.through.0) && keep(t.through.1))
+            .fold(0.0, |q, t| q + outside_at_positions(t, m, self.delta))
     }
+
+    /// The evaluation with q_T replaced by `transmission` (q_T along the motion).
+    pub fn with_transmission(&self, e: Evaluation, transmission: f64) -> Evaluation {
+        let violations = Violations {
+            transmission,
+            ..e.violations
+        };
+        let [ll, lt, la] = self.lambdas;
+        Evaluation {
+            fitness: e.size
+                + ll * violations.min_length
+                + lt * violations.transmission
+                + la * violations.space,
+            size: e.size,
+            violations,
+        }
+    }
+}
+
+/// The largest distance of a watched angle outside its admissible interval (margin
+/// `delta`) over the precision positions of `m`.
+pub fn outside_at_positions(t: &TransmissionJoint, m: &SizedMechanism, delta: f64) -> f64 {
+    let psi = |j: usize| {
+        let at = |n: usize| m.positions[n][j];
+        signed_angle(at(t.node), at(t.through.0), at(t.through.1))
+    };
+    let sign = psi(0);
+    (0..m.positions[t.node].len())
+        .map(|j| outside_interval(psi(j), sign, delta))
+        .fold(0.0, f64::max)
 }
 
 /// Length of the minimum spanning tree of points (Prim's algorithm; a handful of points).

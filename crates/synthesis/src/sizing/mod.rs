@@ -6,36 +6,35 @@
 //! (run seed, a, c) by a fixed mixing function, so results do not depend on the order or
 //! the thread in which alternatives are sized.
 //!
-//! Defect-free solutions: the fitness only sees the precision positions, and its best
-//! individual often cannot move from one position to the next without a dead point or a
-//! change of assembly (a branch defect). So the objective keeps an archive of the best
-//! distinct individuals it evaluated; after the optimisation they are driven through their
-//! positions ([`crate::motion::analyse`]) in order of fitness, and the first defect-free
-//! one is kept beside the best overall (at most [`MOTION_CANDIDATES`] are tried).
+//! The motion is inside the search ([`motion_search`]): a candidate the optimiser keeps is
+//! swept along its motion, defects are constraints, and q_T counts the transmission along
+//! the motion. After the optimisation the best distinct candidates (the runs' results and
+//! an archive of the best individuals) are confirmed in order by the fine motion analysis
+//! ([`crate::motion::analyse`]) until one is defect-free; at most [`FINALISTS`] are tried.
 
 pub mod fitness;
+pub mod motion_search;
 
 use std::sync::Mutex;
 use std::time::Instant;
 
 use crate::chain_solver::{ChainSolver, SizedMechanism};
 use crate::decomposition::{Decomposition, variables_of};
-use crate::motion::{MotionFindings, analyse};
+use crate::motion::{MotionFindings, analyse, watched_of};
 use crate::nodes::NodeModel;
 use crate::number_synthesis::Occurrence;
 use crate::optimize::{
-    DeSettings, FnObjective, GaSettings, Objective, OptimResult, PolishSettings,
-    differential_evolution, genetic_algorithm, polish, same_budget,
+    DeSettings, GaSettings, Objective, OptimResult, PolishSettings, Restarts,
+    differential_evolution, genetic_algorithm, polish, restarts, same_budget,
 };
 use crate::problem::{Optimizer, Problem};
 use crate::results::Violations;
 pub use fitness::{Evaluation, FitnessModel};
+pub use motion_search::{MotionCheck, MotionVerdict, NO_SOLUTION_TIER, search_value};
 
-/// How many archived individuals are driven through their positions, at most, in search
-/// of a defect-free solution.
-pub const MOTION_CANDIDATES: usize = 100;
-/// Evaluations (each with a motion analysis) of the polish of the defect-free solution.
-pub const MOTION_POLISH: usize = 60;
+/// How many candidates, at most, the fine motion analysis confirms per branch combination
+/// in search of a defect-free one.
+pub const FINALISTS: usize = 12;
 /// Size of the archive of distinct good individuals.
 const ARCHIVE: usize = 200;
 /// Two archived individuals closer than this fraction of every variable's range are one.
@@ -119,10 +118,12 @@ pub fn derive_seed(seed: u64, alternative: usize, combination: usize) -> u64 {
     z ^ (z >> 31)
 }
 
-/// The objective of one branch combination: the fitness, or λ_max without a solution.
+/// The objective of one branch combination: the value of [`motion_search`] (the fitness
+/// with the motion along it, defects as constraints), or the no-solution penalty.
 pub struct SizingObjective<'a> {
     solver: &'a ChainSolver,
     fitness: &'a FitnessModel,
+    motion: Option<&'a MotionCheck>,
     branches: Vec<usize>,
     bounds: Vec<(f64, f64)>,
     lambda_max: f64,
@@ -130,11 +131,13 @@ pub struct SizingObjective<'a> {
 }
 
 impl<'a> SizingObjective<'a> {
-    /// The objective for `branches`.
+    /// The objective for `branches`; without a motion check (a mechanism without an input
+    /// to drive), the fitness at the positions.
     pub fn new(
         problem: &Problem,
         solver: &'a ChainSolver,
         fitness: &'a FitnessModel,
+        motion: Option<&'a MotionCheck>,
         branches: Vec<usize>,
     ) -> Self {
         let bounds = variables_of(problem, solver.decomposition())
@@ -144,6 +147,7 @@ impl<'a> SizingObjective<'a> {
         SizingObjective {
             solver,
             fitness,
+            motion,
             branches,
             bounds,
             lambda_max: problem.sizing.lambda_max,
@@ -151,11 +155,29 @@ impl<'a> SizingObjective<'a> {
         }
     }
 
-    /// The mechanism and its evaluation, when the variables give one.
+    /// The mechanism and its evaluation at the precision positions, when the variables give
+    /// one.
     pub fn solve(&self, x: &[f64]) -> Option<(SizedMechanism, Evaluation)> {
         let m = self.solver.solve(x, &self.branches).ok()?;
         let e = self.fitness.evaluate(&m);
         e.fitness.is_finite().then_some((m, e))
+    }
+
+    /// The value of `x`, exact when at most `cutoff` (the sweep is skipped when the
+    /// position fitness, a lower bound, already exceeds it).
+    fn value(&self, x: &[f64], cutoff: f64) -> f64 {
+        let Some((m, e)) = self.solve(x) else {
+            return NO_SOLUTION_TIER * self.lambda_max;
+        };
+        let Some(check) = self.motion else {
+            return e.fitness;
+        };
+        if e.fitness > cutoff {
+            return e.fitness;
+        }
+        let verdict = check.check(&m);
+        let along = self.fitness.with_transmission(e, verdict.transmission);
+        search_value(self.lambda_max, along.fitness, &verdict)
     }
 }
 
@@ -164,16 +186,17 @@ impl Objective for SizingObjective<'_> {
         &self.bounds
     }
     fn evaluate(&self, x: &[f64]) -> f64 {
-        match self.solve(x) {
-            Some((_, e)) => {
-                self.archive
-                    .lock()
-                    .expect("archive lock")
-                    .offer(e.fitness, x, &self.bounds);
-                e.fitness
-            }
-            None => self.lambda_max,
+        self.evaluate_below(x, f64::INFINITY)
+    }
+    fn evaluate_below(&self, x: &[f64], cutoff: f64) -> f64 {
+        let v = self.value(x, cutoff);
+        if v <= cutoff && v < NO_SOLUTION_TIER * self.lambda_max {
+            self.archive
+                .lock()
+                .expect("archive lock")
+                .offer(v, x, &self.bounds);
         }
+        v
     }
 }
 
@@ -204,41 +227,54 @@ pub fn ga_settings(problem: &Problem, seed: u64) -> GaSettings {
     }
 }
 
-/// Runs the problem's optimiser on one objective, then a Nelder–Mead polish, within the
-/// budget of the paper's GA (individuals per variable × variables × (generations + 1)):
-/// the polish takes 100 (n + 1) evaluations of it, the global search the rest.
+/// Runs the problem's optimiser on one objective within the budget of the paper's GA
+/// (individuals per variable × variables × (generations + 1)), as `restarts` independent
+/// runs on equal shares ([`crate::optimize::restarts`]), each finished by a Nelder–Mead
+/// polish of the same (motion-aware) objective; the polishes take 100 (n + 1) evaluations
+/// in all. Returns every run's result.
 ///
-/// The default is differential evolution: on the flap-tab's decomposable alternatives, on
-/// the same budget, DE + polish gave the better fitness in 27 of 42 runs (14 alternatives ×
-/// 3 seeds) and beat a random search of ten times the budget in 41 of 42, against 31 for
-/// the GA + polish (`BENCHMARKS.md`).
-pub fn optimise(problem: &Problem, objective: &SizingObjective<'_>, seed: u64) -> OptimResult {
+/// The default global optimiser is differential evolution (`BENCHMARKS.md`: on the
+/// flap-tab's alternatives, at the same budget, it beat the paper's GA).
+pub fn optimise(problem: &Problem, objective: &SizingObjective<'_>, seed: u64) -> Vec<OptimResult> {
     let ga = ga_settings(problem, seed);
     let budget = same_budget(objective, &ga);
+    let runs = problem.sizing.restarts.max(1);
     let polish_budget = (100 * (objective.bounds().len() + 1)).min(budget / 2);
-    let global = budget - polish_budget;
-    let polish_settings = PolishSettings {
-        max_evaluations: Some(polish_budget),
-        ..PolishSettings::default()
+    let plan = Restarts {
+        runs,
+        budget,
+        refine: polish_budget / runs,
     };
-    let result = match problem.sizing.optimizer {
-        Optimizer::Genetic => genetic_algorithm(
-            objective,
-            &GaSettings {
-                max_evaluations: Some(global),
-                ..ga
+    let global =
+        |o: &SizingObjective<'_>, run_seed: u64, evaluations: usize| match problem.sizing.optimizer
+        {
+            Optimizer::Genetic => genetic_algorithm(
+                o,
+                &GaSettings {
+                    max_evaluations: Some(evaluations),
+                    ..ga_settings(problem, run_seed)
+                },
+            ),
+            Optimizer::DifferentialEvolution => differential_evolution(
+                o,
+                &DeSettings {
+                    individuals_per_variable: problem.sizing.individuals_per_variable,
+                    max_evaluations: Some(evaluations),
+                    ..DeSettings::with_seed(run_seed)
+                },
+            ),
+        };
+    let refine = |o: &SizingObjective<'_>, r: &OptimResult, evaluations: usize| {
+        polish(
+            o,
+            &r.x,
+            &PolishSettings {
+                max_evaluations: Some(evaluations),
+                ..PolishSettings::default()
             },
-        ),
-        Optimizer::DifferentialEvolution => differential_evolution(
-            objective,
-            &DeSettings {
-                individuals_per_variable: problem.sizing.individuals_per_variable,
-                max_evaluations: Some(global),
-                ..DeSettings::with_seed(seed)
-            },
-        ),
+        )
     };
-    result.polished(objective, &polish_settings)
+    restarts(objective, &plan, seed, global, refine)
 }
 
 /// Sizes one decomposable alternative.
@@ -251,7 +287,10 @@ pub fn size_alternative(
     let start = Instant::now();
     let model = NodeModel::new(problem, occurrence);
     let solver = ChainSolver::new(problem, occurrence, decomposition);
-    let fitness = FitnessModel::new(problem, &model, decomposition);
+    let linkage = crate::motion::linkage(problem, occurrence, &model);
+    let watched = linkage.as_ref().map(watched_of).unwrap_or_default();
+    let fitness = FitnessModel::new(problem, &model, &watched);
+    let check = linkage.map(|l| MotionCheck::new(l, problem.sizing.delta));
     let forced = solver.forced_nodes();
     let dims = variables_of(problem, decomposition).len();
     let mut solutions = Vec::new();
@@ -262,30 +301,35 @@ pub fn size_alternative(
             .into_iter()
             .enumerate()
     {
-        let objective = SizingObjective::new(problem, &solver, &fitness, branches.clone());
-        let (values, found) = if dims == 0 {
+        let objective =
+            SizingObjective::new(problem, &solver, &fitness, check.as_ref(), branches.clone());
+        let mut candidates: Vec<Vec<f64>> = if dims == 0 {
             evaluations += 1;
-            (Vec::new(), objective.solve(&[]))
+            vec![Vec::new()]
         } else {
-            let r = optimise(problem, &objective, derive_seed(seed, occurrence.id, ci));
-            evaluations += r.evaluations;
-            let found = objective.solve(&r.x);
-            (r.x, found)
+            let runs = optimise(problem, &objective, derive_seed(seed, occurrence.id, ci));
+            evaluations += runs.iter().map(|r| r.evaluations).sum::<usize>();
+            let mut by_value: Vec<(f64, Vec<f64>)> = runs.into_iter().map(|r| (r.f, r.x)).collect();
+            by_value.extend(std::mem::take(
+                &mut objective.archive.lock().expect("archive lock").entries,
+            ));
+            by_value.sort_by(|a, b| a.0.total_cmp(&b.0));
+            by_value.into_iter().map(|(_, x)| x).collect()
         };
-        let Some((mechanism, evaluation)) = found else {
+        candidates.dedup();
+        let confirmed = confirm(
+            &objective,
+            &candidates,
+            |m| analyse(problem, occurrence, &model, &watched, m),
+            &fitness,
+        );
+        let Some(first) = confirmed.first() else {
             continue;
         };
-        let motion = analyse(
-            problem,
-            occurrence,
-            &model,
-            &fitness.transmission,
-            &mechanism,
-        );
         let b = Violations {
-            min_length: fitness.min_length_term(&mechanism, |i| forced[i]),
-            transmission: fitness.transmission_term(&mechanism, |i| forced[i]),
-            space: fitness.space_term(&mechanism, |i| forced[i]),
+            min_length: fitness.min_length_term(&first.mechanism, |i| forced[i]),
+            transmission: fitness.transmission_term(&first.mechanism, |i| forced[i]),
+            space: fitness.space_term(&first.mechanism, |i| forced[i]),
         };
         bounds = Some(match bounds {
             None => b,
@@ -295,64 +339,82 @@ pub fn size_alternative(
                 space: o.space.min(b.space),
             },
         });
-        let best = SizedSolution {
-            branches: branches.clone(),
-            values,
-            mechanism,
-            evaluation,
-            motion,
-        };
-        let best_is_free = best.defect_free();
-        let archived = std::mem::take(&mut objective.archive.lock().expect("archive lock").entries);
-        solutions.push(best);
-        if !best_is_free {
-            // The best defect-free archived individual, if any.
-            let sized = |x: &[f64]| -> Option<SizedSolution> {
-                let (m, e) = objective.solve(x)?;
-                let motion = analyse(problem, occurrence, &model, &fitness.transmission, &m);
-                Some(SizedSolution {
-                    branches: branches.clone(),
-                    values: x.to_vec(),
-                    mechanism: m,
-                    evaluation: e,
-                    motion,
-                })
-            };
-            let free = archived
-                .iter()
-                .take(MOTION_CANDIDATES)
-                .find_map(|(_, x)| sized(x).filter(SizedSolution::defect_free));
-            // Refine it with the motion in the loop: a short polish that only accepts
-            // defect-free individuals (never worse than where it starts).
-            let refined = free.map(|s| {
-                let motion_objective =
-                    FnObjective::new(objective.bounds().to_vec(), |x: &[f64]| {
-                        sized(x)
-                            .filter(SizedSolution::defect_free)
-                            .map_or(objective.lambda_max, |s| s.evaluation.fitness)
-                    });
-                let settings = PolishSettings {
-                    max_evaluations: Some(MOTION_POLISH),
-                    ..PolishSettings::default()
-                };
-                let r = polish(&motion_objective, &s.values, &settings);
-                evaluations += r.evaluations;
-                sized(&r.x).filter(SizedSolution::defect_free).unwrap_or(s)
-            });
-            solutions.extend(refined);
-        }
+        solutions.extend(confirmed.into_iter().map(|mut s| {
+            s.branches = branches.clone();
+            s
+        }));
     }
-    // Defect-free first, then by fitness: a defective solution never ranks above them.
-    solutions.sort_by(|a, b| {
-        (!a.defect_free(), a.evaluation.fitness)
-            .partial_cmp(&(!b.defect_free(), b.evaluation.fitness))
-            .expect("finite fitness")
-    });
+    sort_solutions(&mut solutions, problem.sizing.delta);
     AlternativeSizing {
         solutions,
         bounds: bounds.unwrap_or_default(),
         evaluations,
         seconds: start.elapsed().as_secs_f64(),
+    }
+}
+
+/// The solutions of one branch combination: the candidates (best value first) are driven
+/// through their positions by the fine motion analysis, in order, until one is defect-free
+/// (at most [`FINALISTS`]); the best-valued candidate is kept too when it is not that one.
+/// Each solution's evaluation takes q_T along its fine motion.
+fn confirm(
+    objective: &SizingObjective<'_>,
+    candidates: &[Vec<f64>],
+    analyse: impl Fn(&SizedMechanism) -> Option<MotionFindings>,
+    fitness: &FitnessModel,
+) -> Vec<SizedSolution> {
+    let mut out: Vec<SizedSolution> = Vec::new();
+    for x in candidates.iter().take(FINALISTS) {
+        let Some((mechanism, at_positions)) = objective.solve(x) else {
+            continue;
+        };
+        let motion = analyse(&mechanism);
+        let evaluation = match &motion {
+            Some(f) => fitness.with_transmission(at_positions, f.transmission_outside),
+            None => at_positions,
+        };
+        let s = SizedSolution {
+            branches: Vec::new(),
+            values: x.clone(),
+            mechanism,
+            evaluation,
+            motion,
+        };
+        let free = s.defect_free();
+        if out.is_empty() || free {
+            out.push(s);
+        }
+        if free {
+            break;
+        }
+    }
+    out
+}
+
+/// Ranks solutions: defect-free first; among them those whose smallest transmission angle
+/// along the motion is at least δ; then by fitness.
+pub fn sort_solutions(solutions: &mut [SizedSolution], delta: f64) {
+    solutions.sort_by(|a, b| rank_key(a, delta).total_cmp_key(&rank_key(b, delta)));
+}
+
+/// (has a defect, transmission below δ, fitness): smaller is better.
+fn rank_key(s: &SizedSolution, delta: f64) -> RankKey {
+    let below = s
+        .motion
+        .as_ref()
+        .and_then(|m| m.min_transmission_deg)
+        .is_some_and(|t| t < delta.to_degrees());
+    RankKey(!s.defect_free(), below, s.evaluation.fitness)
+}
+
+/// See [`rank_key`].
+struct RankKey(bool, bool, f64);
+
+impl RankKey {
+    fn total_cmp_key(&self, other: &Self) -> std::cmp::Ordering {
+        (self.0, self.1)
+            .cmp(&(other.0, other.1))
+            .then(self.2.total_cmp(&other.2))
     }
 }
 
