@@ -14,7 +14,7 @@ use linksyn_synthesis::problem::SizingSettings;
 use linksyn_synthesis::results::{Alternative, Results, Solution};
 
 use crate::output::write_atomic;
-use crate::problem_input::load_problem;
+use crate::problem_input::load_problem_of_results;
 
 #[derive(Args, Debug)]
 pub struct SimulateArgs {
@@ -185,7 +185,7 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<()> {
     let (alt, sol) = find(&results, args.alternative, args.solution)?;
     let (polygon, delta) = match &args.problem {
         Some(p) => {
-            let problem = load_problem(p)?;
+            let problem = load_problem_of_results(p, &results)?;
             (problem.allowed_space, problem.sizing.delta)
         }
         None => (None, SizingSettings::default().delta),

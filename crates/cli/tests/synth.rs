@@ -495,7 +495,11 @@ fn resume_after_an_interruption_gives_the_same_results() {
         &cut,
         &["--limit", "30", "--resume"],
     );
-    assert!(String::from_utf8_lossy(&o.stderr).contains("incomplete and is redone"));
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains(
+            "incomplete (its checksum does not match); its alternative is computed again"
+        )
+    );
     assert_eq!(
         std::fs::read(full.join("results.json")).unwrap(),
         std::fs::read(cut.join("results.json")).unwrap()
@@ -517,6 +521,39 @@ fn resume_after_an_interruption_gives_the_same_results() {
         .unwrap();
     assert_eq!(other.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&other.stderr).contains("belongs to another run"));
+}
+
+/// Issue 14: a journal holding *sized* alternatives (hundreds of floats each) resumes to a
+/// byte-identical results.json: every float must round-trip through the journal exactly.
+#[test]
+fn resume_with_sized_alternatives_in_the_journal_is_byte_identical() {
+    flap_tab_results();
+    let full = std::env::temp_dir().join(format!(
+        "linksyn-synth-{}-flap-tab-full",
+        std::process::id()
+    ));
+    let journal = std::fs::read_to_string(full.join("journal.jsonl")).unwrap();
+    let lines: Vec<&str> = journal.lines().collect();
+    // The header, then only the sized alternatives: every other one is redone.
+    let mut kept = vec![lines[0]];
+    kept.extend(
+        lines[1..]
+            .iter()
+            .filter(|l| l.contains("\"status\":\"sized\"")),
+    );
+    assert!(
+        kept.len() > 10,
+        "the journal should hold sized alternatives"
+    );
+    let cut = scratch("resume-sized");
+    std::fs::create_dir_all(&cut).unwrap();
+    std::fs::write(cut.join("journal.jsonl"), kept.join("\n") + "\n").unwrap();
+    synth(&example("flap-tab.toml"), &cut, &["--resume"]);
+    assert!(
+        std::fs::read(full.join("results.json")).unwrap()
+            == std::fs::read(cut.join("results.json")).unwrap(),
+        "results.json after --resume differs from the uninterrupted run"
+    );
 }
 
 /// simulate and export work from results.json alone.
@@ -595,55 +632,71 @@ fn simulate_and_export_a_solution() {
     assert!(String::from_utf8_lossy(&o.stderr).contains("no alternative 9999"));
 }
 
-/// Ctrl-C (SIGINT) during a run: the process stops cleanly (exit 130) with a valid partial
+/// Ctrl-C (SIGINT) or SIGTERM during a run: the process stops cleanly (exit 130) with a valid partial
 /// results.json (`"complete": false`), and `--resume` finishes it with the results of an
-/// uninterrupted run.
+/// uninterrupted run, byte for byte.
 #[cfg(unix)]
 #[test]
-fn ctrl_c_leaves_valid_partial_results_and_resume_finishes() {
-    let out = scratch("ctrl-c");
-    let mut child = Command::new(env!("CARGO_BIN_EXE_linksyn"))
-        .args([
-            "synth",
-            example("flap-tab.toml").to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-            "--jobs",
-            "1",
-        ])
-        .stdout(std::process::Stdio::null())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .unwrap();
-    // Wait until some alternatives are in the journal, then interrupt.
-    let journal = out.join("journal.jsonl");
-    let t = std::time::Instant::now();
-    while std::fs::read_to_string(&journal).map_or(0, |j| j.lines().count()) < 20
-        && t.elapsed().as_secs() < 60
-    {
-        std::thread::sleep(std::time::Duration::from_millis(20));
-    }
-    let kill = Command::new("kill")
-        .args(["-INT", &child.id().to_string()])
-        .status()
-        .unwrap();
-    assert!(kill.success());
-    let status = child.wait().unwrap();
-    let partial: Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
-    if status.code() == Some(130) {
-        assert_eq!(partial["complete"], false);
-        assert!(partial["alternatives"].as_array().unwrap().len() < 100);
-    } else {
+fn sigint_and_sigterm_leave_valid_partial_results_and_resume_is_byte_identical() {
+    flap_tab_results();
+    let uninterrupted = std::fs::read(
+        std::env::temp_dir()
+            .join(format!(
+                "linksyn-synth-{}-flap-tab-full",
+                std::process::id()
+            ))
+            .join("results.json"),
+    )
+    .unwrap();
+    // Ctrl-C early, SIGTERM (what timeout, Slurm and Kubernetes send) later, when the journal
+    // already holds sized alternatives (the first is alternative 22).
+    for (signal, lines) in [("INT", 20), ("TERM", 40), ("TERM", 75)] {
+        let out = scratch(&format!("signal-{signal}-{lines}"));
+        let mut child = Command::new(env!("CARGO_BIN_EXE_linksyn"))
+            .args([
+                "synth",
+                example("flap-tab.toml").to_str().unwrap(),
+                "--out",
+                out.to_str().unwrap(),
+                "--jobs",
+                "1",
+            ])
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        // Wait until some alternatives are in the journal, then signal.
+        let journal = out.join("journal.jsonl");
+        let t = std::time::Instant::now();
+        while std::fs::read_to_string(&journal).map_or(0, |j| j.lines().count()) < lines
+            && t.elapsed().as_secs() < 120
+        {
+            std::thread::sleep(std::time::Duration::from_millis(20));
+        }
+        let kill = Command::new("kill")
+            .args([&format!("-{signal}"), &child.id().to_string()])
+            .status()
+            .unwrap();
+        assert!(kill.success());
+        let status = child.wait().unwrap();
+        let partial: Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap())
+                .unwrap();
+        if status.code() == Some(130) {
+            assert_eq!(partial["complete"], false, "SIG{signal}");
+            assert!(partial["alternatives"].as_array().unwrap().len() < 100);
+        } else {
+            assert!(
+                status.success(),
+                "SIG{signal}: the run either finished or was interrupted: {status:?}"
+            );
+        }
+        synth(&example("flap-tab.toml"), &out, &["--resume"]);
         assert!(
-            status.success(),
-            "the run either finished or was interrupted: {status:?}"
+            std::fs::read(out.join("results.json")).unwrap() == uninterrupted,
+            "SIG{signal} after {lines} journal lines: resumed results.json differs from the uninterrupted one"
         );
     }
-    synth(&example("flap-tab.toml"), &out, &["--resume"]);
-    let resumed: Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
-    assert_eq!(&resumed, flap_tab_results(), "resumed = uninterrupted");
 }
 
 /// No solution reported defect-free is found defective by a second simulation with other
@@ -746,4 +799,227 @@ fn defect_free_solutions_stay_defect_free_under_a_finer_newton_simulation() {
         }
     }
     assert!(checked > 0, "some flap-tab solution is defect-free");
+}
+
+/// Issue 14: `--out` into a directory holding an earlier run is refused (nothing touched)
+/// unless `--resume` or `--force`; `--force` clears linksyn's files of the earlier run (no
+/// stale drawings) and leaves other files alone.
+#[test]
+fn out_directory_of_another_run_is_refused_unless_resume_or_force() {
+    let out = scratch("out-refused");
+    synth(&example("fourbar-v1.toml"), &out, &[]);
+    let before = std::fs::read(out.join("results.json")).unwrap();
+    std::fs::write(out.join("alt-99-rank-1-pos-0.svg"), "stale").unwrap();
+    std::fs::write(out.join("notes.txt"), "mine").unwrap();
+    let again = Command::new(env!("CARGO_BIN_EXE_linksyn"))
+        .args([
+            "synth",
+            example("fourbar-v1.toml").to_str().unwrap(),
+            "--out",
+        ])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert_eq!(again.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&again.stderr);
+    assert!(
+        err.contains("earlier run") && err.contains("--force"),
+        "{err}"
+    );
+    assert_eq!(std::fs::read(out.join("results.json")).unwrap(), before);
+    assert!(out.join("alt-99-rank-1-pos-0.svg").exists());
+
+    synth(&example("fourbar-v1.toml"), &out, &["--force"]);
+    assert!(
+        !out.join("alt-99-rank-1-pos-0.svg").exists(),
+        "stale drawing left"
+    );
+    assert_eq!(
+        std::fs::read_to_string(out.join("notes.txt")).unwrap(),
+        "mine"
+    );
+    assert_eq!(std::fs::read(out.join("results.json")).unwrap(), before);
+    synth(&example("fourbar-v1.toml"), &out, &["--resume"]);
+    assert_eq!(std::fs::read(out.join("results.json")).unwrap(), before);
+}
+
+/// Issue 14: journal lines are checksummed; a damaged line (altered, invalid UTF-8) and a
+/// line of an alternative outside the run are named by line number and skipped, and their
+/// alternatives recomputed: the resumed results.json is the uninterrupted one.
+#[test]
+fn damaged_journal_lines_are_skipped_and_recomputed() {
+    let full = scratch("journal-full");
+    synth(&example("flap-tab.toml"), &full, &["--limit", "30"]);
+    let journal = std::fs::read(full.join("journal.jsonl")).unwrap();
+    let mut lines: Vec<Vec<u8>> = journal.split(|&b| b == b'\n').map(<[u8]>::to_vec).collect();
+    // Line 3: a digit changed (the checksum no longer matches).
+    let pos = lines[2].iter().rposition(|b| b.is_ascii_digit()).unwrap();
+    lines[2][pos] = if lines[2][pos] == b'9' {
+        b'8'
+    } else {
+        lines[2][pos] + 1
+    };
+    // Line 4: three bytes of invalid UTF-8.
+    lines[3].splice(10..10, [0xff, 0xfe, 0xfd]);
+    // An extra line with a valid checksum for an alternative that is not in the run.
+    let alien = String::from_utf8(lines[4].clone()).unwrap();
+    let (_, json) = alien.split_once(' ').unwrap();
+    let mut v: serde_json::Value = serde_json::from_str(json).unwrap();
+    v["id"] = serde_json::json!(12345);
+    let text = serde_json::to_string(&v).unwrap();
+    let sum: String = <sha2::Sha256 as sha2::Digest>::digest(text.as_bytes())
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect();
+    lines.insert(5, format!("{sum} {text}").into_bytes());
+    let cut = scratch("journal-damaged");
+    std::fs::create_dir_all(&cut).unwrap();
+    std::fs::write(cut.join("journal.jsonl"), lines.join(&b'\n')).unwrap();
+    let o = synth(
+        &example("flap-tab.toml"),
+        &cut,
+        &["--limit", "30", "--resume"],
+    );
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("line 3 is damaged"), "{err}");
+    assert!(err.contains("line 4 is not valid UTF-8"), "{err}");
+    assert!(err.contains("line 6 holds alternative 12345"), "{err}");
+    let results = std::fs::read(cut.join("results.json")).unwrap();
+    assert_eq!(std::fs::read(full.join("results.json")).unwrap(), results);
+    let r: serde_json::Value = serde_json::from_slice(&results).unwrap();
+    assert_eq!(r["complete"], true);
+    assert_eq!(r["alternatives"].as_array().unwrap().len(), 30);
+}
+
+/// Issue 14: `--jobs` beyond the cores is refused unless `--oversubscribe`.
+#[test]
+fn jobs_beyond_the_cores_are_refused() {
+    let out = scratch("jobs-refused");
+    let o = Command::new(env!("CARGO_BIN_EXE_linksyn"))
+        .args([
+            "synth",
+            example("fourbar-v1.toml").to_str().unwrap(),
+            "--jobs",
+            "5000",
+            "--out",
+        ])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--oversubscribe"));
+    assert!(!out.exists());
+    synth(
+        &example("fourbar-v1.toml"),
+        &out,
+        &["--jobs", "3", "--oversubscribe"],
+    );
+}
+
+/// Issue 15: the build sheet (`export --csv`) lists every pair of nodes of each link with its
+/// length, equal at every precision position to the distance recomputed from results.json
+/// (the links are rigid), the ground pivots and the input angles; synth writes ranking.csv.
+#[test]
+fn build_sheet_lengths_match_the_results_at_every_position() {
+    let out = scratch("build-sheet");
+    synth(&example("fourbar-v1.toml"), &out, &[]);
+    let r: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    let alt = &r["alternatives"][0];
+    let sol = &alt["solutions"][0];
+    let csv_path = out.join("sheet.csv");
+    let o = Command::new(env!("CARGO_BIN_EXE_linksyn"))
+        .args(["export", out.join("results.json").to_str().unwrap()])
+        .args(["--alternative", &alt["id"].to_string(), "--csv"])
+        .arg(&csv_path)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(&csv_path).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "item,link,link_name,node_a,node_b,position,value,x,y"
+    );
+    let node = |name: &str| {
+        sol["nodes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|n| n["name"] == name)
+            .unwrap()["positions"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(pt)
+            .collect::<Vec<P>>()
+    };
+    let (mut lengths, mut pivots, mut angles) = (0, 0, 0);
+    for line in lines {
+        let f: Vec<&str> = line.split(',').collect();
+        match f[0] {
+            "length" => {
+                let (a, b) = (node(f[3]), node(f[4]));
+                let l: f64 = f[6].parse().unwrap();
+                for (p, q) in a.iter().zip(&b) {
+                    assert!((norm(sub(*p, *q)) - l).abs() < 1e-9, "{line}");
+                }
+                lengths += 1;
+            }
+            "pivot" => {
+                let p = node(f[3])[0];
+                assert_eq!(
+                    (f[7].parse::<f64>().unwrap(), f[8].parse::<f64>().unwrap()),
+                    p
+                );
+                pivots += 1;
+            }
+            "input_deg" => angles += 1,
+            other => panic!("unknown row {other}"),
+        }
+    }
+    // A four-bar: two pivots; the crank (1 pair), the rocker (1), the coupler (its two
+    // joints and the guided point P: 3 pairs), the ground (1 pair: the pivot distance).
+    assert_eq!((lengths, pivots, angles), (6, 2, 3));
+    let ranking = std::fs::read_to_string(out.join("ranking.csv")).unwrap();
+    assert!(ranking.starts_with("rank,alternative,links,status,topology,"));
+    assert!(
+        ranking.lines().nth(1).unwrap().contains(",four-bar,"),
+        "{ranking}"
+    );
+}
+
+/// Issue 15: `export` and `simulate` refuse a `--problem` other than the results' own.
+#[test]
+fn export_and_simulate_refuse_another_problem() {
+    let out = scratch("other-problem");
+    synth(&example("fourbar-v1.toml"), &out, &[]);
+    let results = out.join("results.json");
+    let edited = out.join("edited.toml");
+    std::fs::write(
+        &edited,
+        std::fs::read_to_string(example("fourbar-v1.toml"))
+            .unwrap()
+            .replace("[4.4, 4.5]", "[4.5, 4.5]"),
+    )
+    .unwrap();
+    for (problem, why) in [
+        (example("flap-tab.toml"), "results are of problem"),
+        (edited, "differs from the one the results were made from"),
+    ] {
+        for cmd in [vec!["export", "--png", "x.png"], vec!["simulate"]] {
+            let o = Command::new(env!("CARGO_BIN_EXE_linksyn"))
+                .arg(cmd[0])
+                .arg(&results)
+                .args(["--alternative", "0", "--problem"])
+                .arg(&problem)
+                .args(&cmd[1..])
+                .current_dir(&out)
+                .output()
+                .unwrap();
+            assert_eq!(o.status.code(), Some(2), "{cmd:?}");
+            assert!(String::from_utf8_lossy(&o.stderr).contains(why), "{cmd:?}");
+        }
+    }
+    assert!(!out.join("x.png").exists());
 }
