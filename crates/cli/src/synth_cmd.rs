@@ -252,11 +252,12 @@ pub fn finish(
 }
 
 /// The summary table: per alternative its status, best fitness and the three terms with
-/// the bounds the positions force beside them, and the time it took (this run's
-/// alternatives; resumed ones show none).
+/// the bounds the positions force beside them, the smallest transmission angle along the
+/// motion with its joint and input angle, and the time it took (this run's alternatives;
+/// resumed ones show none).
 pub fn print_summary(results: &Results, times: &BTreeMap<usize, f64>) {
     println!(
-        "{:>5} {:>5}  {:<17} {:>7} {:>10} {:>9}  {:>21}  {:>21}  {:>21}  {:>8}",
+        "{:>5} {:>5}  {:<17} {:>7} {:>10} {:>9}  {:>21}  {:>21}  {:>21}  {:>26}  {:>8}",
         "alt",
         "links",
         "status",
@@ -266,6 +267,7 @@ pub fn print_summary(results: &Results, times: &BTreeMap<usize, f64>) {
         "min_length (bound)",
         "transmission (bound)",
         "space (bound)",
+        "min transmission (at)",
         "time (s)"
     );
     for a in &results.alternatives {
@@ -274,7 +276,7 @@ pub fn print_summary(results: &Results, times: &BTreeMap<usize, f64>) {
             .map_or(String::new(), |t| format!("{t:.3}"));
         match a.solutions.first() {
             Some(s) => println!(
-                "{:>5} {:>5}  {:<17} {:>7} {:>10.4} {:>9.4}  {:>10.4} ({:>8.4})  {:>10.4} ({:>8.4})  {:>10.4} ({:>8.4})  {:>8}",
+                "{:>5} {:>5}  {:<17} {:>7} {:>10.4} {:>9.4}  {:>10.4} ({:>8.4})  {:>10.4} ({:>8.4})  {:>10.4} ({:>8.4})  {:>26}  {:>8}",
                 a.id,
                 a.links,
                 a.status,
@@ -287,12 +289,23 @@ pub fn print_summary(results: &Results, times: &BTreeMap<usize, f64>) {
                 a.bounds.transmission,
                 s.violations.space,
                 a.bounds.space,
+                transmission_cell(s),
                 time
             ),
             None => println!(
-                "{:>5} {:>5}  {:<17} {:>7} {:>10} {:>9}  {:>21}  {:>21}  {:>21}  {:>8}",
-                a.id, a.links, a.status, "", "", "", "", "", "", time
+                "{:>5} {:>5}  {:<17} {:>7} {:>10} {:>9}  {:>21}  {:>21}  {:>21}  {:>26}  {:>8}",
+                a.id, a.links, a.status, "", "", "", "", "", "", "", time
             ),
         }
+    }
+}
+
+/// "12.34° (J6_8 @ 77.5°)": the smallest transmission angle along the motion, its joint
+/// and the input angle where it occurs; empty when none is watched.
+fn transmission_cell(s: &linksyn_synthesis::results::Solution) -> String {
+    match (s.min_transmission_deg, &s.min_transmission_at) {
+        (Some(t), Some(at)) => format!("{t:.2}° ({} @ {:.1}°)", at.joint, at.input_deg),
+        (Some(t), None) => format!("{t:.2}°"),
+        _ => String::new(),
     }
 }

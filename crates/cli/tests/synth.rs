@@ -314,43 +314,59 @@ fn check_solution(task: &Task, alt: &Value, s: &Value, l_min: f64) -> Result<(),
                 .map(|p| outer(&task.polygon, *p))
         })
         .fold(0.0, f64::max);
-    let input_body = s["bodies"]
+    // q_T along the motion: per counted watched angle (at `joint`, between the lines to
+    // the two `through` joints), the largest distance outside the admissible interval of
+    // the reference's side, over the trajectory samples and the precision positions.
+    let pi = std::f64::consts::PI;
+    let traj = &s["trajectories"];
+    let names: Vec<&str> = s["nodes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|n| n["name"].as_str().unwrap())
+        .collect();
+    let sample = |name: &str, k: usize| -> P {
+        let i = names.iter().position(|n| *n == name).unwrap();
+        let p = &traj["positions"][i][k];
+        (p[0].as_f64().unwrap(), p[1].as_f64().unwrap())
+    };
+    let samples = traj["input_deg"].as_array().map_or(0, Vec::len);
+    let input_nodes: Vec<&str> = s["bodies"]
         .as_array()
         .unwrap()
         .iter()
         .find(|b| b["id"] == task.input_body)
-        .unwrap();
-    let input_nodes: Vec<&str> = strs(&input_body["nodes"]);
-    let joints: Vec<&str> = s["joints"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|j| j["node"].as_str().unwrap())
-        .collect();
+        .map_or(Vec::new(), |b| strs(&b["nodes"]));
     let mut q_t = 0.0;
-    let pi = std::f64::consts::PI;
-    for soc in alt["socs"].as_array().unwrap() {
-        let ns: Vec<&str> = strs(&soc["nodes"]);
-        for w in ns.windows(3) {
-            if !joints.contains(&w[1]) || input_nodes.contains(&w[1]) {
-                continue;
-            }
-            let psi = |j: usize| {
-                wrap(
-                    angle(sub(nodes[w[0]][j], nodes[w[1]][j]))
-                        - angle(sub(nodes[w[2]][j], nodes[w[1]][j])),
-                )
-            };
-            let (lo, hi) = if psi(0) >= 0.0 {
-                (task.delta, pi - task.delta)
-            } else {
-                (-pi + task.delta, -task.delta)
-            };
-            for j in 0..npos {
-                let p = psi(j);
-                q_t += (lo - p).max(0.0) + (p - hi).max(0.0);
-            }
+    for w in s["transmission_joints"].as_array().unwrap() {
+        // Uncounted exactly when one of its two links is the input link.
+        let on_input = input_nodes.contains(&w["joint"].as_str().unwrap())
+            && (0..2).any(|k| input_nodes.contains(&w["through"][k].as_str().unwrap()));
+        if (w["counted"] == true) == on_input {
+            return Err(format!("watched angle {w} counted wrongly"));
         }
+        if w["counted"] != true {
+            continue;
+        }
+        let (o, a, b) = (
+            w["joint"].as_str().unwrap(),
+            w["through"][0].as_str().unwrap(),
+            w["through"][1].as_str().unwrap(),
+        );
+        // The signed angle from o → a to o → b.
+        let psi = |po: P, pa: P, pb: P| wrap(angle(sub(pb, po)) - angle(sub(pa, po)));
+        let at_position = |j: usize| psi(nodes[o][j], nodes[a][j], nodes[b][j]);
+        let sign = if at_position(0) < 0.0 { -1.0 } else { 1.0 };
+        let outside = |p: f64| {
+            let s = sign * p;
+            (task.delta - s).max(0.0) + (s - (pi - task.delta)).max(0.0)
+        };
+        let along = (0..samples).map(|k| outside(psi(sample(o, k), sample(a, k), sample(b, k))));
+        let worst = (0..npos)
+            .map(|j| outside(at_position(j)))
+            .chain(along)
+            .fold(0.0, f64::max);
+        q_t += worst;
     }
     let close = |a: f64, b: f64, what: &str| {
         if (a - b).abs() > 1e-7 * (1.0 + b.abs()) {
@@ -362,6 +378,25 @@ fn check_solution(task: &Task, alt: &Value, s: &Value, l_min: f64) -> Result<(),
     close(v["min_length"].as_f64().unwrap(), q_l, "min_length")?;
     close(v["space"].as_f64().unwrap(), q_a, "space")?;
     close(v["transmission"].as_f64().unwrap(), q_t, "transmission")?;
+    // The smallest transmission angle it reports is the folded angle over the samples.
+    if let Some(t) = s["min_transmission_deg"].as_f64() {
+        let mut smallest = f64::INFINITY;
+        for w in s["transmission_joints"].as_array().unwrap() {
+            if w["counted"] != true {
+                continue;
+            }
+            for k in 0..samples {
+                let (o, a, b) = (
+                    sample(w["joint"].as_str().unwrap(), k),
+                    sample(w["through"][0].as_str().unwrap(), k),
+                    sample(w["through"][1].as_str().unwrap(), k),
+                );
+                let m = wrap(angle(sub(b, o)) - angle(sub(a, o))).abs();
+                smallest = smallest.min(m.min(pi - m).to_degrees());
+            }
+        }
+        close(t, smallest, "min_transmission_deg")?;
+    }
     close(s["size"].as_f64().unwrap(), size, "size")?;
     let f = size
         + task.lambda_max / (2.0 * task.c_h) * q_l

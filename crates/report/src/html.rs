@@ -532,9 +532,12 @@ fn constraints_table(h: &mut String, v: &Violations, b: &Violations, s: &Solutio
         );
     }
     if let Some(t) = s.min_transmission_deg {
+        let at = s.min_transmission_at.as_ref().map_or(String::new(), |a| {
+            format!("at joint {}, input {}°", a.joint, fmt(a.input_deg))
+        });
         let _ = writeln!(
             h,
-            "<tr><td class=\"text\">smallest transmission angle along the motion</td><td>{}°</td><td></td><td></td></tr>",
+            "<tr><td class=\"text\">smallest transmission angle along the motion</td><td>{}°</td><td></td><td class=\"text\">{at}</td></tr>",
             fmt(t)
         );
     }
