@@ -37,9 +37,9 @@
 //!
 //! ## Coarse and fine
 //!
-//! [`simulate`] records every sample (fine, for reports and trajectories); [`super::sweep`]
+//! [`simulate`] records every sample (fine, for reports and trajectories); [`super::sweep()`]
 //! walks the same way with a coarser step and stops at the first defect (for a search that
-//! checks many candidates). Both share [`walk`], so they find the same defects.
+//! checks many candidates). Both share one walk, so they find the same defects.
 
 use super::model::{Configuration, Linkage};
 use super::solver::{PositionSolver, SolverOptions, StopKind};
@@ -114,7 +114,7 @@ pub enum BranchReason {
     },
     /// The expected configurations of the two positions lie on opposite sides of a
     /// singularity: `det J` has opposite signs there, and the continuation never changes
-    /// it (found by [`super::sweep`] without driving).
+    /// it (found by [`super::sweep()`] without driving).
     Fold,
 }
 

@@ -11,7 +11,7 @@
 //! * [`differential_evolution`]: DE/rand/1/bin (or current-to-best/1/bin), a robust alternative;
 //! * [`random_search`]: uniform sampling, the baseline;
 //! * [`polish`]: a bounded Nelder–Mead to finish the best point of any of them;
-//! * [`restarts`]: several independent runs of any of them on shares of one budget, each
+//! * [`restarts()`]: several independent runs of any of them on shares of one budget, each
 //!   finished by its own refinement (any objective: the sizing passes a motion-aware one).
 //!
 //! Optimisers know nothing of the sizing: an [`Objective`] is a box and a value, with an

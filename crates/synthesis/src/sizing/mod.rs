@@ -229,7 +229,7 @@ pub fn ga_settings(problem: &Problem, seed: u64) -> GaSettings {
 
 /// Runs the problem's optimiser on one objective within the budget of the paper's GA
 /// (individuals per variable × variables × (generations + 1)), as `restarts` independent
-/// runs on equal shares ([`crate::optimize::restarts`]), each finished by a Nelder–Mead
+/// runs on equal shares ([`crate::optimize::restarts()`]), each finished by a Nelder–Mead
 /// polish of the same (motion-aware) objective; the polishes take 100 (n + 1) evaluations
 /// in all. Returns every run's result.
 ///
