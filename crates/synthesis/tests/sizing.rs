@@ -185,3 +185,50 @@ fn optimiser_comparison() {
     );
     let _ = Optimizer::Genetic;
 }
+
+/// The search variants compared on every decomposable flap-tab alternative × 5 seeds at the
+/// same evaluation budget: alternatives with a defect-free solution, the best defect-free
+/// fitness and λ_A q_A + λ_L q_L, the median time per alternative. A measurement, not a
+/// check (`cargo test --release -p linksyn-synthesis --test sizing -- --ignored --nocapture
+/// search_variants`); the numbers are in BENCHMARKS.md.
+#[test]
+#[ignore]
+fn search_variants() {
+    use linksyn_synthesis::pipeline::process;
+    let base = flap_tab();
+    let variants: [(&str, Optimizer, usize); 3] = [
+        ("DE, 1 run", Optimizer::DifferentialEvolution, 1),
+        ("DE, 3 restarts", Optimizer::DifferentialEvolution, 3),
+        ("paper's GA", Optimizer::Genetic, 1),
+    ];
+    let alts: Vec<Occurrence> = decomposable(&base).into_iter().map(|(o, _)| o).collect();
+    let c_h = base.characteristic_length();
+    let (la, ll) = (
+        base.sizing.lambda_max / c_h,
+        base.sizing.lambda_max / (2.0 * c_h),
+    );
+    for (name, optimizer, restarts) in variants {
+        let mut p = base.clone();
+        p.sizing.optimizer = optimizer;
+        p.sizing.restarts = restarts;
+        for seed in 1..=5 {
+            let mut times = Vec::new();
+            let (mut free, mut best_f, mut best_p) = (0, f64::INFINITY, f64::INFINITY);
+            for o in &alts {
+                let t = std::time::Instant::now();
+                let a = process(&p, o, seed);
+                times.push(t.elapsed().as_secs_f64());
+                if let Some(s) = a.solutions.iter().find(|s| s.defects.is_empty()) {
+                    free += 1;
+                    best_f = best_f.min(s.fitness);
+                    best_p = best_p.min(la * s.violations.space + ll * s.violations.min_length);
+                }
+            }
+            println!(
+                "{name:>15} seed {seed}: {free} of {} defect-free, best fitness {best_f:.2}, best penalty {best_p:.2}, median {:.2} s per alternative",
+                alts.len(),
+                median(times)
+            );
+        }
+    }
+}
