@@ -1,16 +1,14 @@
 //! `linksyn simulate`: the motion analysis of one solution of a `results.json`, from the
 //! file alone (plus, optionally, the problem for the allowed space).
 
-use std::collections::HashMap;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use anyhow::{Context, anyhow, bail};
 use clap::Args;
-use linksyn_kinematics::Complex;
-use linksyn_kinematics::position::{BodyDef, InputJoint, Linkage, TransmissionJoint};
-use linksyn_synthesis::motion::{MotionInput, analyse_input, watched_of};
+use linksyn_synthesis::motion::analyse_input;
 use linksyn_synthesis::problem::SizingSettings;
+use linksyn_synthesis::readback::motion_input;
 use linksyn_synthesis::results::{Alternative, Results, Solution};
 
 use crate::output::write_atomic;
@@ -67,119 +65,6 @@ pub fn find(
     Ok((alt, sol))
 }
 
-/// The motion input of a solution, from the file's bodies, nodes, joints and SOCs.
-pub fn motion_input(
-    sol: &Solution,
-    polygon: Option<Vec<[f64; 2]>>,
-    delta: f64,
-) -> anyhow::Result<MotionInput> {
-    let index: HashMap<&str, usize> = sol
-        .nodes
-        .iter()
-        .enumerate()
-        .map(|(i, n)| (n.name.as_str(), i))
-        .collect();
-    let node = |name: &str| {
-        index
-            .get(name)
-            .copied()
-            .ok_or_else(|| anyhow!("node {name} is not in the solution's nodes"))
-    };
-    let mut bodies = Vec::new();
-    for b in &sol.bodies {
-        bodies.push(BodyDef::new(
-            &b.nodes
-                .iter()
-                .map(|n| node(n))
-                .collect::<anyhow::Result<Vec<_>>>()?,
-        ));
-    }
-    let body = |id: u32| {
-        sol.bodies
-            .iter()
-            .position(|b| b.id == id)
-            .ok_or_else(|| anyhow!("body {id} is not in the solution"))
-    };
-    let ground = sol
-        .bodies
-        .iter()
-        .position(|b| b.role == "ground")
-        .ok_or_else(|| anyhow!("the solution has no ground"))?;
-    let input_joint = sol
-        .joints
-        .iter()
-        .find(|j| j.node == sol.input.joint)
-        .ok_or_else(|| {
-            anyhow!(
-                "the input joint {} is not among the joints",
-                sol.input.joint
-            )
-        })?;
-    let (a, b) = (body(input_joint.bodies[0])?, body(input_joint.bodies[1])?);
-    let linkage = Linkage {
-        bodies,
-        nodes: sol.nodes.len(),
-        ground,
-        input: InputJoint {
-            node: node(&sol.input.joint)?,
-            body_a: a,
-            body_b: b,
-        },
-    };
-    // The file's watched angles when it lists them, otherwise the rule itself.
-    let watched = if sol.transmission_joints.is_empty() {
-        watched_of(&linkage)
-    } else {
-        sol.transmission_joints
-            .iter()
-            .map(|w| -> anyhow::Result<TransmissionJoint> {
-                let n = node(&w.joint)?;
-                let (t0, t1) = (node(&w.through[0])?, node(&w.through[1])?);
-                let on = |x: usize, y: usize| {
-                    linkage
-                        .bodies
-                        .iter()
-                        .position(|bd| bd.nodes.contains(&x) && bd.nodes.contains(&y))
-                        .ok_or_else(|| anyhow!("{} and {} share no body", w.joint, x))
-                };
-                Ok(TransmissionJoint {
-                    node: n,
-                    bodies: (on(n, t0)?, on(n, t1)?),
-                    through: (t0, t1),
-                    on_input: !w.counted,
-                })
-            })
-            .collect::<anyhow::Result<Vec<_>>>()?
-    };
-    Ok(MotionInput {
-        linkage,
-        positions: sol
-            .nodes
-            .iter()
-            .map(|n| {
-                n.positions
-                    .iter()
-                    .map(|p| Complex::new(p[0], p[1]))
-                    .collect()
-            })
-            .collect(),
-        input_rotation: sol
-            .input
-            .angles_deg
-            .iter()
-            .map(|d| d.to_radians())
-            .collect(),
-        watched,
-        delta,
-        joints: sol
-            .joints
-            .iter()
-            .map(|j| node(&j.node))
-            .collect::<anyhow::Result<Vec<_>>>()?,
-        polygon,
-    })
-}
-
 pub fn run(args: &SimulateArgs) -> anyhow::Result<()> {
     let results = read_results(&args.results)?;
     let (alt, sol) = find(&results, args.alternative, args.solution)?;
@@ -190,7 +75,14 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<()> {
         }
         None => (None, SizingSettings::default().delta),
     };
-    let input = motion_input(sol, polygon, delta)?;
+    let input = motion_input(alt, sol, polygon, delta).with_context(|| {
+        format!(
+            "{}: alternative {} solution {}",
+            args.results.display(),
+            alt.id,
+            sol.rank
+        )
+    })?;
     let Some(f) = analyse_input(&input) else {
         bail!(
             "the position solver refused this linkage (it is not a one-DOF mechanism with a revolute input)"

@@ -36,11 +36,7 @@ pub fn solution_csv(solution: &Solution) -> String {
             String::new(),
         ]);
     }
-    let ground = solution
-        .bodies
-        .iter()
-        .find(|b| b.role == "ground")
-        .map_or(0, |b| b.id);
+    let ground = solution.ground().map_or(0, |b| b.id);
     for (node, p) in ground_pivots(solution) {
         rows.push(vec![
             "pivot".into(),
@@ -92,9 +88,7 @@ pub fn ranking_csv(results: &Results) -> String {
         .enumerate()
         .map(|(i, a)| {
             let best = a.solutions.first();
-            let ground = best
-                .and_then(|s| s.bodies.iter().find(|b| b.role == "ground"))
-                .map_or(0, |b| b.id);
+            let ground = best.and_then(Solution::ground).map_or(0, |b| b.id);
             let opt = |f: &dyn Fn(&Solution) -> String| best.map_or(String::new(), f);
             vec![
                 (i + 1).to_string(),

@@ -12,7 +12,7 @@ use std::fmt::Write;
 use std::path::Path;
 
 use linksyn_synthesis::Problem;
-use linksyn_synthesis::results::{Alternative, Results, Solution, Violations};
+use linksyn_synthesis::results::{Alternative, JointKind, Results, Role, Solution, Violations};
 use linksyn_topology::{JointType, LinkType, TypeMatrix};
 
 use crate::mechanism::{
@@ -29,23 +29,7 @@ pub const MAX_RANK_SHOWN: usize = 4;
 /// A violation term at most this is "met".
 const MET: f64 = 1e-9;
 
-/// A number for people: four significant decimals, exponent form when very small or large.
-pub fn fmt(x: f64) -> String {
-    if !x.is_finite() {
-        return format!("{x}");
-    }
-    if x == 0.0 {
-        return "0".to_string();
-    }
-    let a = x.abs();
-    if (1e-3..1e6).contains(&a) {
-        let s = format!("{x:.4}");
-        let s = s.trim_end_matches('0').trim_end_matches('.');
-        s.to_string()
-    } else {
-        format!("{x:.3e}")
-    }
-}
+pub use crate::svg::fmt;
 
 /// The alternatives in report order: the file's own ranking (`linksyn synth` puts sized
 /// alternatives with a defect-free best solution first, by fitness, then sized ones with
@@ -359,7 +343,7 @@ fn table(h: &mut String, results: &Results) {
             r + 1,
             a.links,
             a.joints,
-            escape(&a.status),
+            escape(a.status.name()),
             best.map(|s| fmt(s.fitness)).unwrap_or_default(),
             best.map(|s| fmt(s.size)).unwrap_or_default(),
         );
@@ -371,11 +355,11 @@ fn table(h: &mut String, results: &Results) {
         if let Some(r) = &a.reason {
             notes.push(r.clone());
         }
-        notes.extend(a.forced.iter().cloned());
+        notes.extend(a.forced.iter().map(ToString::to_string));
         if let Some(s) = best
             && !s.defects.is_empty()
         {
-            notes.push(format!("defects: {}", s.defects.join("; ")));
+            notes.push(format!("defects: {}", s.defect_sentences().join("; ")));
         }
         let _ = writeln!(
             h,
@@ -393,7 +377,7 @@ fn alternative_section(h: &mut String, problem: &Problem, alt: &Alternative) {
         alt.id,
         alt.links,
         alt.joints,
-        escape(&alt.status)
+        escape(alt.status.name())
     );
     if !alt.socs.is_empty() {
         let _ = writeln!(
@@ -561,7 +545,7 @@ fn constraints_table(h: &mut String, v: &Violations, b: &Violations, s: &Solutio
         if s.defects.is_empty() {
             "none".to_string()
         } else {
-            escape(&s.defects.join("; "))
+            escape(&s.defect_sentences().join("; "))
         }
     );
     h.push_str("</table>\n");
@@ -573,7 +557,7 @@ pub fn topology_svg(problem: &Problem, alt: &Alternative, s: &Solution) -> Optio
     let mut kinds: BTreeMap<[u32; 2], JointType> = BTreeMap::new();
     for j in &s.joints {
         let key = [j.bodies[0].min(j.bodies[1]), j.bodies[0].max(j.bodies[1])];
-        let t = if j.kind == "prismatic" {
+        let t = if j.kind == JointKind::Prismatic {
             JointType::Prismatic
         } else {
             JointType::Revolute
@@ -604,12 +588,7 @@ pub fn topology_svg(problem: &Problem, alt: &Alternative, s: &Solution) -> Optio
             );
         }
     }
-    let ground = s
-        .bodies
-        .iter()
-        .find(|b| b.role == "ground")
-        .map(|b| b.id)
-        .unwrap_or(problem.ground().id);
+    let ground = s.ground().map(|b| b.id).unwrap_or(problem.ground().id);
     if let Ok(g) = ids.binary_search(&ground) {
         t.set_link(g, LinkType::Ground);
     }
@@ -620,7 +599,7 @@ pub fn topology_svg(problem: &Problem, alt: &Alternative, s: &Solution) -> Optio
             problem.body(id).is_some()
                 || s.bodies
                     .iter()
-                    .any(|b| b.id == id && b.role != "synthesized")
+                    .any(|b| b.id == id && b.role != Role::Synthesized)
         })
         .collect();
     Some(crate::topology_graph::graph_svg(
@@ -631,54 +610,59 @@ pub fn topology_svg(problem: &Problem, alt: &Alternative, s: &Solution) -> Optio
     ))
 }
 
+/// The animation's frames (node positions, problem coordinates), their captions and the
+/// time between them: the sampled motion when there is one, else the precision positions.
+fn frames(s: &Solution) -> (Vec<Vec<[f64; 2]>>, Vec<String>, u32) {
+    match (sampled_positions(s), &s.trajectories) {
+        (Some(p), Some(t)) => {
+            let len = p[0].len();
+            let frames = (0..len)
+                .map(|f| p.iter().map(|series| series[f]).collect())
+                .collect();
+            let labels = (0..len)
+                .map(|f| {
+                    format!(
+                        "sample {}/{len} · input {}°",
+                        f + 1,
+                        t.input_deg.get(f).map(|a| fmt(*a)).unwrap_or_default()
+                    )
+                })
+                .collect();
+            (frames, labels, 40)
+        }
+        _ => {
+            let n = positions_of(s);
+            let frames = (0..n)
+                .map(|j| {
+                    s.nodes
+                        .iter()
+                        .map(|nd| nd.positions.get(j).copied().unwrap_or([f64::NAN, f64::NAN]))
+                        .collect()
+                })
+                .collect();
+            let labels = (0..n)
+                .map(|j| {
+                    format!(
+                        "precision position {j} · input {}°",
+                        s.input
+                            .angles_deg
+                            .get(j)
+                            .map(|a| fmt(*a))
+                            .unwrap_or_default()
+                    )
+                })
+                .collect();
+            (frames, labels, 800)
+        }
+    }
+}
+
 /// The animated drawing: (SVG with class `mechanism-animation`, frames as JSON, number of
 /// frames). Frames are in picture coordinates: `frames[f][k]` is node `k` at frame `f`.
 fn animation(problem: &Problem, s: &Solution, ids: &str) -> (String, String, usize) {
     let view: View = mechanism_view(problem, s);
     let geo = Geo::new(problem, s);
-    let (frames, labels, interval): (Vec<Vec<[f64; 2]>>, Vec<String>, u32) =
-        match (sampled_positions(s), &s.trajectories) {
-            (Some(p), Some(t)) => {
-                let len = p[0].len();
-                let frames = (0..len)
-                    .map(|f| p.iter().map(|series| series[f]).collect())
-                    .collect();
-                let labels = (0..len)
-                    .map(|f| {
-                        format!(
-                            "sample {}/{len} · input {}°",
-                            f + 1,
-                            t.input_deg.get(f).map(|a| fmt(*a)).unwrap_or_default()
-                        )
-                    })
-                    .collect();
-                (frames, labels, 40)
-            }
-            _ => {
-                let n = positions_of(s);
-                let frames = (0..n)
-                    .map(|j| {
-                        s.nodes
-                            .iter()
-                            .map(|nd| nd.positions.get(j).copied().unwrap_or([f64::NAN, f64::NAN]))
-                            .collect()
-                    })
-                    .collect();
-                let labels = (0..n)
-                    .map(|j| {
-                        format!(
-                            "precision position {j} · input {}°",
-                            s.input
-                                .angles_deg
-                                .get(j)
-                                .map(|a| fmt(*a))
-                                .unwrap_or_default()
-                        )
-                    })
-                    .collect();
-                (frames, labels, 800)
-            }
-        };
+    let (frames, labels, interval) = frames(s);
     let mut svg = Svg::new(view.width, view.height);
     defs(&mut svg, ids);
     svg.text(

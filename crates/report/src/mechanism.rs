@@ -16,7 +16,7 @@
 use std::collections::HashMap;
 
 use linksyn_synthesis::Problem;
-use linksyn_synthesis::results::Solution;
+use linksyn_synthesis::results::{Role, Solution};
 
 use crate::sketch::convex_hull;
 use crate::svg::{Svg, escape, num};
@@ -177,9 +177,7 @@ impl<'a> Geo<'a> {
         let mut joint = vec![false; n];
         let mut pivot = vec![false; n];
         let ground: Option<u32> = solution
-            .bodies
-            .iter()
-            .find(|b| b.role == "ground")
+            .ground()
             .map(|b| b.id)
             .or_else(|| Some(problem.ground().id));
         for j in &solution.joints {
@@ -200,7 +198,7 @@ impl<'a> Geo<'a> {
             for name in &b.nodes {
                 if let Some(&k) = index.get(name.as_str())
                     && !joint[k]
-                    && (task_nodes.contains(&name.as_str()) || b.role == "guided")
+                    && (task_nodes.contains(&name.as_str()) || b.role == Role::Guided)
                 {
                     guided[k] = true;
                 }
@@ -209,14 +207,14 @@ impl<'a> Geo<'a> {
         let links = solution
             .bodies
             .iter()
-            .filter(|b| Some(b.id) != ground && b.role != "ground")
+            .filter(|b| Some(b.id) != ground && b.role != Role::Ground)
             .map(|b| LinkGeo {
                 id: b.id,
                 label: match &b.name {
                     Some(name) => format!("L{} {name}", b.id),
                     None => format!("L{}", b.id),
                 },
-                prescribed: b.role != "synthesized" || problem.body(b.id).is_some(),
+                prescribed: b.role != Role::Synthesized || problem.body(b.id).is_some(),
                 nodes: b
                     .nodes
                     .iter()
@@ -542,11 +540,11 @@ fn heading(svg: &mut Svg, title: &str, caption: &str) {
 fn caption(s: &Solution) -> String {
     format!(
         "fitness {} · size {} · violations: min length {}, transmission {}, space {}",
-        crate::html::fmt(s.fitness),
-        crate::html::fmt(s.size),
-        crate::html::fmt(s.violations.min_length),
-        crate::html::fmt(s.violations.transmission),
-        crate::html::fmt(s.violations.space),
+        crate::svg::fmt(s.fitness),
+        crate::svg::fmt(s.size),
+        crate::svg::fmt(s.violations.min_length),
+        crate::svg::fmt(s.violations.transmission),
+        crate::svg::fmt(s.violations.space),
     )
 }
 
@@ -699,8 +697,8 @@ pub(crate) fn trajectories_svg_ids(problem: &Problem, solution: &Solution, ids: 
             (Some(_), Some(t)) => format!(
                 "{} samples of the input from {}° to {}°",
                 t.input_deg.len(),
-                crate::html::fmt(t.input_deg.first().copied().unwrap_or(0.0)),
-                crate::html::fmt(t.input_deg.last().copied().unwrap_or(0.0))
+                crate::svg::fmt(t.input_deg.first().copied().unwrap_or(0.0)),
+                crate::svg::fmt(t.input_deg.last().copied().unwrap_or(0.0))
             ),
             _ => "no sampled motion in the results: precision positions joined by straight lines"
                 .to_string(),

@@ -14,15 +14,12 @@
 
 use linksyn_kinematics::Complex;
 use linksyn_kinematics::position::{
-    BodyDef, Defect, InputJoint, Linkage, MotionReport, SimOptions, Target, TransmissionJoint,
-    loops, outside_interval, simulate, transmission_joints,
+    BranchReason, Defect as KinematicDefect, Linkage, MotionReport, SimOptions, Target,
+    TransmissionJoint, loops, outside_interval, simulate, transmission_joints,
 };
 
-use crate::chain_solver::SizedMechanism;
-use crate::nodes::{NodeKind, NodeModel};
-use crate::number_synthesis::Occurrence;
-use crate::problem::{Problem, outer_distance};
-use crate::results::Trajectories;
+use crate::problem::outer_distance;
+use crate::results::{Defect, Trajectories};
 
 /// What the motion analysis found for one solution.
 #[derive(Clone, Debug, PartialEq)]
@@ -30,19 +27,19 @@ pub struct MotionFindings {
     /// Input angles at the precision positions, radians from position 0, unwrapped along
     /// the motion.
     pub input_angles: Vec<f64>,
-    /// Defects in words (empty when none).
-    pub defects: Vec<String>,
+    /// Defects (empty when none).
+    pub defects: Vec<Defect>,
     /// The smallest transmission angle along the motion, degrees: over the watched angles
     /// not on the input link ([`watched_of`]) and every sample, the folded angle
     /// min(|ψ|, 180° − |ψ|). `None` when no angle is watched.
     pub min_transmission_deg: Option<f64>,
+    /// Where the smallest transmission angle occurs: the input angle (degrees from
+    /// position 0) and the joint's node name index.
+    pub min_transmission_at: Option<(f64, usize)>,
     /// q_T along the motion (radians): per counted watched angle, the largest distance
     /// outside its admissible interval over the samples and the precision positions,
     /// summed (see `sizing::fitness`).
     pub transmission_outside: f64,
-    /// Where the smallest transmission angle occurs: the input angle (degrees from
-    /// position 0) and the joint's node name index.
-    pub min_transmission_at: Option<(f64, usize)>,
     /// Largest outer distance of a joint to the allowed space over every sample.
     pub space_violation_continuous: f64,
     /// Sampled motion of every node.
@@ -51,73 +48,6 @@ pub struct MotionFindings {
 
 /// Degrees between samples of the motion.
 pub const SAMPLE_STEP_DEG: f64 = 2.0;
-
-/// The mechanism of a sized solution as a linkage for the position solver.
-pub fn linkage(problem: &Problem, occurrence: &Occurrence, model: &NodeModel) -> Option<Linkage> {
-    let ground = occurrence.vertex(problem.ground().id)?;
-    Some(Linkage {
-        bodies: model.bodies.iter().map(|(_, n)| BodyDef::new(n)).collect(),
-        nodes: model.nodes.len(),
-        ground,
-        input: input_joint(problem, occurrence, model)?,
-    })
-}
-
-/// The driven joint: the problem's (first) input joint, the rotation of its second body
-/// relative to its first; a problem without one is driven at its first joint on the ground
-/// (in node order), the moving link relative to the ground, so its motion can still be
-/// analysed and reported.
-pub fn input_joint(
-    problem: &Problem,
-    occurrence: &Occurrence,
-    model: &NodeModel,
-) -> Option<InputJoint> {
-    let (node, a, b) = input_node(problem, model)?;
-    Some(InputJoint {
-        node,
-        body_a: occurrence.vertex(a)?,
-        body_b: occurrence.vertex(b)?,
-    })
-}
-
-/// The driven joint as (node index, id of the body measured from, id of the driven body);
-/// see [`input_joint`].
-pub fn input_node(problem: &Problem, model: &NodeModel) -> Option<(usize, u32, u32)> {
-    if let Some(j) = problem.input_joints().first() {
-        return Some((model.index(&j.name)?, j.bodies[0], j.bodies[1]));
-    }
-    let ground_id = problem.ground().id;
-    model
-        .nodes
-        .iter()
-        .enumerate()
-        .find_map(|(i, n)| match &n.kind {
-            NodeKind::Joint { bodies, .. } if bodies.contains(&ground_id) => {
-                let other = if bodies[0] == ground_id {
-                    bodies[1]
-                } else {
-                    bodies[0]
-                };
-                Some((i, ground_id, other))
-            }
-            _ => None,
-        })
-}
-
-/// Input rotation (body b relative to body a) at each position, modulo a turn.
-fn relative_input(m: &SizedMechanism, linkage: &Linkage) -> Vec<f64> {
-    let (a, b) = (linkage.input.body_a, linkage.input.body_b);
-    (0..m.positions[0].len())
-        .map(|j| m.rotations[b][j] - m.rotations[a][j])
-        .collect()
-}
-
-/// The input angles turning on in the direction of the first step (the first of
-/// [`unwrappings`]).
-pub(crate) fn turning_on(rel: &[f64]) -> Vec<f64> {
-    let [monotone, _] = unwrappings(rel);
-    monotone
-}
 
 /// Both unwrappings: turning on in the first step's direction, and smallest turns.
 fn unwrappings(rel: &[f64]) -> [Vec<f64>; 2] {
@@ -136,39 +66,26 @@ fn unwrappings(rel: &[f64]) -> [Vec<f64>; 2] {
     [monotone, smallest]
 }
 
-fn describe(d: &Defect) -> String {
-    match d {
-        Defect::Branch { between, reason } => match reason {
-            linksyn_kinematics::position::BranchReason::DeadPoint { at_input } => format!(
-                "branch defect: position {} is not reached from position {}: dead point at input {:.3}°",
-                between.1,
-                between.0,
-                at_input.to_degrees()
-            ),
-            linksyn_kinematics::position::BranchReason::Fold => format!(
-                "branch defect: positions {} and {} lie on opposite sides of a singularity",
-                between.0, between.1
-            ),
-            linksyn_kinematics::position::BranchReason::ModeChange { error } => format!(
-                "branch defect: at the input angle of position {} the mechanism is in another assembly (off by {:.3e}) than synthesized; reached from position {}",
-                between.1, error, between.0
-            ),
+/// The contract's defect for one of the position solver's.
+fn describe(d: &KinematicDefect) -> Defect {
+    match *d {
+        KinematicDefect::Branch { between, reason } => match reason {
+            BranchReason::DeadPoint { at_input } => {
+                Defect::branch_dead_point(between.0, between.1, at_input)
+            }
+            BranchReason::ModeChange { error } => {
+                Defect::branch_mode_change(between.0, between.1, error)
+            }
+            // Only the coarse sweep of the search reports this (simulate drives instead).
+            BranchReason::Fold => Defect::branch_mode_change(between.0, between.1, 0.0),
         },
-        Defect::DeadPoint { at_input, .. } => {
-            format!("dead point at input {:.3}°", at_input.to_degrees())
-        }
-        Defect::Order { between } => {
-            format!(
-                "order defect: the input turns back between positions {} and {}",
-                between.0, between.1
-            )
-        }
-        Defect::NotAssembled { position, error } => {
-            format!("not assembled at position {position} (distance error {error:.3e})")
-        }
-        Defect::Stalled { at_input } => {
-            format!("motion stalled at input {:.3}°", at_input.to_degrees())
-        }
+        KinematicDefect::DeadPoint { at_input, .. } => Defect::dead_point(at_input),
+        KinematicDefect::Order { between } => Defect::Order {
+            from: between.0,
+            to: between.1,
+        },
+        KinematicDefect::NotAssembled { position, error } => Defect::not_assembled(position, error),
+        KinematicDefect::Stalled { at_input } => Defect::stalled(at_input),
     }
 }
 
@@ -176,6 +93,13 @@ fn describe(d: &Defect) -> String {
 /// `linksyn_kinematics::position::transmission` over the minimum cycle basis of its links.
 pub fn watched_of(linkage: &Linkage) -> Vec<TransmissionJoint> {
     transmission_joints(linkage, &loops(linkage))
+}
+
+/// The input angles turning on in the direction of the first step (the first of
+/// [`unwrappings`]).
+pub(crate) fn turning_on(rel: &[f64]) -> Vec<f64> {
+    let [monotone, _] = unwrappings(rel);
+    monotone
 }
 
 /// The smallest folded angle of the counted watched angles over the samples, degrees,
@@ -220,7 +144,7 @@ fn transmission_outside(
                 .map(|j| outside_interval(t.signed_angle(&at(j)), sign, delta));
             along.chain(at_positions).fold(0.0, f64::max)
         })
-        .sum()
+        .fold(0.0, |q, x| q + x)
 }
 
 /// A mechanism ready for the motion analysis, independent of where it comes from (the
@@ -241,39 +165,6 @@ pub struct MotionInput {
     pub joints: Vec<usize>,
     /// The allowed space, if any.
     pub polygon: Option<Vec<[f64; 2]>>,
-}
-
-/// The motion input of a sized mechanism of the pipeline.
-pub fn input_of(
-    problem: &Problem,
-    occurrence: &Occurrence,
-    model: &NodeModel,
-    watched: &[TransmissionJoint],
-    m: &SizedMechanism,
-) -> Option<MotionInput> {
-    let linkage = linkage(problem, occurrence, model)?;
-    Some(MotionInput {
-        input_rotation: relative_input(m, &linkage),
-        linkage,
-        positions: m.positions.clone(),
-        watched: watched.to_vec(),
-        delta: problem.sizing.delta,
-        joints: (0..model.nodes.len())
-            .filter(|&k| matches!(model.nodes[k].kind, NodeKind::Joint { .. }))
-            .collect(),
-        polygon: problem.allowed_space.clone(),
-    })
-}
-
-/// Drives a sized solution through its positions and reports what happens.
-pub fn analyse(
-    problem: &Problem,
-    occurrence: &Occurrence,
-    model: &NodeModel,
-    watched: &[TransmissionJoint],
-    m: &SizedMechanism,
-) -> Option<MotionFindings> {
-    analyse_input(&input_of(problem, occurrence, model, watched, m)?)
 }
 
 /// Drives a mechanism from position 0 through its precision positions in order.

@@ -9,6 +9,7 @@ use linksyn_kinematics::position::{BodyDef, InputJoint, Linkage};
 use linksyn_synthesis::motion::{MotionInput, analyse_input, watched_of};
 use linksyn_synthesis::number_synthesis::SearchSettings;
 use linksyn_synthesis::pipeline::{occurrences, process};
+use linksyn_synthesis::results::Defect;
 use linksyn_synthesis::sizing::MotionCheck;
 
 fn c(re: f64, im: f64) -> Complex {
@@ -171,7 +172,10 @@ fn positions_on_both_sides_of_a_dead_point_are_never_defect_free() {
     let fine = analyse_input(&input).unwrap();
     assert!(!fine.defects.is_empty());
     assert!(
-        fine.defects.iter().any(|d| d.contains("branch defect")),
+        fine.defects.iter().any(|d| matches!(
+            d,
+            Defect::BranchModeChange { .. } | Defect::BranchDeadPoint { .. }
+        )),
         "{:?}",
         fine.defects
     );

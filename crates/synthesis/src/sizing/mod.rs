@@ -18,11 +18,10 @@ pub mod motion_search;
 use std::sync::Mutex;
 use std::time::Instant;
 
-use crate::chain_solver::{ChainSolver, SizedMechanism};
-use crate::decomposition::{Decomposition, variables_of};
-use crate::motion::{MotionFindings, analyse, watched_of};
-use crate::nodes::NodeModel;
-use crate::number_synthesis::Occurrence;
+use crate::alternative::Alternative;
+pub use crate::alternative::SizedSolution;
+use crate::chain_solver::SizedMechanism;
+use crate::motion::MotionFindings;
 use crate::optimize::{
     DeSettings, GaSettings, Objective, OptimResult, PolishSettings, Restarts,
     differential_evolution, genetic_algorithm, polish, restarts, same_budget,
@@ -39,28 +38,6 @@ pub const FINALISTS: usize = 12;
 const ARCHIVE: usize = 200;
 /// Two archived individuals closer than this fraction of every variable's range are one.
 const ARCHIVE_SPACING: f64 = 0.02;
-
-/// One sized mechanism of an alternative.
-#[derive(Clone, Debug)]
-pub struct SizedSolution {
-    /// Branch chosen in each SOC.
-    pub branches: Vec<usize>,
-    /// Design variable values (in the order of [`variables_of`]).
-    pub values: Vec<f64>,
-    /// The mechanism.
-    pub mechanism: SizedMechanism,
-    /// Its fitness terms.
-    pub evaluation: Evaluation,
-    /// The motion analysis (`None` when the mechanism could not be analysed).
-    pub motion: Option<MotionFindings>,
-}
-
-impl SizedSolution {
-    /// Whether the motion analysis found no defect.
-    pub fn defect_free(&self) -> bool {
-        self.motion.as_ref().is_some_and(|m| m.defects.is_empty())
-    }
-}
 
 /// The best distinct individuals seen: `(fitness, x)`, ascending; two individuals closer
 /// than 1e-6 of every variable's range are one.
@@ -121,8 +98,7 @@ pub fn derive_seed(seed: u64, alternative: usize, combination: usize) -> u64 {
 /// The objective of one branch combination: the value of [`motion_search`] (the fitness
 /// with the motion along it, defects as constraints), or the no-solution penalty.
 pub struct SizingObjective<'a> {
-    solver: &'a ChainSolver,
-    fitness: &'a FitnessModel,
+    alternative: &'a Alternative<'a>,
     motion: Option<&'a MotionCheck>,
     branches: Vec<usize>,
     bounds: Vec<(f64, f64)>,
@@ -131,26 +107,19 @@ pub struct SizingObjective<'a> {
 }
 
 impl<'a> SizingObjective<'a> {
-    /// The objective for `branches`; without a motion check (a mechanism without an input
-    /// to drive), the fitness at the positions.
+    /// The objective for `branches` of `alternative`; without a motion check (a mechanism
+    /// without an input to drive), the fitness at the positions.
     pub fn new(
-        problem: &Problem,
-        solver: &'a ChainSolver,
-        fitness: &'a FitnessModel,
+        alternative: &'a Alternative<'a>,
         motion: Option<&'a MotionCheck>,
         branches: Vec<usize>,
     ) -> Self {
-        let bounds = variables_of(problem, solver.decomposition())
-            .iter()
-            .map(|v| (v.lower, v.upper))
-            .collect();
         SizingObjective {
-            solver,
-            fitness,
+            alternative,
             motion,
             branches,
-            bounds,
-            lambda_max: problem.sizing.lambda_max,
+            bounds: alternative.bounds(),
+            lambda_max: alternative.problem.sizing.lambda_max,
             archive: Mutex::default(),
         }
     }
@@ -158,8 +127,8 @@ impl<'a> SizingObjective<'a> {
     /// The mechanism and its evaluation at the precision positions, when the variables give
     /// one.
     pub fn solve(&self, x: &[f64]) -> Option<(SizedMechanism, Evaluation)> {
-        let m = self.solver.solve(x, &self.branches).ok()?;
-        let e = self.fitness.evaluate(&m);
+        let m = self.alternative.solve(x, &self.branches).ok()?;
+        let e = self.alternative.evaluate(&m);
         e.fitness.is_finite().then_some((m, e))
     }
 
@@ -176,7 +145,10 @@ impl<'a> SizingObjective<'a> {
             return e.fitness;
         }
         let verdict = check.check(&m);
-        let along = self.fitness.with_transmission(e, verdict.transmission);
+        let along = self
+            .alternative
+            .fitness()
+            .with_transmission(e, verdict.transmission);
         search_value(self.lambda_max, along.fitness, &verdict)
     }
 }
@@ -278,36 +250,31 @@ pub fn optimise(problem: &Problem, objective: &SizingObjective<'_>, seed: u64) -
 }
 
 /// Sizes one decomposable alternative.
-pub fn size_alternative(
-    problem: &Problem,
-    occurrence: &Occurrence,
-    decomposition: &Decomposition,
-    seed: u64,
-) -> AlternativeSizing {
+pub fn size_alternative(alt: &Alternative<'_>, seed: u64) -> AlternativeSizing {
     let start = Instant::now();
-    let model = NodeModel::new(problem, occurrence);
-    let solver = ChainSolver::new(problem, occurrence, decomposition);
-    let linkage = crate::motion::linkage(problem, occurrence, &model);
-    let watched = linkage.as_ref().map(watched_of).unwrap_or_default();
-    let fitness = FitnessModel::new(problem, &model, &watched);
-    let check = linkage.map(|l| MotionCheck::new(l, problem.sizing.delta));
-    let forced = solver.forced_nodes();
-    let dims = variables_of(problem, decomposition).len();
+    let problem = alt.problem;
+    let check = alt
+        .linkage
+        .clone()
+        .map(|l| MotionCheck::new(l, problem.sizing.delta));
+    let forced = alt.forced_nodes();
     let mut solutions = Vec::new();
     let mut evaluations = 0;
     let mut bounds: Option<Violations> = None;
-    for (ci, branches) in
-        branch_combinations(&solver.branch_counts(), problem.sizing.max_combinations)
-            .into_iter()
-            .enumerate()
+    for (ci, branches) in branch_combinations(&alt.branch_counts(), problem.sizing.max_combinations)
+        .into_iter()
+        .enumerate()
     {
-        let objective =
-            SizingObjective::new(problem, &solver, &fitness, check.as_ref(), branches.clone());
-        let mut candidates: Vec<Vec<f64>> = if dims == 0 {
+        let objective = SizingObjective::new(alt, check.as_ref(), branches.clone());
+        let mut candidates: Vec<Vec<f64>> = if alt.variables.is_empty() {
             evaluations += 1;
             vec![Vec::new()]
         } else {
-            let runs = optimise(problem, &objective, derive_seed(seed, occurrence.id, ci));
+            let runs = optimise(
+                problem,
+                &objective,
+                derive_seed(seed, alt.occurrence.id, ci),
+            );
             evaluations += runs.iter().map(|r| r.evaluations).sum::<usize>();
             let mut by_value: Vec<(f64, Vec<f64>)> = runs.into_iter().map(|r| (r.f, r.x)).collect();
             by_value.extend(std::mem::take(
@@ -317,20 +284,11 @@ pub fn size_alternative(
             by_value.into_iter().map(|(_, x)| x).collect()
         };
         candidates.dedup();
-        let confirmed = confirm(
-            &objective,
-            &candidates,
-            |m| analyse(problem, occurrence, &model, &watched, m),
-            &fitness,
-        );
+        let confirmed = confirm(&objective, &candidates, |m| alt.drive(m), alt.fitness());
         let Some(first) = confirmed.first() else {
             continue;
         };
-        let b = Violations {
-            min_length: fitness.min_length_term(&first.mechanism, |i| forced[i]),
-            transmission: fitness.transmission_term(&first.mechanism, |i| forced[i]),
-            space: fitness.space_term(&first.mechanism, |i| forced[i]),
-        };
+        let b = forced_violations(alt.fitness(), &first.mechanism, &forced);
         bounds = Some(match bounds {
             None => b,
             Some(o) => Violations {
@@ -350,6 +308,15 @@ pub fn size_alternative(
         bounds: bounds.unwrap_or_default(),
         evaluations,
         seconds: start.elapsed().as_secs_f64(),
+    }
+}
+
+/// The violation terms over the nodes no variable can move: what the positions force.
+fn forced_violations(fitness: &FitnessModel, m: &SizedMechanism, forced: &[bool]) -> Violations {
+    Violations {
+        min_length: fitness.min_length_term(m, |i| forced[i]),
+        transmission: fitness.transmission_term(m, |i| forced[i]),
+        space: fitness.space_term(m, |i| forced[i]),
     }
 }
 
