@@ -10,7 +10,7 @@
 //! swept along its motion, defects are constraints, and q_T counts the transmission along
 //! the motion. After the optimisation the best distinct candidates (the runs' results and
 //! an archive of the best individuals) are confirmed in order by the fine motion analysis
-//! ([`crate::motion::analyse`]) until one is defect-free; at most [`FINALISTS`] are tried.
+//! ([`Alternative::drive`]) until one is defect-free; at most [`FINALISTS`] are tried.
 
 pub mod fitness;
 pub mod motion_search;
@@ -76,7 +76,7 @@ pub struct AlternativeSizing {
     /// Solutions, best fitness first (one per branch combination that has any).
     pub solutions: Vec<SizedSolution>,
     /// Lower bounds of the violation terms forced by the positions (see
-    /// [`ChainSolver::forced_nodes`]), the smallest over the combinations with solutions.
+    /// [`crate::chain_solver::ChainSolver::forced_nodes`]), the smallest over the combinations with solutions.
     pub bounds: Violations,
     /// Fitness evaluations spent.
     pub evaluations: usize,
