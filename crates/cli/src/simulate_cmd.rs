@@ -7,6 +7,7 @@ use std::path::PathBuf;
 use anyhow::{Context, anyhow, bail};
 use clap::Args;
 use linksyn_synthesis::motion::analyse_input;
+use linksyn_synthesis::problem::SizingSettings;
 use linksyn_synthesis::readback::motion_input;
 use linksyn_synthesis::results::{Alternative, Results, Solution};
 
@@ -66,11 +67,14 @@ pub fn find(
 pub fn run(args: &SimulateArgs) -> anyhow::Result<()> {
     let results = read_results(&args.results)?;
     let (alt, sol) = find(&results, args.alternative, args.solution)?;
-    let polygon = match &args.problem {
-        Some(p) => load_problem_of_results(p, &results)?.allowed_space,
-        None => None,
+    let (polygon, delta) = match &args.problem {
+        Some(p) => {
+            let problem = load_problem_of_results(p, &results)?;
+            (problem.allowed_space, problem.sizing.delta)
+        }
+        None => (None, SizingSettings::default().delta),
     };
-    let input = motion_input(alt, sol, polygon).with_context(|| {
+    let input = motion_input(alt, sol, polygon, delta).with_context(|| {
         format!(
             "{}: alternative {} solution {}",
             args.results.display(),

@@ -15,12 +15,11 @@
 use linksyn_kinematics::Complex;
 use linksyn_kinematics::position::{
     BranchReason, Defect as KinematicDefect, Linkage, MotionReport, SimOptions, Target,
-    TransmissionJoint, simulate,
+    TransmissionJoint, loops, outside_interval, simulate, transmission_joints,
 };
 
 use crate::problem::outer_distance;
 use crate::results::{Defect, Trajectories};
-use crate::watched::soc_angle;
 
 /// What the motion analysis found for one solution.
 #[derive(Clone, Debug, PartialEq)]
@@ -30,14 +29,17 @@ pub struct MotionFindings {
     pub input_angles: Vec<f64>,
     /// Defects (empty when none).
     pub defects: Vec<Defect>,
-    /// The smallest transmission angle along the motion, degrees: over the joints the
-    /// fitness watches (see `sizing::fitness`, q_T) and every sample, the angle ψ between
-    /// the two SOC vectors meeting at the joint, as its distance from alignment
-    /// min(|ψ|, 180° − |ψ|). `None` when no joint is watched.
+    /// The smallest transmission angle along the motion, degrees: over the watched angles
+    /// not on the input link ([`watched_of`]) and every sample, the folded angle
+    /// min(|ψ|, 180° − |ψ|). `None` when no angle is watched.
     pub min_transmission_deg: Option<f64>,
     /// Where the smallest transmission angle occurs: the input angle (degrees from
     /// position 0) and the joint's node name index.
     pub min_transmission_at: Option<(f64, usize)>,
+    /// q_T along the motion (radians): per counted watched angle, the largest distance
+    /// outside its admissible interval over the samples and the precision positions,
+    /// summed (see `sizing::fitness`).
+    pub transmission_outside: f64,
     /// Largest outer distance of a joint to the allowed space over every sample.
     pub space_violation_continuous: f64,
     /// Sampled motion of every node.
@@ -74,6 +76,8 @@ fn describe(d: &KinematicDefect) -> Defect {
             BranchReason::ModeChange { error } => {
                 Defect::branch_mode_change(between.0, between.1, error)
             }
+            // Only the coarse sweep of the search reports this (simulate drives instead).
+            BranchReason::Fold => Defect::branch_mode_change(between.0, between.1, 0.0),
         },
         KinematicDefect::DeadPoint { at_input, .. } => Defect::dead_point(at_input),
         KinematicDefect::Order { between } => Defect::Order {
@@ -85,24 +89,62 @@ fn describe(d: &KinematicDefect) -> Defect {
     }
 }
 
-/// The smallest distance from alignment of the watched angles over the samples, degrees,
+/// The transmission angles a mechanism's motion watches: those of
+/// `linksyn_kinematics::position::transmission` over the minimum cycle basis of its links.
+pub fn watched_of(linkage: &Linkage) -> Vec<TransmissionJoint> {
+    transmission_joints(linkage, &loops(linkage))
+}
+
+/// The input angles turning on in the direction of the first step (the first of
+/// [`unwrappings`]).
+pub(crate) fn turning_on(rel: &[f64]) -> Vec<f64> {
+    let [monotone, _] = unwrappings(rel);
+    monotone
+}
+
+/// The smallest folded angle of the counted watched angles over the samples, degrees,
 /// with where it occurs (input angle in degrees, joint node).
 fn min_transmission(
     report: &MotionReport,
     watched: &[TransmissionJoint],
 ) -> Option<(f64, f64, usize)> {
-    let pi = std::f64::consts::PI;
     watched
         .iter()
+        .filter(|t| !t.on_input)
         .flat_map(|t| {
-            report.samples.iter().map(move |s| {
-                let psi = soc_angle(t, |k| s.nodes[k]).abs();
-                (psi.min(pi - psi), s.input, t.node)
-            })
+            report
+                .samples
+                .iter()
+                .map(move |s| (t.folded_angle(&s.nodes), s.input, t.node))
         })
         .filter(|x| x.0.is_finite())
         .min_by(|x, y| x.0.total_cmp(&y.0))
         .map(|(m, at, node)| (m.to_degrees(), at.to_degrees(), node))
+}
+
+/// q_T along the motion: per counted watched angle, the largest distance outside its
+/// admissible interval over the samples and the precision positions `positions[node][j]`.
+fn transmission_outside(
+    report: &MotionReport,
+    watched: &[TransmissionJoint],
+    positions: &[Vec<Complex>],
+    delta: f64,
+) -> f64 {
+    watched
+        .iter()
+        .filter(|t| !t.on_input)
+        .map(|t| {
+            let at = |j: usize| -> Vec<Complex> { positions.iter().map(|p| p[j]).collect() };
+            let sign = t.signed_angle(&at(0));
+            let along = report
+                .samples
+                .iter()
+                .map(|s| outside_interval(t.signed_angle(&s.nodes), sign, delta));
+            let at_positions = (0..positions.first().map_or(0, Vec::len))
+                .map(|j| outside_interval(t.signed_angle(&at(j)), sign, delta));
+            along.chain(at_positions).fold(0.0, f64::max)
+        })
+        .fold(0.0, |q, x| q + x)
 }
 
 /// A mechanism ready for the motion analysis, independent of where it comes from (the
@@ -115,8 +157,10 @@ pub struct MotionInput {
     pub positions: Vec<Vec<Complex>>,
     /// Input rotation (second body relative to the first) at each position, any turn.
     pub input_rotation: Vec<f64>,
-    /// Joints whose transmission angle is watched.
+    /// Transmission angles watched ([`watched_of`]).
     pub watched: Vec<TransmissionJoint>,
+    /// δ of q_T, radians.
+    pub delta: f64,
     /// Joint nodes (for the continuous space violation).
     pub joints: Vec<usize>,
     /// The allowed space, if any.
@@ -177,11 +221,13 @@ pub fn analyse_input(input: &MotionInput) -> Option<MotionFindings> {
             .collect(),
     };
     let worst = min_transmission(&report, &input.watched);
+    let transmission = transmission_outside(&report, &input.watched, &input.positions, input.delta);
     Some(MotionFindings {
         input_angles: angles,
         defects: report.defects.iter().map(describe).collect(),
         min_transmission_deg: worst.map(|w| w.0),
         min_transmission_at: worst.map(|w| (w.1, w.2)),
+        transmission_outside: transmission,
         space_violation_continuous: space,
         trajectories,
     })

@@ -79,15 +79,17 @@ pub fn process(problem: &Problem, occurrence: &Occurrence, seed: u64) -> Alterna
     out
 }
 
-/// Orders alternatives as the contract asks, best solutions first: sized ones with a
-/// defect-free best solution by its fitness, then sized ones whose solutions all have
-/// defects, then the others by id.
-pub fn rank_alternatives(alts: &mut [Alternative]) {
+/// Orders alternatives as the contract asks, best solutions first: sized ones by their
+/// best solution, defect-free first, among those the ones whose smallest transmission
+/// angle along the motion is at least δ (`delta_deg`), then by fitness; then the others by
+/// id.
+pub fn rank_alternatives(alts: &mut [Alternative], delta_deg: f64) {
     alts.sort_by(|a, b| {
         let key = |x: &Alternative| {
-            x.solutions
-                .first()
-                .map(|s| (!s.defects.is_empty(), s.fitness))
+            x.solutions.first().map(|s| {
+                let below = s.min_transmission_deg.is_some_and(|t| t < delta_deg);
+                ((!s.defects.is_empty(), below), s.fitness)
+            })
         };
         match (key(a), key(b)) {
             (Some(fa), Some(fb)) => {
@@ -109,7 +111,7 @@ pub fn results(
     seed: u64,
     complete: bool,
 ) -> Results {
-    rank_alternatives(&mut alternatives);
+    rank_alternatives(&mut alternatives, problem.sizing.delta.to_degrees());
     Results {
         schema: Schema,
         problem: problem.name.clone(),

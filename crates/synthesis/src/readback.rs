@@ -1,15 +1,15 @@
 //! A solution read back from `results.json` as the input of the motion analysis, from the
-//! file alone: the linkage from its bodies, nodes and input joint, the watched joints from
-//! the alternative's SOCs (the same rule as the pipeline's, [`crate::watched`]).
+//! file alone: the linkage from its bodies, nodes and input joint, the watched transmission
+//! angles from the file's `transmission_joints` (or, for a file without them, the rule
+//! itself, [`crate::motion::watched_of`]).
 
 use std::collections::HashMap;
 
 use linksyn_kinematics::Complex;
-use linksyn_kinematics::position::{BodyDef, InputJoint, Linkage};
+use linksyn_kinematics::position::{BodyDef, InputJoint, Linkage, TransmissionJoint};
 
 use crate::motion::MotionInput;
 use crate::results::{Alternative, Solution};
-use crate::watched::{SocPath, watched_joints};
 
 /// Why a solution of a results file cannot be driven.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
@@ -31,9 +31,10 @@ pub enum ReadbackError {
 /// The motion input of solution `sol` of alternative `alt`; `polygon` is the allowed space
 /// (from the problem file, when given).
 pub fn motion_input(
-    alt: &Alternative,
+    _alt: &Alternative,
     sol: &Solution,
     polygon: Option<Vec<[f64; 2]>>,
+    delta: f64,
 ) -> Result<MotionInput, ReadbackError> {
     let index: HashMap<&str, usize> = sol
         .nodes
@@ -75,34 +76,38 @@ pub fn motion_input(
         .iter()
         .map(|j| node(&j.node))
         .collect::<Result<Vec<_>, _>>()?;
-    let input_link = &bodies[input.body_b].nodes;
-    let paths = alt
-        .socs
-        .iter()
-        .map(|s| {
-            let links = s
-                .links
+    let linkage = Linkage {
+        bodies,
+        nodes: sol.nodes.len(),
+        ground,
+        input,
+    };
+    let watched = if sol.transmission_joints.is_empty() {
+        crate::motion::watched_of(&linkage)
+    } else {
+        let on = |x: usize, y: usize| {
+            linkage
+                .bodies
                 .iter()
-                .map(|&l| body(l))
-                .collect::<Result<Vec<_>, _>>()?;
-            Ok((nodes_of(&s.nodes)?, links))
-        })
-        .collect::<Result<Vec<_>, ReadbackError>>()?;
-    let watched = watched_joints(
-        paths
+                .position(|bd| bd.nodes.contains(&x) && bd.nodes.contains(&y))
+                .unwrap_or(linkage.ground)
+        };
+        sol.transmission_joints
             .iter()
-            .map(|(nodes, bodies)| SocPath { nodes, bodies }),
-        |k| joints.contains(&k),
-        |k| input_link.contains(&k),
-        Some(&input),
-    );
+            .map(|w| {
+                let n = node(&w.joint)?;
+                let (t0, t1) = (node(&w.through[0])?, node(&w.through[1])?);
+                Ok(TransmissionJoint {
+                    node: n,
+                    bodies: (on(n, t0), on(n, t1)),
+                    through: (t0, t1),
+                    on_input: !w.counted,
+                })
+            })
+            .collect::<Result<Vec<_>, ReadbackError>>()?
+    };
     Ok(MotionInput {
-        linkage: Linkage {
-            bodies,
-            nodes: sol.nodes.len(),
-            ground,
-            input,
-        },
+        linkage,
         positions: sol
             .nodes
             .iter()
@@ -120,6 +125,7 @@ pub fn motion_input(
             .map(|d| d.to_radians())
             .collect(),
         watched,
+        delta,
         joints,
         polygon,
     })

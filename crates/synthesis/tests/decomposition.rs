@@ -598,7 +598,11 @@ fn degenerate_individuals_give_no_solution_never_nan() {
     let d = decompose(&p, &o).best.unwrap();
     let vars = variables_of(&p, &d);
     let solver = Alternative::new(&p, &o, NodeModel::new(&p, &o), d.clone());
-    let objective = SizingObjective::new(&solver, vec![0; d.socs.len()]);
+    let check = linksyn_synthesis::sizing::MotionCheck::new(
+        solver.linkage.clone().unwrap(),
+        p.sizing.delta,
+    );
+    let objective = SizingObjective::new(&solver, Some(&check), vec![0; d.socs.len()]);
     let n1 = [20.0481, 2.5553];
     let mut cases: Vec<Vec<f64>> = vec![
         vec![0.0; vars.len()],

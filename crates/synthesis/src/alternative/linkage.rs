@@ -7,7 +7,6 @@ use crate::decomposition::Decomposition;
 use crate::nodes::{NodeKind, NodeModel};
 use crate::number_synthesis::Occurrence;
 use crate::problem::Problem;
-use crate::watched::{SocPath, watched_joints};
 
 /// The mechanism as a linkage for the position solver: bodies in the occurrence's vertex
 /// order, its ground and input joint.
@@ -62,37 +61,15 @@ pub fn input_node(problem: &Problem, model: &NodeModel) -> Option<(usize, u32, u
         })
 }
 
-/// The joints of the decomposition's SOCs whose transmission angle is watched (the rule
-/// of [`crate::watched`]); the input link is the driven body of [`input_node`].
+/// The transmission angles the alternative watches (q_T and the motion's minimum): those
+/// of `linksyn_kinematics::position::transmission` on its linkage (none without one).
 pub fn watched(
     problem: &Problem,
     occurrence: &Occurrence,
     model: &NodeModel,
-    decomposition: &Decomposition,
+    _decomposition: &Decomposition,
 ) -> Vec<TransmissionJoint> {
-    let driven = input_node(problem, model).map(|(_, _, b)| b);
-    let input = input_joint(problem, occurrence, model);
-    let bodies: Vec<Vec<usize>> = decomposition
-        .socs
-        .iter()
-        .map(|s| {
-            s.links
-                .iter()
-                .map(|&l| occurrence.vertex(l).expect("SOC link"))
-                .collect()
-        })
-        .collect();
-    watched_joints(
-        decomposition
-            .socs
-            .iter()
-            .zip(&bodies)
-            .map(|(s, b)| SocPath {
-                nodes: &s.nodes,
-                bodies: b,
-            }),
-        |i| matches!(model.nodes[i].kind, NodeKind::Joint { .. }),
-        |i| driven.is_some_and(|b| model.nodes[i].is_on(b)),
-        input.as_ref(),
-    )
+    linkage(problem, occurrence, model)
+        .map(|l| crate::motion::watched_of(&l))
+        .unwrap_or_default()
 }

@@ -150,6 +150,7 @@ impl<'a> Alternative<'a> {
             linkage,
             positions: m.positions.clone(),
             watched: self.watched.clone(),
+            delta: self.problem.sizing.delta,
             joints: (0..self.model.nodes.len())
                 .filter(|&k| matches!(self.model.nodes[k].kind, NodeKind::Joint { .. }))
                 .collect(),

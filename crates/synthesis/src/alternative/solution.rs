@@ -6,6 +6,7 @@ use crate::nodes::NodeKind;
 use crate::problem::BodyRole;
 use crate::results::{
     BodyOut, Defect, InputOut, JointKind, JointOut, NodeOut, Role, Solution, TransmissionAt,
+    WatchedOut,
 };
 use crate::sizing::fitness::Evaluation;
 
@@ -107,9 +108,22 @@ impl Alternative<'_> {
             defects: Vec::new(),
             min_transmission_deg: None,
             min_transmission_at: None,
+            transmission_joints: Vec::new(),
             space_violation_continuous: None,
             trajectories: None,
         };
+        out.transmission_joints = self
+            .watched
+            .iter()
+            .map(|t| WatchedOut {
+                joint: out.nodes[t.node].name.clone(),
+                through: [
+                    out.nodes[t.through.0].name.clone(),
+                    out.nodes[t.through.1].name.clone(),
+                ],
+                counted: !t.on_input,
+            })
+            .collect();
         apply_motion(&mut out, s.motion.clone());
         out
     }

@@ -6,14 +6,14 @@
 //! (run seed, a, c) by a fixed mixing function, so results do not depend on the order or
 //! the thread in which alternatives are sized.
 //!
-//! Defect-free solutions: the fitness only sees the precision positions, and its best
-//! individual often cannot move from one position to the next without a dead point or a
-//! change of assembly (a branch defect). So the objective keeps an archive of the best
-//! distinct individuals it evaluated; after the optimisation they are driven through their
-//! positions ([`Alternative::drive`]) in order of fitness, and the first defect-free
-//! one is kept beside the best overall (at most [`MOTION_CANDIDATES`] are tried).
+//! The motion is inside the search ([`motion_search`]): a candidate the optimiser keeps is
+//! swept along its motion, defects are constraints, and q_T counts the transmission along
+//! the motion. After the optimisation the best distinct candidates (the runs' results and
+//! an archive of the best individuals) are confirmed in order by the fine motion analysis
+//! ([`Alternative::drive`]) until one is defect-free; at most [`FINALISTS`] are tried.
 
 pub mod fitness;
+pub mod motion_search;
 
 use std::sync::Mutex;
 use std::time::Instant;
@@ -21,19 +21,19 @@ use std::time::Instant;
 use crate::alternative::Alternative;
 pub use crate::alternative::SizedSolution;
 use crate::chain_solver::SizedMechanism;
+use crate::motion::MotionFindings;
 use crate::optimize::{
-    DeSettings, FnObjective, GaSettings, Objective, OptimResult, PolishSettings,
-    differential_evolution, genetic_algorithm, polish, same_budget,
+    DeSettings, GaSettings, Objective, OptimResult, PolishSettings, Restarts,
+    differential_evolution, genetic_algorithm, polish, restarts, same_budget,
 };
 use crate::problem::{Optimizer, Problem};
 use crate::results::Violations;
 pub use fitness::{Evaluation, FitnessModel};
+pub use motion_search::{MotionCheck, MotionVerdict, NO_SOLUTION_TIER, search_value};
 
-/// How many archived individuals are driven through their positions, at most, in search
-/// of a defect-free solution.
-pub const MOTION_CANDIDATES: usize = 100;
-/// Evaluations (each with a motion analysis) of the polish of the defect-free solution.
-pub const MOTION_POLISH: usize = 60;
+/// How many candidates, at most, the fine motion analysis confirms per branch combination
+/// in search of a defect-free one.
+pub const FINALISTS: usize = 12;
 /// Size of the archive of distinct good individuals.
 const ARCHIVE: usize = 200;
 /// Two archived individuals closer than this fraction of every variable's range are one.
@@ -76,7 +76,7 @@ pub struct AlternativeSizing {
     /// Solutions, best fitness first (one per branch combination that has any).
     pub solutions: Vec<SizedSolution>,
     /// Lower bounds of the violation terms forced by the positions (see
-    /// [`Alternative::forced_nodes`]), the smallest over the combinations with solutions.
+    /// [`crate::chain_solver::ChainSolver::forced_nodes`]), the smallest over the combinations with solutions.
     pub bounds: Violations,
     /// Fitness evaluations spent.
     pub evaluations: usize,
@@ -95,9 +95,11 @@ pub fn derive_seed(seed: u64, alternative: usize, combination: usize) -> u64 {
     z ^ (z >> 31)
 }
 
-/// The objective of one branch combination: the fitness, or λ_max without a solution.
+/// The objective of one branch combination: the value of [`motion_search`] (the fitness
+/// with the motion along it, defects as constraints), or the no-solution penalty.
 pub struct SizingObjective<'a> {
     alternative: &'a Alternative<'a>,
+    motion: Option<&'a MotionCheck>,
     branches: Vec<usize>,
     bounds: Vec<(f64, f64)>,
     lambda_max: f64,
@@ -105,10 +107,16 @@ pub struct SizingObjective<'a> {
 }
 
 impl<'a> SizingObjective<'a> {
-    /// The objective for `branches` of `alternative`.
-    pub fn new(alternative: &'a Alternative<'a>, branches: Vec<usize>) -> Self {
+    /// The objective for `branches` of `alternative`; without a motion check (a mechanism
+    /// without an input to drive), the fitness at the positions.
+    pub fn new(
+        alternative: &'a Alternative<'a>,
+        motion: Option<&'a MotionCheck>,
+        branches: Vec<usize>,
+    ) -> Self {
         SizingObjective {
             alternative,
+            motion,
             branches,
             bounds: alternative.bounds(),
             lambda_max: alternative.problem.sizing.lambda_max,
@@ -116,11 +124,32 @@ impl<'a> SizingObjective<'a> {
         }
     }
 
-    /// The mechanism and its evaluation, when the variables give one.
+    /// The mechanism and its evaluation at the precision positions, when the variables give
+    /// one.
     pub fn solve(&self, x: &[f64]) -> Option<(SizedMechanism, Evaluation)> {
         let m = self.alternative.solve(x, &self.branches).ok()?;
         let e = self.alternative.evaluate(&m);
         e.fitness.is_finite().then_some((m, e))
+    }
+
+    /// The value of `x`, exact when at most `cutoff` (the sweep is skipped when the
+    /// position fitness, a lower bound, already exceeds it).
+    fn value(&self, x: &[f64], cutoff: f64) -> f64 {
+        let Some((m, e)) = self.solve(x) else {
+            return NO_SOLUTION_TIER * self.lambda_max;
+        };
+        let Some(check) = self.motion else {
+            return e.fitness;
+        };
+        if e.fitness > cutoff {
+            return e.fitness;
+        }
+        let verdict = check.check(&m);
+        let along = self
+            .alternative
+            .fitness()
+            .with_transmission(e, verdict.transmission);
+        search_value(self.lambda_max, along.fitness, &verdict)
     }
 }
 
@@ -129,16 +158,17 @@ impl Objective for SizingObjective<'_> {
         &self.bounds
     }
     fn evaluate(&self, x: &[f64]) -> f64 {
-        match self.solve(x) {
-            Some((_, e)) => {
-                self.archive
-                    .lock()
-                    .expect("archive lock")
-                    .offer(e.fitness, x, &self.bounds);
-                e.fitness
-            }
-            None => self.lambda_max,
+        self.evaluate_below(x, f64::INFINITY)
+    }
+    fn evaluate_below(&self, x: &[f64], cutoff: f64) -> f64 {
+        let v = self.value(x, cutoff);
+        if v <= cutoff && v < NO_SOLUTION_TIER * self.lambda_max {
+            self.archive
+                .lock()
+                .expect("archive lock")
+                .offer(v, x, &self.bounds);
         }
+        v
     }
 }
 
@@ -169,47 +199,64 @@ pub fn ga_settings(problem: &Problem, seed: u64) -> GaSettings {
     }
 }
 
-/// Runs the problem's optimiser on one objective, then a Nelder–Mead polish, within the
-/// budget of the paper's GA (individuals per variable × variables × (generations + 1)):
-/// the polish takes 100 (n + 1) evaluations of it, the global search the rest.
+/// Runs the problem's optimiser on one objective within the budget of the paper's GA
+/// (individuals per variable × variables × (generations + 1)), as `restarts` independent
+/// runs on equal shares ([`crate::optimize::restarts()`]), each finished by a Nelder–Mead
+/// polish of the same (motion-aware) objective; the polishes take 100 (n + 1) evaluations
+/// in all. Returns every run's result.
 ///
-/// The default is differential evolution: on the flap-tab's decomposable alternatives, on
-/// the same budget, DE + polish gave the better fitness in 27 of 42 runs (14 alternatives ×
-/// 3 seeds) and beat a random search of ten times the budget in 41 of 42, against 31 for
-/// the GA + polish (`BENCHMARKS.md`).
-pub fn optimise(problem: &Problem, objective: &SizingObjective<'_>, seed: u64) -> OptimResult {
+/// The default global optimiser is differential evolution (`BENCHMARKS.md`: on the
+/// flap-tab's alternatives, at the same budget, it beat the paper's GA).
+pub fn optimise(problem: &Problem, objective: &SizingObjective<'_>, seed: u64) -> Vec<OptimResult> {
     let ga = ga_settings(problem, seed);
     let budget = same_budget(objective, &ga);
+    let runs = problem.sizing.restarts.max(1);
     let polish_budget = (100 * (objective.bounds().len() + 1)).min(budget / 2);
-    let global = budget - polish_budget;
-    let polish_settings = PolishSettings {
-        max_evaluations: Some(polish_budget),
-        ..PolishSettings::default()
+    let plan = Restarts {
+        runs,
+        budget,
+        refine: polish_budget / runs,
     };
-    let result = match problem.sizing.optimizer {
-        Optimizer::Genetic => genetic_algorithm(
-            objective,
-            &GaSettings {
-                max_evaluations: Some(global),
-                ..ga
+    let global =
+        |o: &SizingObjective<'_>, run_seed: u64, evaluations: usize| match problem.sizing.optimizer
+        {
+            Optimizer::Genetic => genetic_algorithm(
+                o,
+                &GaSettings {
+                    max_evaluations: Some(evaluations),
+                    ..ga_settings(problem, run_seed)
+                },
+            ),
+            Optimizer::DifferentialEvolution => differential_evolution(
+                o,
+                &DeSettings {
+                    individuals_per_variable: problem.sizing.individuals_per_variable,
+                    max_evaluations: Some(evaluations),
+                    ..DeSettings::with_seed(run_seed)
+                },
+            ),
+        };
+    let refine = |o: &SizingObjective<'_>, r: &OptimResult, evaluations: usize| {
+        polish(
+            o,
+            &r.x,
+            &PolishSettings {
+                max_evaluations: Some(evaluations),
+                ..PolishSettings::default()
             },
-        ),
-        Optimizer::DifferentialEvolution => differential_evolution(
-            objective,
-            &DeSettings {
-                individuals_per_variable: problem.sizing.individuals_per_variable,
-                max_evaluations: Some(global),
-                ..DeSettings::with_seed(seed)
-            },
-        ),
+        )
     };
-    result.polished(objective, &polish_settings)
+    restarts(objective, &plan, seed, global, refine)
 }
 
 /// Sizes one decomposable alternative.
 pub fn size_alternative(alt: &Alternative<'_>, seed: u64) -> AlternativeSizing {
     let start = Instant::now();
     let problem = alt.problem;
+    let check = alt
+        .linkage
+        .clone()
+        .map(|l| MotionCheck::new(l, problem.sizing.delta));
     let forced = alt.forced_nodes();
     let mut solutions = Vec::new();
     let mut evaluations = 0;
@@ -218,24 +265,30 @@ pub fn size_alternative(alt: &Alternative<'_>, seed: u64) -> AlternativeSizing {
         .into_iter()
         .enumerate()
     {
-        let objective = SizingObjective::new(alt, branches.clone());
-        let (values, found) = if alt.variables.is_empty() {
+        let objective = SizingObjective::new(alt, check.as_ref(), branches.clone());
+        let mut candidates: Vec<Vec<f64>> = if alt.variables.is_empty() {
             evaluations += 1;
-            (Vec::new(), objective.solve(&[]))
+            vec![Vec::new()]
         } else {
-            let r = optimise(
+            let runs = optimise(
                 problem,
                 &objective,
                 derive_seed(seed, alt.occurrence.id, ci),
             );
-            evaluations += r.evaluations;
-            let found = objective.solve(&r.x);
-            (r.x, found)
+            evaluations += runs.iter().map(|r| r.evaluations).sum::<usize>();
+            let mut by_value: Vec<(f64, Vec<f64>)> = runs.into_iter().map(|r| (r.f, r.x)).collect();
+            by_value.extend(std::mem::take(
+                &mut objective.archive.lock().expect("archive lock").entries,
+            ));
+            by_value.sort_by(|a, b| a.0.total_cmp(&b.0));
+            by_value.into_iter().map(|(_, x)| x).collect()
         };
-        let Some((mechanism, evaluation)) = found else {
+        candidates.dedup();
+        let confirmed = confirm(&objective, &candidates, |m| alt.drive(m), alt.fitness());
+        let Some(first) = confirmed.first() else {
             continue;
         };
-        let b = forced_violations(alt.fitness(), &mechanism, &forced);
+        let b = forced_violations(alt.fitness(), &first.mechanism, &forced);
         bounds = Some(match bounds {
             None => b,
             Some(o) => Violations {
@@ -244,30 +297,12 @@ pub fn size_alternative(alt: &Alternative<'_>, seed: u64) -> AlternativeSizing {
                 space: o.space.min(b.space),
             },
         });
-        let best = SizedSolution {
-            branches: branches.clone(),
-            values,
-            motion: alt.drive(&mechanism),
-            mechanism,
-            evaluation,
-        };
-        let best_is_free = best.defect_free();
-        let archived = std::mem::take(&mut objective.archive.lock().expect("archive lock").entries);
-        solutions.push(best);
-        if !best_is_free {
-            solutions.extend(defect_free_from_archive(
-                &objective,
-                &archived,
-                &mut evaluations,
-            ));
-        }
+        solutions.extend(confirmed.into_iter().map(|mut s| {
+            s.branches = branches.clone();
+            s
+        }));
     }
-    // Defect-free first, then by fitness: a defective solution never ranks above them.
-    solutions.sort_by(|a, b| {
-        (!a.defect_free(), a.evaluation.fitness)
-            .partial_cmp(&(!b.defect_free(), b.evaluation.fitness))
-            .expect("finite fitness")
-    });
+    sort_solutions(&mut solutions, problem.sizing.delta);
     AlternativeSizing {
         solutions,
         bounds: bounds.unwrap_or_default(),
@@ -285,45 +320,69 @@ fn forced_violations(fitness: &FitnessModel, m: &SizedMechanism, forced: &[bool]
     }
 }
 
-/// The best defect-free individual of the archive (at most [`MOTION_CANDIDATES`] tried),
-/// refined with the motion in the loop: a short polish that only accepts defect-free
-/// individuals (never worse than where it starts). Adds its evaluations to `evaluations`.
-fn defect_free_from_archive(
+/// The solutions of one branch combination: the candidates (best value first) are driven
+/// through their positions by the fine motion analysis, in order, until one is defect-free
+/// (at most [`FINALISTS`]); the best-valued candidate is kept too when it is not that one.
+/// Each solution's evaluation takes q_T along its fine motion.
+fn confirm(
     objective: &SizingObjective<'_>,
-    archived: &[(f64, Vec<f64>)],
-    evaluations: &mut usize,
-) -> Option<SizedSolution> {
-    let alt = objective.alternative;
-    let sized = |x: &[f64]| -> Option<SizedSolution> {
-        let (m, e) = objective.solve(x)?;
-        Some(SizedSolution {
-            branches: objective.branches.clone(),
-            values: x.to_vec(),
-            motion: alt.drive(&m),
-            mechanism: m,
-            evaluation: e,
-        })
-    };
-    let free = archived
-        .iter()
-        .take(MOTION_CANDIDATES)
-        .find_map(|(_, x)| sized(x).filter(SizedSolution::defect_free))?;
-    let motion_objective = FnObjective::new(objective.bounds().to_vec(), |x: &[f64]| {
-        sized(x)
-            .filter(SizedSolution::defect_free)
-            .map_or(objective.lambda_max, |s| s.evaluation.fitness)
-    });
-    let settings = PolishSettings {
-        max_evaluations: Some(MOTION_POLISH),
-        ..PolishSettings::default()
-    };
-    let r = polish(&motion_objective, &free.values, &settings);
-    *evaluations += r.evaluations;
-    Some(
-        sized(&r.x)
-            .filter(SizedSolution::defect_free)
-            .unwrap_or(free),
-    )
+    candidates: &[Vec<f64>],
+    analyse: impl Fn(&SizedMechanism) -> Option<MotionFindings>,
+    fitness: &FitnessModel,
+) -> Vec<SizedSolution> {
+    let mut out: Vec<SizedSolution> = Vec::new();
+    for x in candidates.iter().take(FINALISTS) {
+        let Some((mechanism, at_positions)) = objective.solve(x) else {
+            continue;
+        };
+        let motion = analyse(&mechanism);
+        let evaluation = match &motion {
+            Some(f) => fitness.with_transmission(at_positions, f.transmission_outside),
+            None => at_positions,
+        };
+        let s = SizedSolution {
+            branches: Vec::new(),
+            values: x.clone(),
+            mechanism,
+            evaluation,
+            motion,
+        };
+        let free = s.defect_free();
+        if out.is_empty() || free {
+            out.push(s);
+        }
+        if free {
+            break;
+        }
+    }
+    out
+}
+
+/// Ranks solutions: defect-free first; among them those whose smallest transmission angle
+/// along the motion is at least δ; then by fitness.
+pub fn sort_solutions(solutions: &mut [SizedSolution], delta: f64) {
+    solutions.sort_by(|a, b| rank_key(a, delta).total_cmp_key(&rank_key(b, delta)));
+}
+
+/// (has a defect, transmission below δ, fitness): smaller is better.
+fn rank_key(s: &SizedSolution, delta: f64) -> RankKey {
+    let below = s
+        .motion
+        .as_ref()
+        .and_then(|m| m.min_transmission_deg)
+        .is_some_and(|t| t < delta.to_degrees());
+    RankKey(!s.defect_free(), below, s.evaluation.fitness)
+}
+
+/// See [`rank_key`].
+struct RankKey(bool, bool, f64);
+
+impl RankKey {
+    fn total_cmp_key(&self, other: &Self) -> std::cmp::Ordering {
+        (self.0, self.1)
+            .cmp(&(other.0, other.1))
+            .then(self.2.total_cmp(&other.2))
+    }
 }
 
 #[cfg(test)]
