@@ -130,7 +130,7 @@ fn drive_all(text: &str) {
     if let Ok(results) = read(text) {
         for alt in &results.alternatives {
             for sol in &alt.solutions {
-                if let Ok(input) = motion_input(alt, sol, None) {
+                if let Ok(input) = motion_input(alt, sol, None, 15f64.to_radians()) {
                     let _ = analyse_input(&input);
                 }
             }
@@ -142,7 +142,7 @@ fn drive_all(text: &str) {
 fn the_seed_file_is_read_and_driven() {
     let r = read(SEED).unwrap();
     let alt = &r.alternatives[0];
-    let input = motion_input(alt, &alt.solutions[0], None).unwrap();
+    let input = motion_input(alt, &alt.solutions[0], None, 15f64.to_radians()).unwrap();
     assert!(analyse_input(&input).is_some());
 }
 
