@@ -59,4 +59,5 @@ def simulate_json(
     alternative: int,
     solution: int,
     polygon: Optional[Sequence[Tuple[float, float]]] = None,
+    delta_deg: Optional[float] = None,
 ) -> Dict[str, Any]: ...

@@ -211,7 +211,7 @@ impl Problem {
     }
 
     /// Decomposition of every topology into single open chains, as dicts: `id`, `links`,
-    /// `decomposable`, and either `reason` or `loops`, `socs` (type, links, nodes,
+    /// `decomposable`, and either `reason` or `socs` (type, links, nodes,
     /// module) and `variables` (name, lower, upper) of the best decomposition.
     #[pyo3(signature = (limit = None))]
     fn decompose<'py>(
@@ -240,12 +240,10 @@ impl Problem {
                     "joints": o.joints(),
                     "decomposable": d.best.is_some(),
                     "reason": d.reason,
-                    "loops": [],
                     "socs": [],
                     "variables": [],
                 });
                 if let Some(best) = &d.best {
-                    item["loops"] = json!(best.loops);
                     item["socs"] = best
                         .socs
                         .iter()

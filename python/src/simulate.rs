@@ -14,17 +14,18 @@ use crate::errors::value_error;
 use crate::pyjson::to_py;
 
 /// Drives solution `solution` (rank) of alternative `alternative` of the results text
-/// `results_json`; `polygon` is the allowed space. Returns a dict of numpy arrays
+/// `results_json`; `polygon` is the allowed space, `delta_deg` the transmission margin δ. Returns a dict of numpy arrays
 /// (`input_deg`, `positions` of shape (nodes, samples, 2), `input_angles_deg`) and the
 /// findings (`defects`, `min_transmission_*`, `space_violation_continuous`).
 #[pyfunction]
-#[pyo3(signature = (results_json, alternative, solution, polygon = None))]
+#[pyo3(signature = (results_json, alternative, solution, polygon = None, delta_deg = None))]
 pub fn simulate_json<'py>(
     py: Python<'py>,
     results_json: &str,
     alternative: usize,
     solution: usize,
     polygon: Option<Vec<(f64, f64)>>,
+    delta_deg: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let results: Results = serde_json::from_str(results_json)
         .map_err(|e| value_error(format!("not a linksyn results file: {e}")))?;
@@ -46,7 +47,13 @@ pub fn simulate_json<'py>(
             ))
         })?;
     let polygon = polygon.map(|p| p.into_iter().map(|(x, y)| [x, y]).collect());
-    let input = motion_input(alt, sol, polygon).map_err(|e| {
+    // The transmission margin δ: the problem's when the caller has it, else the default (as
+    // `linksyn simulate` without `--problem`).
+    let delta = delta_deg.map_or(
+        linksyn_synthesis::problem::SizingSettings::default().delta,
+        f64::to_radians,
+    );
+    let input = motion_input(alt, sol, polygon, delta).map_err(|e| {
         value_error(format!(
             "alternative {alternative} solution {solution}: {e}"
         ))

@@ -1,8 +1,9 @@
 //! `linksyn synth`: the main job, from a problem file to ranked, sized mechanisms.
 //!
 //! No finished work is lost: each alternative is appended to `DIR/journal.jsonl` as it
-//! finishes ([`journal`]); Ctrl-C or SIGTERM stops starting new alternatives, waits for the
-//! running ones and writes a valid partial `results.json` (`"complete": false`); `--resume`
+//! finishes ([`journal`]); Ctrl-C or SIGTERM stops the optimisers at their next evaluation
+//! (`synthesis::cancel`), drops the alternatives it cut short and writes a valid partial
+//! `results.json` (`"complete": false`) within about a second; `--resume`
 //! reuses the journal's alternatives and ends with the same `results.json` as an
 //! uninterrupted run. A directory holding another run is refused ([`out_dir`]).
 
@@ -93,7 +94,8 @@ fn shard_occurrences<'o>(
 }
 
 /// Ctrl-C, SIGTERM (timeout, systemd, Slurm, Kubernetes) and SIGHUP: the first stops
-/// starting new alternatives (the returned flag); a second ends the process at once.
+/// starting new alternatives (the returned flag) and the running optimisers
+/// (`synthesis::cancel`); a second ends the process at once.
 fn stop_on_signals() -> std::sync::Arc<AtomicBool> {
     let stop = std::sync::Arc::new(AtomicBool::new(false));
     let flag = stop.clone();
@@ -101,8 +103,10 @@ fn stop_on_signals() -> std::sync::Arc<AtomicBool> {
         if flag.swap(true, Ordering::SeqCst) {
             std::process::exit(130);
         }
+        // The optimisers stop at their next evaluation; what they return is discarded.
+        linksyn_synthesis::cancel::request_stop();
         eprintln!(
-            "\ninterrupted: finishing the running alternatives, then writing a partial results.json"
+            "\ninterrupted: stopping the running alternatives (redone by --resume), then writing a partial results.json"
         );
     });
     stop
@@ -189,6 +193,10 @@ pub fn run(args: &SynthArgs) -> anyhow::Result<()> {
                 }
                 let t = Instant::now();
                 let a = process(&problem, o, seed);
+                if linksyn_synthesis::cancel::stop_requested() {
+                    // Cut short by the stop: incomplete, so neither journaled nor kept.
+                    return None;
+                }
                 times
                     .lock()
                     .expect("times lock")

@@ -2,14 +2,19 @@
 //! merged give the files of an unsharded run, byte for byte; a shard killed half way and
 //! resumed gives the same; merge refuses shards of different runs and reports missing ones.
 //!
-//! The problem is the flap-tab with `--limit 0` (all 272 occurrences, 110 decomposable), with
-//! a smaller optimiser budget than the paper's so that four whole runs fit the test time: the
-//! property under test (the split and the merge change nothing) does not depend on the budget.
+//! The problem is the flap-tab's first 40 occurrences (`--limit 40`, 14 of them decomposable),
+//! with a smaller optimiser budget than the paper's, so that the dozen runs fit the CI time:
+//! the property under test (the split and the merge change nothing) depends on neither. The
+//! same check at `--limit 0` (272 occurrences, 110 decomposable) passed when the test was
+//! written; set `LIMIT` to "0" to run it again.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 use std::sync::OnceLock;
+
+/// The occurrence limit of every run of this file.
+const LIMIT: &str = "40";
 
 fn linksyn(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_linksyn"))
@@ -76,7 +81,7 @@ fn unsharded() -> &'static Path {
             "synth",
             s(problem()),
             "--limit",
-            "0",
+            LIMIT,
             "--out",
             s(&out),
         ]));
@@ -108,7 +113,7 @@ fn sharded_and_merged_equals_unsharded_for_1_3_and_7_shards() {
         let children: Vec<_> = (0..n)
             .map(|k| {
                 Command::new(env!("CARGO_BIN_EXE_linksyn"))
-                    .args(["synth", s(problem()), "--limit", "0", "--jobs", "1"])
+                    .args(["synth", s(problem()), "--limit", LIMIT, "--jobs", "1"])
                     .args(["--shard", &format!("{k}/{n}"), "--out", s(&out)])
                     .output()
                     .unwrap()
@@ -133,7 +138,7 @@ fn shard_index_from_the_scheduler_and_a_killed_shard_resumed() {
                 "synth",
                 s(problem()),
                 "--limit",
-                "0",
+                LIMIT,
                 "--shard",
                 "auto/2",
                 "--out",
@@ -169,7 +174,7 @@ fn shard_index_from_the_scheduler_and_a_killed_shard_resumed() {
         "synth",
         s(problem()),
         "--limit",
-        "0",
+        LIMIT,
         "--shard",
         "1/2",
         "--resume",

@@ -45,6 +45,17 @@ fn flap_tab_results() -> &'static Value {
     })
 }
 
+/// The flap-tab's first 30 occurrences (7 of them sized), run once and shared by the
+/// resume, journal and signal tests: its directory.
+fn flap_tab_30() -> &'static Path {
+    static D: OnceLock<PathBuf> = OnceLock::new();
+    D.get_or_init(|| {
+        let out = scratch("flap-tab-30");
+        synth(&example("flap-tab.toml"), &out, &["--limit", "30"]);
+        out
+    })
+}
+
 type P = (f64, f64);
 
 /// A JSON array of strings (node names).
@@ -515,8 +526,7 @@ fn results_do_not_depend_on_jobs() {
 /// written) resumed with --resume ends with the same results.json as an uninterrupted run.
 #[test]
 fn resume_after_an_interruption_gives_the_same_results() {
-    let full = scratch("resume-full");
-    synth(&example("flap-tab.toml"), &full, &["--limit", "30"]);
+    let full = flap_tab_30();
     let cut = scratch("resume-cut");
     std::fs::create_dir_all(&cut).unwrap();
     let journal = std::fs::read_to_string(full.join("journal.jsonl")).unwrap();
@@ -673,19 +683,11 @@ fn simulate_and_export_a_solution() {
 #[cfg(unix)]
 #[test]
 fn sigint_and_sigterm_leave_valid_partial_results_and_resume_is_byte_identical() {
-    flap_tab_results();
-    let uninterrupted = std::fs::read(
-        std::env::temp_dir()
-            .join(format!(
-                "linksyn-synth-{}-flap-tab-full",
-                std::process::id()
-            ))
-            .join("results.json"),
-    )
-    .unwrap();
+    let uninterrupted = std::fs::read(flap_tab_30().join("results.json")).unwrap();
     // Ctrl-C early, SIGTERM (what timeout, Slurm and Kubernetes send) later, when the journal
-    // already holds sized alternatives (the first is alternative 22).
-    for (signal, lines) in [("INT", 20), ("TERM", 40), ("TERM", 75)] {
+    // already holds sized alternatives (the first is alternative 10), on the first 30
+    // occurrences.
+    for (signal, lines) in [("INT", 8), ("TERM", 14), ("TERM", 24)] {
         let out = scratch(&format!("signal-{signal}-{lines}"));
         let mut child = Command::new(env!("CARGO_BIN_EXE_linksyn"))
             .args([
@@ -695,6 +697,8 @@ fn sigint_and_sigterm_leave_valid_partial_results_and_resume_is_byte_identical()
                 out.to_str().unwrap(),
                 "--jobs",
                 "1",
+                "--limit",
+                "30",
             ])
             .stdout(std::process::Stdio::null())
             .stderr(std::process::Stdio::piped())
@@ -719,14 +723,18 @@ fn sigint_and_sigterm_leave_valid_partial_results_and_resume_is_byte_identical()
                 .unwrap();
         if status.code() == Some(130) {
             assert_eq!(partial["complete"], false, "SIG{signal}");
-            assert!(partial["alternatives"].as_array().unwrap().len() < 100);
+            assert!(partial["alternatives"].as_array().unwrap().len() < 30);
         } else {
             assert!(
                 status.success(),
                 "SIG{signal}: the run either finished or was interrupted: {status:?}"
             );
         }
-        synth(&example("flap-tab.toml"), &out, &["--resume"]);
+        synth(
+            &example("flap-tab.toml"),
+            &out,
+            &["--limit", "30", "--resume"],
+        );
         assert!(
             std::fs::read(out.join("results.json")).unwrap() == uninterrupted,
             "SIG{signal} after {lines} journal lines: resumed results.json differs from the uninterrupted one"
@@ -883,8 +891,7 @@ fn out_directory_of_another_run_is_refused_unless_resume_or_force() {
 /// alternatives recomputed: the resumed results.json is the uninterrupted one.
 #[test]
 fn damaged_journal_lines_are_skipped_and_recomputed() {
-    let full = scratch("journal-full");
-    synth(&example("flap-tab.toml"), &full, &["--limit", "30"]);
+    let full = flap_tab_30();
     let journal = std::fs::read(full.join("journal.jsonl")).unwrap();
     let mut lines: Vec<Vec<u8>> = journal.split(|&b| b == b'\n').map(<[u8]>::to_vec).collect();
     // Line 3: a digit changed (the checksum no longer matches).

@@ -10,6 +10,7 @@
 
 pub mod alternative;
 pub mod build_data;
+pub mod cancel;
 pub mod catalogue;
 pub mod chain_solver;
 pub mod decomposition;

@@ -184,8 +184,9 @@ impl<'a, O: Objective + ?Sized> Counter<'a, O> {
         }
     }
 
+    /// The budget is spent, or a stop was requested ([`crate::cancel`]).
     pub fn exhausted(&self) -> bool {
-        self.evaluations >= self.budget
+        self.evaluations >= self.budget || crate::cancel::stop_requested()
     }
 
     /// Evaluate (the caller checks [`Self::exhausted`] first), record the best, return `f`.

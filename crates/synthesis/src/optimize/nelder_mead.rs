@@ -185,7 +185,7 @@ fn nelder_mead<O: Objective + ?Sized>(
         project(&mut p);
         p
     };
-    while evals < budget {
+    while evals < budget && !crate::cancel::stop_requested() {
         order.sort_by(|&a, &b| key(values[a]).total_cmp(&key(values[b])));
         let (ib, iw, isw) = (order[0], order[n], order[n - 1]);
         // Convergence test.
