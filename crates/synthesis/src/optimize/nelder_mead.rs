@@ -105,6 +105,144 @@ impl OptimResult {
     }
 }
 
+/// The centroid of the vertices `of` (all but the worst), into `centroid`.
+fn centre_of(centroid: &mut [f64], simplex: &[Vec<f64>], of: &[usize]) {
+    let nf = of.len() as f64;
+    centroid.iter_mut().for_each(|c| *c = 0.0);
+    for &i in of {
+        for (c, &v) in centroid.iter_mut().zip(&simplex[i]) {
+            *c += v / nf;
+        }
+    }
+}
+
+/// The best vertex and its value.
+fn best_of(simplex: &[Vec<f64>], values: &[f64]) -> (Vec<f64>, f64) {
+    let i = (0..values.len())
+        .min_by(|&a, &b| key(values[a]).total_cmp(&key(values[b])))
+        .unwrap_or(0);
+    (simplex[i].clone(), values[i])
+}
+
+/// The result: the best vertex, the evaluations spent and the history.
+fn best_result(
+    simplex: &[Vec<f64>],
+    values: &[f64],
+    evaluations: usize,
+    history: Vec<f64>,
+) -> OptimResult {
+    let (x, f) = best_of(simplex, values);
+    OptimResult {
+        x,
+        f,
+        evaluations,
+        history,
+    }
+}
+
+/// Clamps every coordinate of `p` into its bounds.
+fn project(p: &mut [f64], bounds: &[(f64, f64)]) {
+    for (v, &(lo, hi)) in p.iter_mut().zip(bounds) {
+        *v = clamp(*v, lo, hi);
+    }
+}
+
+/// `c + t (c − w)`, projected into the bounds.
+fn along(c: &[f64], w: &[f64], t: f64, bounds: &[(f64, f64)]) -> Vec<f64> {
+    let mut p: Vec<f64> = c
+        .iter()
+        .zip(w)
+        .map(|(&ci, &wi)| ci + t * (ci - wi))
+        .collect();
+    project(&mut p, bounds);
+    p
+}
+
+/// The first simplex: `x0` and one step along each axis (inwards at an upper bound), as far
+/// as the budget allows.
+fn initial_simplex<O: Objective + ?Sized>(
+    obj: &O,
+    x0: &[f64],
+    f0: f64,
+    budget: usize,
+    evals: &mut usize,
+    s: &PolishSettings,
+) -> (Vec<Vec<f64>>, Vec<f64>) {
+    let bounds = obj.bounds();
+    let mut simplex: Vec<Vec<f64>> = vec![x0.to_vec()];
+    let mut values: Vec<f64> = vec![f0];
+    for i in 0..bounds.len() {
+        if *evals >= budget {
+            break;
+        }
+        let (lo, hi) = bounds[i];
+        let h = s.initial_step * (hi - lo);
+        let mut p = x0.to_vec();
+        p[i] = if x0[i] + h <= hi {
+            x0[i] + h
+        } else {
+            x0[i] - h
+        };
+        project(&mut p, bounds);
+        values.push(obj.evaluate(&p));
+        *evals += 1;
+        simplex.push(p);
+    }
+    (simplex, values)
+}
+
+/// The convergence test: values and vertices within the tolerances of the best
+/// (`order[0]`).
+fn converged(
+    simplex: &[Vec<f64>],
+    values: &[f64],
+    order: &[usize],
+    bounds: &[(f64, f64)],
+    s: &PolishSettings,
+) -> bool {
+    let ib = order[0];
+    let fb = key(values[ib]);
+    let f_spread = order
+        .iter()
+        .map(|&i| (key(values[i]) - fb).abs())
+        .fold(0.0, f64::max);
+    let x_small = order.iter().all(|&i| {
+        simplex[i]
+            .iter()
+            .zip(&simplex[ib])
+            .zip(bounds)
+            .all(|((&a, &b), &(lo, hi))| (a - b).abs() <= s.x_tolerance * (hi - lo))
+    });
+    f_spread <= s.f_tolerance && x_small
+}
+
+/// Shrinks every vertex but the best (`order[0]`) towards it by `delta`, as far as the
+/// budget allows.
+fn shrink<O: Objective + ?Sized>(
+    obj: &O,
+    (simplex, values): (&mut [Vec<f64>], &mut [f64]),
+    order: &[usize],
+    delta: f64,
+    budget: usize,
+    evals: &mut usize,
+) {
+    let xb = simplex[order[0]].clone();
+    for &i in &order[1..] {
+        if *evals >= budget {
+            break;
+        }
+        let mut p: Vec<f64> = xb
+            .iter()
+            .zip(&simplex[i])
+            .map(|(&b, &v)| b + delta * (v - b))
+            .collect();
+        project(&mut p, obj.bounds());
+        values[i] = obj.evaluate(&p);
+        simplex[i] = p;
+        *evals += 1;
+    }
+}
+
 /// The simplex loop; `used` evaluations are already spent (on `f0`).
 fn nelder_mead<O: Objective + ?Sized>(
     obj: &O,
@@ -132,85 +270,23 @@ fn nelder_mead<O: Objective + ?Sized>(
     } else {
         (1.0 + 2.0 / nf, 0.75 - 0.5 / nf, 1.0 - 1.0 / nf)
     };
-    let project = |p: &mut [f64]| {
-        for (v, &(lo, hi)) in p.iter_mut().zip(bounds) {
-            *v = clamp(*v, lo, hi);
-        }
-    };
-
-    let mut simplex: Vec<Vec<f64>> = vec![x0.clone()];
-    let mut values: Vec<f64> = vec![f0];
-    for i in 0..n {
-        if evals >= budget {
-            break;
-        }
-        let (lo, hi) = bounds[i];
-        let h = s.initial_step * (hi - lo);
-        let mut p = x0.clone();
-        p[i] = if x0[i] + h <= hi {
-            x0[i] + h
-        } else {
-            x0[i] - h
-        };
-        project(&mut p);
-        values.push(obj.evaluate(&p));
-        evals += 1;
-        simplex.push(p);
-    }
-    let best_of = |simplex: &[Vec<f64>], values: &[f64]| {
-        let i = (0..values.len())
-            .min_by(|&a, &b| key(values[a]).total_cmp(&key(values[b])))
-            .unwrap_or(0);
-        (simplex[i].clone(), values[i])
-    };
+    let (mut simplex, mut values) = initial_simplex(obj, &x0, f0, budget, &mut evals, s);
     if simplex.len() < n + 1 {
-        let (x, f) = best_of(&simplex, &values);
-        return OptimResult {
-            x,
-            f,
-            evaluations: evals,
-            history,
-        };
+        return best_result(&simplex, &values, evals, history);
     }
 
     let mut order: Vec<usize> = (0..=n).collect();
     let mut centroid = vec![0.0; n];
-    let point = |c: &[f64], w: &[f64], t: f64| -> Vec<f64> {
-        // c + t (c − w)
-        let mut p: Vec<f64> = c
-            .iter()
-            .zip(w)
-            .map(|(&ci, &wi)| ci + t * (ci - wi))
-            .collect();
-        project(&mut p);
-        p
-    };
+    let point = |c: &[f64], w: &[f64], t: f64| along(c, w, t, bounds);
     while evals < budget && !crate::cancel::stop_requested() {
         order.sort_by(|&a, &b| key(values[a]).total_cmp(&key(values[b])));
         let (ib, iw, isw) = (order[0], order[n], order[n - 1]);
-        // Convergence test.
         let fb = key(values[ib]);
-        let f_spread = order
-            .iter()
-            .map(|&i| (key(values[i]) - fb).abs())
-            .fold(0.0, f64::max);
-        let x_small = order.iter().all(|&i| {
-            simplex[i]
-                .iter()
-                .zip(&simplex[ib])
-                .zip(bounds)
-                .all(|((&a, &b), &(lo, hi))| (a - b).abs() <= s.x_tolerance * (hi - lo))
-        });
-        if f_spread <= s.f_tolerance && x_small {
+        if converged(&simplex, &values, &order, bounds, s) {
             break;
         }
 
-        centroid.iter_mut().for_each(|c| *c = 0.0);
-        for &i in &order[..n] {
-            for (c, &v) in centroid.iter_mut().zip(&simplex[i]) {
-                *c += v / nf;
-            }
-        }
+        centre_of(&mut centroid, &simplex, &order[..n]);
         let fw = key(values[iw]);
         let fsw = key(values[isw]);
         let xr = point(&centroid, &simplex[iw], 1.0);
@@ -259,31 +335,17 @@ fn nelder_mead<O: Objective + ?Sized>(
                 simplex[iw] = xc;
                 values[iw] = fc;
             } else {
-                // Shrink towards the best vertex.
-                let xb = simplex[ib].clone();
-                for &i in &order[1..] {
-                    if evals >= budget {
-                        break;
-                    }
-                    let mut p: Vec<f64> = xb
-                        .iter()
-                        .zip(&simplex[i])
-                        .map(|(&b, &v)| b + delta * (v - b))
-                        .collect();
-                    project(&mut p);
-                    values[i] = obj.evaluate(&p);
-                    simplex[i] = p;
-                    evals += 1;
-                }
+                shrink(
+                    obj,
+                    (&mut simplex, &mut values),
+                    &order,
+                    delta,
+                    budget,
+                    &mut evals,
+                );
             }
         }
         history.push(best_of(&simplex, &values).1);
     }
-    let (x, f) = best_of(&simplex, &values);
-    OptimResult {
-        x,
-        f,
-        evaluations: evals,
-        history,
-    }
+    best_result(&simplex, &values, evals, history)
 }
