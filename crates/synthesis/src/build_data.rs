@@ -5,7 +5,7 @@
 //! Lengths are measured at the reference position (position 0); a link is rigid, so every
 //! position gives the same lengths (to rounding), which the tests check.
 
-use crate::results::{Alternative, Solution};
+use crate::results::Solution;
 
 /// The distance between two nodes of one link.
 #[derive(Clone, Debug, PartialEq)]
@@ -102,12 +102,6 @@ pub fn classical_name(edges: &[[u32; 2]], ground: u32) -> Option<String> {
         _ => "binary ground on the two-link path",
     };
     Some(format!("Stephenson six-bar, {place}"))
-}
-
-/// The classical name of an alternative's topology (see [`classical_name`]); the ground is
-/// the body with role ground in its first solution, else the lowest id.
-pub fn topology_name(alternative: &Alternative, ground: u32) -> Option<String> {
-    classical_name(&alternative.edges, ground)
 }
 
 #[cfg(test)]

@@ -26,7 +26,6 @@ pub mod readback;
 pub mod results;
 pub mod shard;
 pub mod sizing;
-pub mod watched;
 
 pub use initial_graph::InitialGraph;
 pub use problem::{Problem, ProblemError, Warning, load, parse};

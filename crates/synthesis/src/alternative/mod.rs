@@ -5,7 +5,7 @@
 //! node model, the variables, the initial state, the watched joints and the linkage for
 //! itself. Now they are computed here, once per occurrence, and the rules that define them
 //! (which joint drives, which joints the transmission angle watches) live in
-//! [`linkage`] and [`crate::watched`].
+//! [`linkage`] (`linkage::watched`).
 
 pub mod linkage;
 mod solution;
