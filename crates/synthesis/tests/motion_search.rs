@@ -1,8 +1,8 @@
-//! The motion inside the sizing: a task built by forward kinematics from a crank-rocker with
-//! good transmission is sized again into a defect-free mechanism whose smallest transmission
-//! angle along the motion is at least δ; a mechanism whose positions lie on both sides of a
-//! dead point is never reported defect-free, by the coarse search check or by the fine
-//! analysis.
+//! The motion inside the sizing: tasks built by forward kinematics from a crank-rocker and
+//! from a Stephenson six-bar, both with good transmission, are sized again into defect-free
+//! mechanisms whose smallest transmission angle along the motion is at least δ; a mechanism
+//! whose positions lie on both sides of a dead point is never reported defect-free, by the
+//! coarse search check or by the fine analysis.
 
 use linksyn_kinematics::Complex;
 use linksyn_kinematics::position::{BodyDef, InputJoint, Linkage};
@@ -34,6 +34,27 @@ fn four_bar_b(
     (h2 >= 0.0).then(|| (pa, pa + (o4 - pa) / e * c(x, side * h2.sqrt())))
 }
 
+/// The `reference`, `displacements` and `rotations_deg` lines of a guided body whose node
+/// is at `poses[j].0` with the body turned by `poses[j].1` (radians) at position `j`.
+fn guided_fields(poses: &[(Complex, f64)]) -> String {
+    let (p0, r0) = poses[0];
+    let displacements: Vec<String> = poses
+        .iter()
+        .map(|(p, _)| format!("[{}, {}]", p.re - p0.re, p.im - p0.im))
+        .collect();
+    let rotations: Vec<String> = poses
+        .iter()
+        .map(|(_, r)| format!("{}", (r - r0).to_degrees()))
+        .collect();
+    format!(
+        "reference = [{}, {}]\ndisplacements = [{}]\nrotations_deg = [{}]",
+        p0.re,
+        p0.im,
+        displacements.join(", "),
+        rotations.join(", ")
+    )
+}
+
 #[test]
 fn a_crank_rocker_task_is_sized_again_defect_free_with_good_transmission() {
     // Grashof crank-rocker a = 1, b = 3.2, c = 2.8, d = 3.6; coupler point P = A + (0.5 +
@@ -55,15 +76,6 @@ fn a_crank_rocker_task_is_sized_again_defect_free_with_good_transmission() {
             .to_degrees();
         assert!(mu > 50.0 && mu < 90.0, "{mu}");
     }
-    let (p0, r0) = poses[0];
-    let displacements: Vec<String> = poses
-        .iter()
-        .map(|(p, _)| format!("[{}, {}]", p.re - p0.re, p.im - p0.im))
-        .collect();
-    let rotations: Vec<String> = poses
-        .iter()
-        .map(|(_, r)| format!("{}", (r - r0).to_degrees()))
-        .collect();
     let toml = format!(
         r#"
 [problem]
@@ -78,9 +90,7 @@ id = 1
 name = "coupler"
 role = "guided"
 node = "P"
-reference = [{}, {}]
-displacements = [{}]
-rotations_deg = [{}]
+{}
 d_min = 2
 d_max = 2
 [[bodies]]
@@ -100,10 +110,7 @@ polygon = [[-1.5, -1.5], [5.5, -1.5], [5.5, 5.5], [-1.5, 5.5]]
 name = "RigidOneDofR"
 max_links = 4
 "#,
-        p0.re,
-        p0.im,
-        displacements.join(", "),
-        rotations.join(", ")
+        guided_fields(&poses)
     );
     let (problem, _) = linksyn_synthesis::parse(&toml, "crank-rocker.toml").unwrap();
     let occ = occurrences(&problem, &SearchSettings::from_problem(&problem)).unwrap();
@@ -122,6 +129,130 @@ max_links = 4
             .count(),
         1
     );
+}
+
+/// The other end of a dyad from `p1` (length `r1`) and `p2` (length `r2`), on the side
+/// `side` of `p1 → p2`.
+fn dyad(p1: Complex, r1: f64, p2: Complex, r2: f64, side: f64) -> Complex {
+    let e = (p2 - p1).norm();
+    let x = (r1 * r1 - r2 * r2 + e * e) / (2.0 * e);
+    p1 + (p2 - p1) / e * c(x, side * (r1 * r1 - x * x).sqrt())
+}
+
+/// The folded angle in degrees between `u` and `v`, in [0°, 90°].
+fn folded_deg(u: Complex, v: Complex) -> f64 {
+    let a = (v / u).arg().abs().to_degrees();
+    a.min(180.0 - a)
+}
+
+#[test]
+fn a_stephenson_six_bar_task_is_sized_again_defect_free_with_good_transmission() {
+    // Built by forward kinematics: the crank-rocker above (O2 = 0, A, B, O4 = (3.6, 0))
+    // with a ternary coupler carrying C = A + (0.7 − 0.4i)(B − A), and a dyad C–D–O6 with
+    // |CD| = 1.5, |D O6| = 3, O6 = (0, 3), D on the right of C → O6: a Stephenson six-bar
+    // (ternary ground O2, O4, O6). Guided: the follower CD (its point Q = C + (0.5 + 0.3i)(D
+    // − C)), crank at 40°, 80°, 120°. Along that motion every transmission angle of the
+    // mechanism (at B between B→A and B→O4, at C between C→A and C→D, at D between D→C and
+    // D→O6; sampled every degree below) stays above 55°: the alternative of this topology
+    // has a defect-free optimum with q_T = 0, and the search must find a defect-free
+    // solution of it reaching δ.
+    let (a, b, cc, d) = (1.0, 3.2, 2.8, 3.6);
+    let o4 = c(d, 0.0);
+    let o6 = c(0.0, 3.0);
+    let at = |t: f64| {
+        let (pa, pb) = four_bar_b(a, b, cc, d, t.to_radians(), 1.0).unwrap();
+        let pc = pa + c(0.7, -0.4) * (pb - pa);
+        let pd = dyad(pc, 1.5, o6, 3.0, -1.0);
+        (pa, pb, pc, pd)
+    };
+    for t in 40..=120 {
+        let (pa, pb, pc, pd) = at(f64::from(t));
+        let smallest = folded_deg(pa - pb, o4 - pb)
+            .min(folded_deg(pa - pc, pd - pc))
+            .min(folded_deg(pc - pd, o6 - pd));
+        assert!(smallest > 55.0, "{t}°: {smallest}");
+    }
+    let follower: Vec<(Complex, f64)> = [40.0, 80.0, 120.0]
+        .iter()
+        .map(|&t| {
+            let (_, _, pc, pd) = at(t);
+            (pc + c(0.5, 0.3) * (pd - pc), (pd - pc).arg())
+        })
+        .collect();
+    let toml = format!(
+        r#"
+[problem]
+name = "stephenson"
+precision_positions = 3
+[[bodies]]
+id = 0
+name = "ground"
+role = "ground"
+[[bodies]]
+id = 1
+name = "follower"
+role = "guided"
+node = "Q"
+{}
+d_min = 2
+d_max = 2
+[[bodies]]
+id = 2
+name = "crank"
+role = "actuator"
+[[joints]]
+id = 3
+name = "O2"
+kind = "revolute"
+bodies = [0, 2]
+location = [0.0, 0.0]
+input = true
+[allowed_space]
+polygon = [[-2.5, -2.5], [6.5, -2.5], [6.5, 6.5], [-2.5, 6.5]]
+[atlas]
+name = "RigidOneDofR"
+max_links = 6
+"#,
+        guided_fields(&follower)
+    );
+    let (problem, _) = linksyn_synthesis::parse(&toml, "stephenson.toml").unwrap();
+    // The occurrence of the built topology: the ground–crank joint O2 and three new links,
+    // the ternary coupler (crank, rocker, follower), the rocker (coupler, ground) and the
+    // follower's link to the ground.
+    let built = |o: &linksyn_synthesis::number_synthesis::Occurrence| {
+        let e = o.edges();
+        let neighbours = |u: u32| -> Vec<u32> {
+            let mut n: Vec<u32> = e
+                .iter()
+                .filter_map(|&(a, b)| (a == u).then_some(b).or((b == u).then_some(a)))
+                .collect();
+            n.sort_unstable();
+            n
+        };
+        let new = &o.link_ids[o.prescribed..];
+        e.len() == 7
+            && e.contains(&(0, 2))
+            && new.len() == 3
+            && new.iter().any(|&x| {
+                let nx = neighbours(x);
+                nx.len() == 3
+                    && nx.contains(&1)
+                    && nx.contains(&2)
+                    && nx
+                        .iter()
+                        .any(|&r| r != 1 && r != 2 && neighbours(r) == [0, x])
+            })
+            && new.iter().any(|&l| neighbours(l) == [0, 1])
+    };
+    let occ = occurrences(&problem, &SearchSettings::from_problem(&problem)).unwrap();
+    let mine: Vec<_> = occ.iter().filter(|o| built(o)).collect();
+    assert_eq!(mine.len(), 1, "the built topology is one occurrence");
+    let alt = process(&problem, mine[0], 1);
+    let best = &alt.solutions[0];
+    assert!(best.defects.is_empty(), "{:?}", best.defects);
+    assert_eq!(best.violations.transmission, 0.0);
+    let t = best.min_transmission_deg.unwrap();
+    assert!(t >= 15.0, "smallest transmission angle {t}");
 }
 
 #[test]
