@@ -213,6 +213,33 @@ fn unknown_field_with_suggestion() {
         8,
     );
     assert_eq!(e.help.as_deref(), Some("did you mean \"RigidOneDofR\"?"));
+    let e = check(
+        &edit(36, "max_links = 4\n[sizing]\nbranch_budget = \"rase\""),
+        ErrorKind::InvalidValue,
+        "sizing.branch_budget",
+        38,
+        17,
+    );
+    assert_eq!(e.help.as_deref(), Some("did you mean \"race\"?"));
+}
+
+#[test]
+fn branch_budget_values() {
+    use linksyn_synthesis::problem::BranchBudget;
+    let with = |v: &str| {
+        let src = edit(
+            36,
+            &format!("max_links = 4\n[sizing]\nbranch_budget = \"{v}\""),
+        );
+        parse(&src, "t.toml").unwrap().0.sizing.branch_budget
+    };
+    assert_eq!(with("each"), BranchBudget::Each);
+    assert_eq!(with("split"), BranchBudget::Split);
+    assert_eq!(with("race"), BranchBudget::Race);
+    assert_eq!(
+        parse(BASE, "t.toml").unwrap().0.sizing.branch_budget,
+        BranchBudget::Race
+    );
 }
 
 #[test]

@@ -265,3 +265,154 @@ fn search_variants() {
         }
     }
 }
+
+/// The three ways of spending the budget over an alternative's branch combinations
+/// (`[sizing] branch_budget`), on every flap-tab alternative with more than one combination
+/// × seeds 1–5, interleaved (alternative by alternative, seed by seed) so that the load of
+/// the machine weighs on the three alike: alternatives with a defect-free solution, the best
+/// defect-free fitness per alternative against `"each"`'s, and the time. A measurement, not
+/// a check (`cargo test --release -p linksyn-synthesis --test sizing -- --ignored
+/// --nocapture branch_budgets`); the numbers are in BENCHMARKS.md.
+#[test]
+#[ignore]
+fn branch_budgets() {
+    use linksyn_synthesis::pipeline::process;
+    use linksyn_synthesis::problem::BranchBudget;
+    let base = flap_tab();
+    let variants = [
+        ("each", BranchBudget::Each),
+        ("split", BranchBudget::Split),
+        ("race", BranchBudget::Race),
+    ];
+    let alts: Vec<Occurrence> = occurrences(
+        &base,
+        &linksyn_synthesis::number_synthesis::SearchSettings::from_problem(&base),
+    )
+    .unwrap()
+    .into_iter()
+    .filter(|o| {
+        Alternative::decompose(&base, o).is_ok_and(|a| {
+            linksyn_synthesis::sizing::branch_combinations(&a.branch_counts(), None).len() > 1
+        })
+    })
+    .collect();
+    println!(
+        "{} alternatives with several branch combinations",
+        alts.len()
+    );
+    let problems: Vec<Problem> = variants
+        .iter()
+        .map(|&(_, b)| {
+            let mut p = base.clone();
+            p.sizing.branch_budget = b;
+            p
+        })
+        .collect();
+    // [variant][seed] -> (defect-free count, seconds, best defect-free fitness per alternative)
+    let mut free = vec![[0usize; 5]; variants.len()];
+    let mut seconds = vec![[0f64; 5]; variants.len()];
+    let mut best: Vec<Vec<Vec<Option<f64>>>> = vec![vec![Vec::new(); 5]; variants.len()];
+    for o in &alts {
+        for seed in 1..=5u64 {
+            let s = (seed - 1) as usize;
+            for (v, p) in problems.iter().enumerate() {
+                let t = std::time::Instant::now();
+                let a = process(p, o, seed);
+                seconds[v][s] += t.elapsed().as_secs_f64();
+                let f = a
+                    .solutions
+                    .iter()
+                    .filter(|s| s.defects.is_empty())
+                    .map(|s| s.fitness)
+                    .reduce(f64::min);
+                free[v][s] += usize::from(f.is_some());
+                best[v][s].push(f);
+            }
+        }
+    }
+    for (v, (name, _)) in variants.iter().enumerate() {
+        let (mut ratios, mut better, mut worse, mut lost) = (Vec::new(), 0, 0, 0);
+        for s in 0..5 {
+            for (mine, each) in best[v][s].iter().zip(&best[0][s]) {
+                match (mine, each) {
+                    (Some(m), Some(e)) => {
+                        ratios.push(m / e);
+                        better += usize::from(m < &(e * 0.999));
+                        worse += usize::from(m > &(e * 1.001));
+                    }
+                    (None, Some(_)) => lost += 1,
+                    _ => {}
+                }
+            }
+        }
+        let gmean = (ratios.iter().map(|r: &f64| r.ln()).sum::<f64>() / ratios.len() as f64).exp();
+        println!(
+            "{name:>6}: defect-free per seed {:?}; vs each: median ratio {:.3}, geometric mean {gmean:.3}, better {better}, worse {worse}, lost {lost}; seconds per seed {:?}",
+            free[v],
+            median(ratios.clone()),
+            seconds[v].map(|t| (t * 10.0).round() / 10.0)
+        );
+    }
+}
+
+/// The three ways of spending the budget over branch combinations, on the flap-tab's first
+/// occurrence (a six-bar with three combinations of the rigid link's roots, two design
+/// variables): `"race"` and `"split"` spend at most the budget of one combination in all,
+/// `"each"` that of one per combination; the race is deterministic and sizes every
+/// combination.
+#[test]
+fn branch_budgets_spend_what_they_say() {
+    use linksyn_synthesis::problem::BranchBudget;
+    use linksyn_synthesis::sizing::branch_combinations;
+    let base = flap_tab();
+    let occ = occurrences(
+        &base,
+        &linksyn_synthesis::number_synthesis::SearchSettings {
+            max_occurrences: Some(1),
+            ..linksyn_synthesis::number_synthesis::SearchSettings::from_problem(&base)
+        },
+    )
+    .unwrap();
+    let alt = Alternative::decompose(&base, &occ[0]).expect("decomposable");
+    let combinations = branch_combinations(&alt.branch_counts(), None).len();
+    assert_eq!(combinations, 3);
+    let obj = SizingObjective::new(&alt, None, vec![0; alt.decomposition.socs.len()]);
+    let whole = same_budget(&obj, &ga_settings(&base, 0));
+    let sized = |b: BranchBudget| {
+        let mut p = base.clone();
+        p.sizing.branch_budget = b;
+        let alt = Alternative::decompose(&p, &occ[0]).expect("decomposable");
+        size_alternative(&alt, 1)
+    };
+    let race = sized(BranchBudget::Race);
+    assert!(race.evaluations <= whole, "{} > {whole}", race.evaluations);
+    assert!(race.evaluations > whole / 2, "{}", race.evaluations);
+    let combos: std::collections::BTreeSet<Vec<usize>> =
+        race.solutions.iter().map(|s| s.branches.clone()).collect();
+    assert_eq!(combos.len(), combinations, "every combination is sized");
+    let again = sized(BranchBudget::Race);
+    assert_eq!(
+        race.solutions
+            .iter()
+            .map(|s| (s.branches.clone(), s.values.clone()))
+            .collect::<Vec<_>>(),
+        again
+            .solutions
+            .iter()
+            .map(|s| (s.branches.clone(), s.values.clone()))
+            .collect::<Vec<_>>(),
+        "deterministic"
+    );
+    let split = sized(BranchBudget::Split);
+    assert!(
+        split.evaluations <= whole,
+        "{} > {whole}",
+        split.evaluations
+    );
+    let each = sized(BranchBudget::Each);
+    assert!(
+        each.evaluations > 2 * whole,
+        "{} for {combinations} × {whole}",
+        each.evaluations
+    );
+}

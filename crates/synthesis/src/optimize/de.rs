@@ -98,6 +98,29 @@ pub fn differential_evolution<O: Objective + ?Sized>(
     obj: &O,
     settings: &DeSettings,
 ) -> OptimResult {
+    differential_evolution_from(obj, settings, None).0
+}
+
+/// A DE population with its values, to continue a run where another stopped.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DePopulation {
+    /// The individuals.
+    pub members: Vec<Vec<f64>>,
+    /// Their values, in the same order.
+    pub values: Vec<f64>,
+}
+
+/// As [`differential_evolution`], from `start` (a population of the right size from an
+/// earlier run on the same objective, whose values are not evaluated again) instead of a
+/// uniform one when given; returns the final population too, so that a run can be
+/// continued with more budget (the sizing's branch race, `sizing::race`). A continued run
+/// is not bit-identical to one uninterrupted run of the summed budget (its random stream
+/// restarts from `settings.seed`), but it is the same algorithm on the same population.
+pub fn differential_evolution_from<O: Objective + ?Sized>(
+    obj: &O,
+    settings: &DeSettings,
+    start: Option<DePopulation>,
+) -> (OptimResult, DePopulation) {
     let bounds = obj.bounds();
     check_bounds(bounds);
     let dim = bounds.len();
@@ -108,19 +131,33 @@ pub fn differential_evolution<O: Objective + ?Sized>(
     let mut counter = Counter::new(obj, budget);
     let mut history = Vec::new();
 
-    let mut pop: Vec<Vec<f64>> = Vec::with_capacity(n);
-    let mut fit: Vec<f64> = Vec::with_capacity(n);
+    let (mut pop, mut fit) = match start {
+        Some(p) if p.members.len() == n && p.values.len() == n => {
+            counter.adopt(&p.members, &p.values);
+            (p.members, p.values)
+        }
+        _ => (Vec::with_capacity(n), Vec::with_capacity(n)),
+    };
     while pop.len() < n && !counter.exhausted() {
         let x = rng.point(bounds);
         fit.push(counter.eval(&x));
         pop.push(x);
     }
+    let done = |counter: Counter<'_, O>, history, pop, fit| {
+        (
+            counter.finish(history),
+            DePopulation {
+                members: pop,
+                values: fit,
+            },
+        )
+    };
     if pop.is_empty() {
-        return counter.finish(history);
+        return done(counter, history, pop, fit);
     }
     history.push(counter.best_f);
     if pop.len() < n || dim == 0 {
-        return counter.finish(history);
+        return done(counter, history, pop, fit);
     }
 
     let mut next = pop.clone();
@@ -176,7 +213,7 @@ pub fn differential_evolution<O: Objective + ?Sized>(
         fit.clone_from(&next_fit);
         history.push(counter.best_f);
     }
-    counter.finish(history)
+    done(counter, history, pop, fit)
 }
 
 /// Three distinct indices of `0..n`, all ≠ `i` (`n ≥ 4`), by rejection.

@@ -46,7 +46,9 @@ pub mod random;
 pub mod restarts;
 pub mod test_functions;
 
-pub use de::{DeSettings, DeStrategy, differential_evolution};
+pub use de::{
+    DePopulation, DeSettings, DeStrategy, differential_evolution, differential_evolution_from,
+};
 pub use ga::{GaSettings, genetic_algorithm};
 pub use nelder_mead::{PolishSettings, polish};
 pub use random::random_search;
@@ -210,6 +212,17 @@ impl<'a, O: Objective + ?Sized> Counter<'a, O> {
             self.best_x.extend_from_slice(x);
         }
         f
+    }
+
+    /// Takes the best of an earlier population as the best so far (no evaluation is spent
+    /// or counted: the values are known).
+    pub fn adopt(&mut self, members: &[Vec<f64>], values: &[f64]) {
+        for (x, &f) in members.iter().zip(values) {
+            if better(f, self.best_f) {
+                self.best_f = f;
+                self.best_x.clone_from(x);
+            }
+        }
     }
 
     pub fn finish(self, history: Vec<f64>) -> OptimResult {

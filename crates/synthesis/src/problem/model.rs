@@ -288,6 +288,32 @@ pub struct SizingSettings {
     /// Independent optimiser runs per branch combination, sharing its budget
     /// (`optimize::restarts`); 1.
     pub restarts: usize,
+    /// How the evaluation budget is spent over an alternative's branch combinations; the
+    /// race ([`BranchBudget::Race`]) by default.
+    pub branch_budget: BranchBudget,
+}
+
+/// How the sizing spends its evaluation budget over the combinations of SOC solution
+/// branches of one alternative (section 4.2: each combination is its own problem).
+///
+/// The default is the race: on the flap-tab's 18 alternatives with several combinations ×
+/// 5 seeds (BENCHMARKS.md, "Branch combinations") it takes 0.37 of the time of `"each"`,
+/// and its best defect-free fitness is 4% worse in the median (a geometric mean of 1.39),
+/// where `"split"` takes 0.46 of the time and is worse still (1.58); the alternatives with
+/// one combination, the whole top of the flap-tab's ranking, are not affected. `"each"`
+/// is the choice when time does not matter.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BranchBudget {
+    /// Every combination gets the whole budget (`"each"`): the paper's "12 problems, 12
+    /// executions". An alternative's time grows with its number of combinations.
+    Each,
+    /// The alternative's budget is divided equally among its combinations (`"split"`).
+    Split,
+    /// A race for the alternative's budget (`"race"`): every combination is scouted with
+    /// an equal share of half of it, and the combination whose scout found the best value
+    /// continues its search (the same population, for DE) with the other half; only
+    /// that one is polished. With the paper's GA or several restarts, `"split"`.
+    Race,
 }
 
 /// The optimiser of the sizing stage.
@@ -315,6 +341,7 @@ impl Default for SizingSettings {
             variable_bounds: Vec::new(),
             max_combinations: None,
             restarts: 1,
+            branch_budget: BranchBudget::Race,
         }
     }
 }

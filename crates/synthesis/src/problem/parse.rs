@@ -7,8 +7,8 @@ use linksyn_topology::JointType;
 use super::error::{ErrorKind, ProblemError, WithHelp};
 use super::function;
 use super::model::{
-    AtlasSettings, Body, BodyRole, Constraints, GuidedTask, Joint, NAMED_ATLASES, Optimizer,
-    Problem, SizingSettings,
+    AtlasSettings, Body, BodyRole, BranchBudget, Constraints, GuidedTask, Joint, NAMED_ATLASES,
+    Optimizer, Problem, SizingSettings,
 };
 use super::reader::{Ctx, Field, TableView, suggest};
 use super::{MAX_LINKS, MAX_PRECISION_POSITIONS, MIN_PRECISION_POSITIONS};
@@ -60,8 +60,10 @@ const SIZING_FIELDS: &[&str] = &[
     "bounds",
     "max_combinations",
     "restarts",
+    "branch_budget",
 ];
 const OPTIMIZERS: &[&str] = &["ga", "de"];
+const BRANCH_BUDGETS: &[&str] = &["each", "split", "race"];
 
 /// Reads the whole document. `ctx.spans` records where every field was found.
 pub(crate) fn read(ctx: &Ctx<'_>, doc: &toml_edit::Table) -> Result<Problem, ProblemError> {
@@ -639,6 +641,13 @@ fn read_sizing(t: &TableView<'_, '_>) -> Result<SizingSettings, ProblemError> {
     }
     if let Some(f) = t.get("restarts") {
         s.restarts = f.count(1)?;
+    }
+    if let Some(f) = t.get("branch_budget") {
+        s.branch_budget = match choice(&f, BRANCH_BUDGETS, "branch budget")? {
+            "each" => BranchBudget::Each,
+            "split" => BranchBudget::Split,
+            _ => BranchBudget::Race,
+        };
     }
     Ok(s)
 }

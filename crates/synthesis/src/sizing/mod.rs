@@ -1,6 +1,8 @@
 //! Sizing (steps D3 and D4, section 4.2): for every combination of SOC solution branches,
 //! an optimiser over the design variables minimises the fitness of [`fitness`]; the best
-//! mechanism of each combination is a solution of the alternative.
+//! mechanism of each combination is a solution of the alternative. The combinations share
+//! the alternative's evaluation budget by default ([`combination_budget`],
+//! `[sizing] branch_budget`).
 //!
 //! Seeds: the optimiser of alternative `a`, combination `c` is seeded from
 //! (run seed, a, c) by a fixed mixing function, so results do not depend on the order or
@@ -23,10 +25,11 @@ pub use crate::alternative::SizedSolution;
 use crate::chain_solver::SizedMechanism;
 use crate::motion::MotionFindings;
 use crate::optimize::{
-    DeSettings, GaSettings, Objective, OptimResult, PolishSettings, Restarts,
-    differential_evolution, genetic_algorithm, polish, restarts, same_budget,
+    DePopulation, DeSettings, GaSettings, Objective, OptimResult, PolishSettings, Restarts,
+    differential_evolution, differential_evolution_from, genetic_algorithm, polish, restarts,
+    same_budget,
 };
-use crate::problem::{Optimizer, Problem};
+use crate::problem::{BranchBudget, Optimizer, Problem};
 use crate::results::Violations;
 pub use fitness::{Evaluation, FitnessModel};
 pub use motion_search::{MotionCheck, MotionVerdict, NO_SOLUTION_TIER, search_value};
@@ -199,19 +202,149 @@ pub fn ga_settings(problem: &Problem, seed: u64) -> GaSettings {
     }
 }
 
-/// Runs the problem's optimiser on one objective within the budget of the paper's GA
-/// (individuals per variable × variables × (generations + 1)), as `restarts` independent
+/// The searches of an alternative's branch combinations (one objective each, seeds from
+/// `seed` and the alternative `id`), spending the evaluation budget as
+/// `[sizing] branch_budget` says ([`BranchBudget`]); every combination's runs, in order.
+/// The budget of one combination is the paper's GA budget (individuals per variable ×
+/// variables × (generations + 1)).
+fn search_combinations(
+    problem: &Problem,
+    objectives: &[SizingObjective<'_>],
+    seed: u64,
+    id: usize,
+) -> Vec<Vec<OptimResult>> {
+    let n = objectives.len();
+    let Some(first) = objectives.first() else {
+        return Vec::new();
+    };
+    let whole = same_budget(first, &ga_settings(problem, 0));
+    let seed_of = |ci: usize| derive_seed(seed, id, ci);
+    let each = |budget: usize| -> Vec<Vec<OptimResult>> {
+        objectives
+            .iter()
+            .enumerate()
+            .map(|(ci, o)| optimise(problem, o, seed_of(ci), budget))
+            .collect()
+    };
+    let racing = problem.sizing.optimizer == Optimizer::DifferentialEvolution
+        && problem.sizing.restarts <= 1;
+    match problem.sizing.branch_budget {
+        _ if n == 1 => each(whole),
+        BranchBudget::Each => each(whole),
+        BranchBudget::Race if racing => race(problem, objectives, whole, seed_of),
+        BranchBudget::Split | BranchBudget::Race => each((whole / n).max(1)),
+    }
+}
+
+/// Marks the random stream of a race's second stage (see [`race`]).
+const CONTINUATION_STREAM: u64 = 0xA076_1D64_78BD_642F;
+
+/// The race of [`BranchBudget::Race`] for `budget` evaluations over `objectives`: each
+/// combination's DE is scouted on an equal share of half the budget left after the
+/// polish (at least two generations); the combination with the best scout value continues
+/// from its population with the rest, and its best is polished (`optimise`'s polish
+/// budget). The others keep their scouts' results: they are reported, but their values
+/// are the scouts' and rank below the winner's unless the race chose badly.
+fn race(
+    problem: &Problem,
+    objectives: &[SizingObjective<'_>],
+    budget: usize,
+    seed_of: impl Fn(usize) -> u64,
+) -> Vec<Vec<OptimResult>> {
+    let n = objectives.len();
+    let dim = objectives[0].bounds().len();
+    let de = |evaluations: usize, seed: u64| DeSettings {
+        individuals_per_variable: problem.sizing.individuals_per_variable,
+        max_evaluations: Some(evaluations),
+        ..DeSettings::with_seed(seed)
+    };
+    let polish_budget = polish_budget(dim, budget);
+    let search = budget - polish_budget;
+    let population = de(0, 0).population(dim);
+    let scout = (search / (2 * n)).max(2 * population).min(search / n);
+    let mut scouts: Vec<(OptimResult, DePopulation)> = objectives
+        .iter()
+        .enumerate()
+        .map(|(ci, o)| differential_evolution_from(o, &de(scout, seed_of(ci)), None))
+        .collect();
+    let winner = (0..n)
+        .min_by(|&a, &b| scouts[a].0.f.total_cmp(&scouts[b].0.f))
+        .unwrap_or(0);
+    let rest = search - n * scout;
+    if rest > 0 {
+        let (r, p) = std::mem::replace(
+            &mut scouts[winner],
+            (
+                OptimResult {
+                    x: Vec::new(),
+                    f: f64::INFINITY,
+                    evaluations: 0,
+                    history: Vec::new(),
+                },
+                DePopulation {
+                    members: Vec::new(),
+                    values: Vec::new(),
+                },
+            ),
+        );
+        let seed = seed_of(winner) ^ CONTINUATION_STREAM;
+        let (more, p) = differential_evolution_from(&objectives[winner], &de(rest, seed), Some(p));
+        let evaluations = r.evaluations + more.evaluations;
+        let best = if more.f < r.f { more } else { r };
+        scouts[winner] = (
+            OptimResult {
+                evaluations,
+                ..best
+            },
+            p,
+        );
+    }
+    scouts
+        .into_iter()
+        .enumerate()
+        .map(|(ci, (r, _))| {
+            if ci != winner || polish_budget == 0 {
+                return vec![r];
+            }
+            let refined = polish(
+                &objectives[ci],
+                &r.x,
+                &PolishSettings {
+                    max_evaluations: Some(polish_budget),
+                    ..PolishSettings::default()
+                },
+            );
+            let evaluations = r.evaluations + refined.evaluations;
+            let best = if refined.f <= r.f { refined } else { r };
+            vec![OptimResult {
+                evaluations,
+                ..best
+            }]
+        })
+        .collect()
+}
+
+/// The evaluations of the final Nelder–Mead polish for `dim` variables within `budget`.
+fn polish_budget(dim: usize, budget: usize) -> usize {
+    (100 * (dim + 1)).min(budget / 2)
+}
+
+/// Runs the problem's optimiser on one objective within `budget` evaluations, as
+/// `restarts` independent
 /// runs on equal shares ([`crate::optimize::restarts()`]), each finished by a Nelder–Mead
 /// polish of the same (motion-aware) objective; the polishes take 100 (n + 1) evaluations
 /// in all. Returns every run's result.
 ///
 /// The default global optimiser is differential evolution (`BENCHMARKS.md`: on the
 /// flap-tab's alternatives, at the same budget, it beat the paper's GA).
-pub fn optimise(problem: &Problem, objective: &SizingObjective<'_>, seed: u64) -> Vec<OptimResult> {
-    let ga = ga_settings(problem, seed);
-    let budget = same_budget(objective, &ga);
+pub fn optimise(
+    problem: &Problem,
+    objective: &SizingObjective<'_>,
+    seed: u64,
+    budget: usize,
+) -> Vec<OptimResult> {
     let runs = problem.sizing.restarts.max(1);
-    let polish_budget = (100 * (objective.bounds().len() + 1)).min(budget / 2);
+    let polish_budget = polish_budget(objective.bounds().len(), budget);
     let plan = Restarts {
         runs,
         budget,
@@ -261,30 +394,36 @@ pub fn size_alternative(alt: &Alternative<'_>, seed: u64) -> AlternativeSizing {
     let mut solutions = Vec::new();
     let mut evaluations = 0;
     let mut bounds: Option<Violations> = None;
-    for (ci, branches) in branch_combinations(&alt.branch_counts(), problem.sizing.max_combinations)
-        .into_iter()
-        .enumerate()
-    {
-        let objective = SizingObjective::new(alt, check.as_ref(), branches.clone());
-        let mut candidates: Vec<Vec<f64>> = if alt.variables.is_empty() {
-            evaluations += 1;
-            vec![Vec::new()]
-        } else {
-            let runs = optimise(
-                problem,
-                &objective,
-                derive_seed(seed, alt.occurrence.id, ci),
-            );
-            evaluations += runs.iter().map(|r| r.evaluations).sum::<usize>();
-            let mut by_value: Vec<(f64, Vec<f64>)> = runs.into_iter().map(|r| (r.f, r.x)).collect();
-            by_value.extend(std::mem::take(
-                &mut objective.archive.lock().expect("archive lock").entries,
-            ));
-            by_value.sort_by(|a, b| a.0.total_cmp(&b.0));
-            by_value.into_iter().map(|(_, x)| x).collect()
+    let objectives: Vec<SizingObjective<'_>> =
+        branch_combinations(&alt.branch_counts(), problem.sizing.max_combinations)
+            .into_iter()
+            .map(|branches| SizingObjective::new(alt, check.as_ref(), branches))
+            .collect();
+    let searched = if alt.variables.is_empty() {
+        Vec::new()
+    } else {
+        search_combinations(problem, &objectives, seed, alt.occurrence.id)
+    };
+    for (ci, objective) in objectives.iter().enumerate() {
+        let branches = objective.branches.clone();
+        let mut candidates: Vec<Vec<f64>> = match searched.get(ci) {
+            None => {
+                evaluations += 1;
+                vec![Vec::new()]
+            }
+            Some(runs) => {
+                evaluations += runs.iter().map(|r| r.evaluations).sum::<usize>();
+                let mut by_value: Vec<(f64, Vec<f64>)> =
+                    runs.iter().map(|r| (r.f, r.x.clone())).collect();
+                by_value.extend(std::mem::take(
+                    &mut objective.archive.lock().expect("archive lock").entries,
+                ));
+                by_value.sort_by(|a, b| a.0.total_cmp(&b.0));
+                by_value.into_iter().map(|(_, x)| x).collect()
+            }
         };
         candidates.dedup();
-        let confirmed = confirm(&objective, &candidates, |m| alt.drive(m), alt.fitness());
+        let confirmed = confirm(objective, &candidates, |m| alt.drive(m), alt.fitness());
         let Some(first) = confirmed.first() else {
             continue;
         };
