@@ -332,8 +332,8 @@ fn branch_budgets() {
     }
     for (v, (name, _)) in variants.iter().enumerate() {
         let (mut ratios, mut better, mut worse, mut lost) = (Vec::new(), 0, 0, 0);
-        for s in 0..5 {
-            for (mine, each) in best[v][s].iter().zip(&best[0][s]) {
+        for (mine_s, each_s) in best[v].iter().zip(&best[0]) {
+            for (mine, each) in mine_s.iter().zip(each_s) {
                 match (mine, each) {
                     (Some(m), Some(e)) => {
                         ratios.push(m / e);
