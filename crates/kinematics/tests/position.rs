@@ -27,6 +27,7 @@ fn linkage(bodies: &[&[usize]], nodes: usize, input: (usize, usize, usize)) -> L
             body_a: input.1,
             body_b: input.2,
         },
+        coupled: Vec::new(),
         sliders: Vec::new(),
     }
 }

@@ -253,6 +253,7 @@ fn slider_crank_linkage(input_is_stroke: bool) -> (Linkage, Vec<Complex>) {
                 body_b: 1,
             }
         },
+        coupled: Vec::new(),
         sliders: vec![SliderJoint {
             node: 3,
             block: 3,

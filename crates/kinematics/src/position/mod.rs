@@ -27,7 +27,7 @@ pub mod solver;
 pub mod sweep;
 pub mod transmission;
 
-pub use model::{BodyDef, Configuration, InputJoint, Linkage, Pose, SliderJoint};
+pub use model::{BodyDef, Configuration, CoupledInput, InputJoint, Linkage, Pose, SliderJoint};
 pub use motion::{
     BranchReason, Defect, MotionReport, PositionReport, Sample, SimOptions, Target,
     TransmissionSummary, simulate,

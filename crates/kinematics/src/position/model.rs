@@ -34,6 +34,61 @@ pub struct InputJoint {
     pub body_b: usize,
 }
 
+/// A further driven revolute joint of a linkage with several inputs: its rotation follows
+/// the first input's along a piecewise-linear `schedule` of `(first input angle, this
+/// joint's angle)` knots, so that every input is interpolated jointly (in step) between
+/// the knots. The first input's angle stays the one parameter of the motion; each further
+/// input adds one degree of freedom, taken up by its schedule.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CoupledInput {
+    /// The joint.
+    pub joint: InputJoint,
+    /// Knots `(first input angle, this joint's angle)`, radians, the first coordinates
+    /// strictly monotone. Empty: the joint holds its reference angle (0).
+    pub schedule: Vec<(f64, f64)>,
+}
+
+impl CoupledInput {
+    /// This joint's angle when the first input is at `input`: linear between the knots,
+    /// extended linearly beyond the first and last segments (constant with one knot).
+    pub fn angle_at(&self, input: f64) -> f64 {
+        let k = &self.schedule;
+        match k.len() {
+            0 => 0.0,
+            1 => k[0].1,
+            n => {
+                let increasing = k[n - 1].0 > k[0].0;
+                // The segment holding `input` (the end ones extend outwards).
+                let i = (1..n - 1)
+                    .find(|&i| (input < k[i].0) == increasing)
+                    .unwrap_or(n - 1);
+                let ((x0, y0), (x1, y1)) = (k[i - 1], k[i]);
+                y0 + (y1 - y0) * (input - x0) / (x1 - x0)
+            }
+        }
+    }
+
+    /// Checks the schedule: finite knots, first coordinates strictly monotone.
+    fn validate(&self) -> Result<(), ModuleError> {
+        let k = &self.schedule;
+        if k.iter().any(|&(x, y)| !x.is_finite() || !y.is_finite()) {
+            return Err(ModuleError::InvalidInput(
+                "coupled input: non-finite schedule".into(),
+            ));
+        }
+        let increasing = k.len() >= 2 && k[1].0 > k[0].0;
+        if k.windows(2)
+            .any(|w| (w[1].0 > w[0].0) != increasing || w[1].0 == w[0].0)
+        {
+            return Err(ModuleError::InvalidInput(
+                "coupled input: the first input's angles of the schedule must be strictly monotone"
+                    .into(),
+            ));
+        }
+        Ok(())
+    }
+}
+
 /// A prismatic joint: `node`, a point of `block` (listed by that body alone), slides along
 /// the line of `guide` that passes through the node's reference position with direction
 /// `direction` there; the block keeps the guide's rotation.
@@ -63,8 +118,10 @@ pub struct Linkage {
     pub nodes: usize,
     /// Index of the ground body (fixed at its reference pose).
     pub ground: usize,
-    /// The driven joint.
+    /// The driven joint: the motion's parameter is its angle (or stroke).
     pub input: InputJoint,
+    /// The further driven joints of a linkage with several inputs (empty for one input).
+    pub coupled: Vec<CoupledInput>,
     /// The prismatic joints.
     pub sliders: Vec<SliderJoint>,
 }
@@ -140,6 +197,15 @@ impl Linkage {
         3 * (self.bodies.len() as i64 - 1) - 2 * joints as i64
     }
 
+    /// The largest turn of any input while the first goes from `a` to `b`: `|b − a|`, or
+    /// more when a coupled input turns further on its schedule.
+    pub fn travel(&self, a: f64, b: f64) -> f64 {
+        self.coupled
+            .iter()
+            .map(|c| (c.angle_at(b) - c.angle_at(a)).abs())
+            .fold((b - a).abs(), f64::max)
+    }
+
     /// The slider driven by the input, when the input is a linear actuator.
     pub fn input_slider(&self) -> Option<&SliderJoint> {
         let inp = self.input;
@@ -168,7 +234,8 @@ impl Linkage {
 
     /// Checks the structure: indices in range, no repeated node in a body, every node on some
     /// body, the sliders ([`SliderJoint`]), the input node on both input bodies (or the
-    /// input a slider), one degree of freedom.
+    /// input a slider), each coupled input a revolute joint of its bodies with a valid
+    /// schedule, and as many degrees of freedom as inputs.
     pub fn validate(&self) -> Result<(), ModuleError> {
         let bad = |m: String| Err(ModuleError::InvalidInput(m));
         if self.bodies.len() < 2 {
@@ -210,9 +277,23 @@ impl Linkage {
                 "input node {node} is not a joint of bodies {body_a} and {body_b}"
             ));
         }
+        for (k, c) in self.coupled.iter().enumerate() {
+            let j = c.joint;
+            let on = |b: usize| b < self.bodies.len() && nb[j.node].contains(&b);
+            if j.node >= self.nodes || j.body_a == j.body_b || !on(j.body_a) || !on(j.body_b) {
+                return bad(format!(
+                    "coupled input {k}: node {} is not a joint of bodies {} and {}",
+                    j.node, j.body_a, j.body_b
+                ));
+            }
+            c.validate()?;
+        }
         let m = self.mobility();
-        if m != 1 {
-            return bad(format!("not a 1-DOF linkage: mobility 3(B-1) - 2J = {m}"));
+        let inputs = 1 + self.coupled.len() as i64;
+        if m != inputs {
+            return bad(format!(
+                "not a {inputs}-DOF linkage: mobility 3(B-1) - 2J = {m}"
+            ));
         }
         Ok(())
     }

@@ -508,7 +508,9 @@ pub(crate) fn walk(
     'segments: for j in 1..angles.len() {
         let (a, b) = (angles[j - 1], angles[j]);
         // (The 1e-9 keeps an exact multiple of the step from gaining a sample by rounding.)
-        let n = ((b - a).abs() / step - 1e-9).ceil().max(1.0) as usize;
+        // With several inputs, the one that turns most sets the number of steps.
+        let travel = solver.linkage().travel(a, b);
+        let n = (travel / step - 1e-9).ceil().max(1.0) as usize;
         for k in 1..=n {
             let to = if k == n {
                 b

@@ -9,7 +9,10 @@
 //! `c_b + e^{iφ_b}(r − c̄_b)`. Equations: for every node carried by bodies `b_0 < b_1 < …`,
 //! `P_{b_0}(node) − P_{b_i}(node) = 0` (two real equations per revolute joint), and the input
 //! equation `φ_{b} − φ_{a} − θ = 0`. For a 1-DOF linkage (`3(B − 1) = 2J + 1`) the system is
-//! square. The rotation unknowns are scaled by the characteristic length `L` (the mean body
+//! square. A linkage with several inputs adds one equation per further input,
+//! `φ_{b_k} − φ_{a_k} − θ_k(θ) = 0` with `θ_k` its schedule ([`super::model::CoupledInput`]),
+//! so the first input's angle `θ` remains the one parameter of the continuation and the
+//! system stays square (`3(B − 1) = 2J + 1 + k`); such a linkage is solved by Newton. The rotation unknowns are scaled by the characteristic length `L` (the mean body
 //! radius of the reference) so that every column of the Jacobian is dimensionless and its
 //! singular values are comparable.
 //!
@@ -235,8 +238,9 @@ impl PositionSolver {
             method: Method::Newton,
             options,
         };
-        // The closed forms are for revolute linkages; with sliders, Newton.
-        s.plan = if linkage.sliders.is_empty() {
+        // The closed forms are for 1-DOF revolute linkages; with sliders or several inputs,
+        // Newton.
+        s.plan = if linkage.sliders.is_empty() && linkage.coupled.is_empty() {
             s.build_plan()
         } else {
             None
@@ -586,7 +590,18 @@ impl PositionSolver {
             }
             None => self.scale * (self.phi(q, inp.body_b) - self.phi(q, inp.body_a) - input),
         });
+        for c in &self.linkage.coupled {
+            let j = c.joint;
+            let turned = self.phi(q, j.body_b) - self.phi(q, j.body_a);
+            out.push(self.scale * (turned - c.angle_at(input)));
+        }
         out
+    }
+
+    /// The row of the (first) input's equation: after the joints' and the sliders' rows,
+    /// before the coupled inputs' ones.
+    fn input_row(&self) -> usize {
+        2 * self.eqs.len() + 2 * self.linkage.sliders.len()
     }
 
     /// A slider's guide direction `w` (unit) and the node's offset `d` from the guide's
@@ -654,7 +669,7 @@ impl PositionSolver {
         }
         if let Some(s) = self.linkage.input_slider() {
             let (w, d) = self.slide(q, rot, s);
-            let last = self.nvar() - 1;
+            let last = self.input_row();
             self.slider_row(
                 m,
                 last,
@@ -685,13 +700,26 @@ impl PositionSolver {
             }
         }
         let inp = self.linkage.input;
-        let last = nv - 1;
-        if self.linkage.input_slider().is_none() {
-            if let Some(j) = self.var[inp.body_b] {
-                *m.at(last, 3 * j + 2) += 1.0;
+        let last = self.input_row();
+        let revolute_inputs = self
+            .linkage
+            .input_slider()
+            .is_none()
+            .then_some((last, inp))
+            .into_iter()
+            .chain(
+                self.linkage
+                    .coupled
+                    .iter()
+                    .enumerate()
+                    .map(|(k, c)| (last + 1 + k, c.joint)),
+            );
+        for (row, joint) in revolute_inputs {
+            if let Some(j) = self.var[joint.body_b] {
+                *m.at(row, 3 * j + 2) += 1.0;
             }
-            if let Some(j) = self.var[inp.body_a] {
-                *m.at(last, 3 * j + 2) -= 1.0;
+            if let Some(j) = self.var[joint.body_a] {
+                *m.at(row, 3 * j + 2) -= 1.0;
             }
         }
         self.slider_rows(&mut m, q, &rot);

@@ -33,7 +33,7 @@
 //! * Not the joints on the ground: a ground pivot joins a moving link to the frame, which
 //!   takes any force.
 //! * Reported but *not* counted ([`TransmissionJoint::on_input`]): the input joint and the
-//!   other joints of the input link. The actuator imposes that link's motion; its
+//!   other joints of the input link (of every input link, when there are several). The actuator imposes that link's motion; its
 //!   alignment with the next link (a crank-rocker's crank and coupler in line) is a limit of
 //!   the *output*, not a dead point of the input, as in the classical transmission angle,
 //!   which is taken on the driven side.
@@ -237,8 +237,14 @@ fn cycle_order(edges: &[(usize, usize, usize)], mask: u64) -> Vec<usize> {
 /// then by the two force joints; no duplicates.
 pub fn transmission_joints(linkage: &Linkage, loops: &[Vec<usize>]) -> Vec<TransmissionJoint> {
     let edges = joint_edges(linkage);
-    let inp = linkage.input;
-    let on_input_link = |b: usize| b == inp.body_b || (b == inp.body_a && b != linkage.ground);
+    let inputs: Vec<_> = std::iter::once(linkage.input)
+        .chain(linkage.coupled.iter().map(|c| c.joint))
+        .collect();
+    let on_input_link = |b: usize| {
+        inputs
+            .iter()
+            .any(|i| b == i.body_b || (b == i.body_a && b != linkage.ground))
+    };
     let mut out = Vec::new();
     for cycle in loops {
         let k = cycle.len();
@@ -271,7 +277,9 @@ pub fn transmission_joints(linkage: &Linkage, loops: &[Vec<usize>]) -> Vec<Trans
                 node: n,
                 bodies,
                 through,
-                on_input: n == inp.node || on_input_link(b1) || on_input_link(b2),
+                on_input: inputs.iter().any(|i| i.node == n)
+                    || on_input_link(b1)
+                    || on_input_link(b2),
             });
         }
     }
