@@ -87,23 +87,32 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<()> {
     })?;
     let Some(f) = analyse_input(&input) else {
         bail!(
-            "the position solver refused this linkage (it is not a one-DOF mechanism with a revolute input)"
+            "the position solver refused this linkage (its degrees of freedom are not its inputs, or an input is not revolute)"
         );
     };
     println!(
         "alternative {} solution {}: fitness {:.6}",
         alt.id, sol.rank, sol.fitness
     );
-    let angles: Vec<String> = f
-        .input_angles
-        .iter()
-        .map(|a| format!("{:.4}", a.to_degrees()))
-        .collect();
+    let degrees = |angles: &[f64]| -> String {
+        let each: Vec<String> = angles
+            .iter()
+            .map(|a| format!("{:.4}", a.to_degrees()))
+            .collect();
+        each.join(", ")
+    };
     println!(
         "input {} angles at the precision positions: [{}] deg",
         sol.input.joint,
-        angles.join(", ")
+        degrees(&f.input_angles)
     );
+    for (further, angles) in sol.further_inputs.iter().zip(&f.coupled_angles) {
+        println!(
+            "input {} (driven jointly) angles at the precision positions: [{}] deg",
+            further.joint,
+            degrees(angles)
+        );
+    }
     if f.defects.is_empty() {
         println!("defects: none (the input reaches every position, in order, on one branch)");
     } else {
@@ -128,12 +137,18 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<()> {
     println!("samples: {}", f.trajectories.input_deg.len());
     if let Some(path) = &args.csv {
         let mut csv = String::from("input_deg");
+        for further in &sol.further_inputs {
+            let _ = write!(csv, ",{}_deg", further.joint);
+        }
         for n in &sol.nodes {
             let _ = write!(csv, ",{0}_x,{0}_y", n.name);
         }
         csv.push('\n');
         for (s, a) in f.trajectories.input_deg.iter().enumerate() {
             let _ = write!(csv, "{a}");
+            for further in &f.trajectories.further_inputs_deg {
+                let _ = write!(csv, ",{}", further[s]);
+            }
             for p in &f.trajectories.positions {
                 let _ = write!(csv, ",{},{}", p[s][0], p[s][1]);
             }

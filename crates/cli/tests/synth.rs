@@ -808,6 +808,7 @@ fn defect_free_solutions_stay_defect_free_under_a_finer_newton_simulation() {
                     body_a: body(&joint["bodies"][0]),
                     body_b: body(&joint["bodies"][1]),
                 },
+                coupled: Vec::new(),
                 sliders: Vec::new(),
             };
             let pos = |k: usize, j: usize| {
@@ -1185,19 +1186,16 @@ fn four_and_five_point_path_generators_pass_through_every_point() {
     }
 }
 
-fn path_generator_passes_through_every_point(name: &str, n: usize) {
-    let path = example(&format!("{name}.toml"));
-    let out = scratch(name);
-    synth(&path, &out, &[]);
-    let r: Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
-    let t: toml::Value = std::fs::read_to_string(&path).unwrap().parse().unwrap();
+/// The prescribed positions of the guided point of body 1 (the second body) of a problem
+/// file, read with the toml crate.
+fn guided_points(path: &Path) -> Vec<P> {
+    let t: toml::Value = std::fs::read_to_string(path).unwrap().parse().unwrap();
     let b = &t["bodies"][1];
     let r0 = (
         b["reference"][0].as_float().unwrap(),
         b["reference"][1].as_float().unwrap(),
     );
-    let want: Vec<P> = b["displacements"]
+    b["displacements"]
         .as_array()
         .unwrap()
         .iter()
@@ -1207,7 +1205,16 @@ fn path_generator_passes_through_every_point(name: &str, n: usize) {
                 r0.1 + d[1].as_float().unwrap(),
             )
         })
-        .collect();
+        .collect()
+}
+
+fn path_generator_passes_through_every_point(name: &str, n: usize) {
+    let path = example(&format!("{name}.toml"));
+    let out = scratch(name);
+    synth(&path, &out, &[]);
+    let r: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    let want = guided_points(&path);
     let alt = &r["alternatives"][0];
     assert_eq!(alt["status"], "sized");
     let sols = alt["solutions"].as_array().unwrap();
@@ -1244,5 +1251,155 @@ fn path_generator_passes_through_every_point(name: &str, n: usize) {
                 norm(sub(p, want[j]))
             );
         }
+    }
+}
+
+/// Several inputs (issue 17): the five-bar of `examples/fivebar-two-inputs.toml` (a 2-DOF
+/// problem, both cranks prescribed inputs with their timings) is sized and driven with both
+/// cranks jointly, without defect. Recomputed here from results.json alone, by the
+/// five-bar's closed form (two circles intersected): at every sample of the motion the two
+/// cranks turned by the file's input angles place the couplers' joint where the
+/// trajectories have it, and at the precision positions the path point, carried by the
+/// coupler through its two joints, lands on the points of the problem file.
+#[test]
+fn a_two_input_five_bar_is_driven_jointly_through_its_positions() {
+    let path = example("fivebar-two-inputs.toml");
+    let out = scratch("fivebar-two-inputs");
+    synth(&path, &out, &[]);
+    let r: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    let want = guided_points(&path);
+    let alts = r["alternatives"].as_array().unwrap();
+    assert_eq!(alts.len(), 2, "the coupler next to either crank");
+    for alt in alts {
+        assert_eq!(alt["status"], "sized");
+        for s in alt["solutions"].as_array().unwrap() {
+            five_bar_solution_is_met(s, &want);
+        }
+    }
+}
+
+fn five_bar_solution_is_met(s: &Value, want: &[P]) {
+    assert_eq!(
+        s["defects"].as_array().map(Vec::len),
+        Some(0),
+        "{}",
+        s["defects"]
+    );
+    let degrees = |v: &Value| -> Vec<f64> {
+        let v = v.as_array().unwrap().iter();
+        v.map(|x| x.as_f64().unwrap()).collect()
+    };
+    let (a_in, b_in) = (&s["input"], &s["further_inputs"][0]);
+    assert_eq!(
+        (a_in["joint"].as_str(), b_in["joint"].as_str()),
+        (Some("OA"), Some("OB"))
+    );
+    // The problem's timings of crank A and crank B.
+    for (got, prescribed) in [(&a_in, [0.0, 20.0, 45.0]), (&b_in, [0.0, -15.0, -35.0])] {
+        let got = degrees(&got["angles_deg"]);
+        assert!(
+            got.iter()
+                .zip(prescribed)
+                .all(|(g, p)| (g - p).abs() < 1e-9),
+            "{got:?}"
+        );
+    }
+    let names: Vec<&str> = s["nodes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|n| n["name"].as_str().unwrap())
+        .collect();
+    let at = |name: &str| names.iter().position(|n| *n == name).unwrap();
+    let node0 = |name: &str| pt(&s["nodes"][at(name)]["positions"][0]);
+    let bodies = s["bodies"].as_array().unwrap();
+    let other_node = |of: &str| -> String {
+        let body = bodies
+            .iter()
+            .find(|b| b["role"] == "actuator" && strs(&b["nodes"]).contains(&of))
+            .unwrap();
+        let other = strs(&body["nodes"]).into_iter().find(|n| *n != of).unwrap();
+        other.to_string()
+    };
+    let (tip_a, tip_b) = (other_node("OA"), other_node("OB"));
+    let joints: Vec<&str> = s["joints"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|j| j["node"].as_str().unwrap())
+        .collect();
+    let mid = *joints
+        .iter()
+        .find(|j| !["OA", "OB", tip_a.as_str(), tip_b.as_str()].contains(j))
+        .unwrap();
+    let (oa, ob, a0, b0, m0) = (
+        node0("OA"),
+        node0("OB"),
+        node0(&tip_a),
+        node0(&tip_b),
+        node0(mid),
+    );
+    let (ra, rb) = (norm(sub(m0, a0)), norm(sub(m0, b0)));
+    let side = |a: P, b: P, m: P| (b.0 - a.0) * (m.1 - a.1) - (b.1 - a.1) * (m.0 - a.0);
+    let turn = |o: P, p: P, deg: f64| {
+        let (c, sn) = (deg.to_radians().cos(), deg.to_radians().sin());
+        let d = sub(p, o);
+        (o.0 + c * d.0 - sn * d.1, o.1 + sn * d.0 + c * d.1)
+    };
+    // The couplers' joint by the closed form, on the reference's side of A_tip -> B_tip.
+    let closed_form = |a_deg: f64, b_deg: f64| -> P {
+        let (pa, pb) = (turn(oa, a0, a_deg), turn(ob, b0, b_deg));
+        let l = norm(sub(pb, pa));
+        let x = (ra * ra - rb * rb + l * l) / (2.0 * l);
+        let h = (ra * ra - x * x).max(0.0).sqrt() * side(a0, b0, m0).signum();
+        let u = (sub(pb, pa).0 / l, sub(pb, pa).1 / l);
+        (pa.0 + x * u.0 - h * u.1, pa.1 + x * u.1 + h * u.0)
+    };
+    let tr = &s["trajectories"];
+    let a_samples = degrees(&tr["input_deg"]);
+    let b_samples = degrees(&tr["further_inputs_deg"][0]);
+    assert!(a_samples.len() > 20);
+    let traced = &tr["positions"][at(mid)];
+    for (k, (a, b)) in a_samples.iter().zip(&b_samples).enumerate() {
+        let m = closed_form(*a, *b);
+        let d = norm(sub(m, pt(&traced[k])));
+        assert!(
+            d < 1e-7,
+            "sample {k}: the couplers' joint is {d} off the closed form"
+        );
+    }
+    // Jointly: between positions B turns in step with A.
+    let a_pos = degrees(&a_in["angles_deg"]);
+    let b_pos = degrees(&b_in["angles_deg"]);
+    for (a, b) in a_samples.iter().zip(&b_samples) {
+        let j = if *a <= a_pos[1] { 0 } else { 1 };
+        let f = (a - a_pos[j]) / (a_pos[j + 1] - a_pos[j]);
+        assert!((b - (b_pos[j] + f * (b_pos[j + 1] - b_pos[j]))).abs() < 1e-9);
+    }
+    // The path point: carried by the coupler (the guided body) through its two joints.
+    let coupler = bodies.iter().find(|b| b["role"] == "guided").unwrap();
+    let c_nodes = strs(&coupler["nodes"]);
+    let pins: Vec<&str> = c_nodes
+        .iter()
+        .copied()
+        .filter(|n| joints.contains(n))
+        .collect();
+    let p = *c_nodes.iter().find(|n| !joints.contains(n)).unwrap();
+    let p0 = node0(p);
+    for (j, target) in want.iter().enumerate() {
+        // A coupler pin is the couplers' joint or a crank's tip.
+        let pos = |name: &str| match name {
+            n if n == mid => closed_form(a_pos[j], b_pos[j]),
+            n if n == tip_a => turn(oa, a0, a_pos[j]),
+            _ => turn(ob, b0, b_pos[j]),
+        };
+        let (q0, q1) = (node0(pins[0]), node0(pins[1]));
+        let (w0, w1) = (pos(pins[0]), pos(pins[1]));
+        let th = angle(sub(w1, w0)) - angle(sub(q1, q0));
+        let here = turn((0.0, 0.0), sub(p0, q0), th.to_degrees());
+        let placed = (w0.0 + here.0, w0.1 + here.1);
+        let miss = norm(sub(placed, *target));
+        assert!(miss < 1e-9, "position {j}: the path point misses by {miss}");
     }
 }

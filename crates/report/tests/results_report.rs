@@ -105,6 +105,7 @@ fn solution(rank: usize, with_trajectories: bool) -> Solution {
         let series: Vec<[[f64; 2]; 5]> = samples.iter().map(|&d| fourbar(d)).collect();
         Trajectories {
             input_deg: samples.iter().map(|d| d - 30.0).collect(),
+            further_inputs_deg: Vec::new(),
             positions: (0..NODES.len())
                 .map(|k| series.iter().map(|p| p[k]).collect())
                 .collect(),

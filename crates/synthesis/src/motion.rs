@@ -11,10 +11,21 @@
 //! that motion is not defect-free it also tries the smallest turn between consecutive
 //! positions, and keeps the report with fewer defects (the first on a tie). The chosen
 //! angles, unwrapped along the motion, are the `input.angles_deg` of the file.
+//!
+//! Several inputs: the further input joints (a 2- or 3-DOF problem's) are driven jointly
+//! with the first: between consecutive precision positions every input turns linearly
+//! from its angle at the one to its angle at the next, all in step (each further input on
+//! the schedule [`scheduled`] gives it, the first input's angle remaining the motion's
+//! parameter). Each further input's angles are unwrapped the way the first's are (turning
+//! on in the direction of its own first step, or the smallest turns), in the same
+//! interpretation. The order defect concerns the first input; a further input may reverse
+//! (it is a motor of its own). The chosen angles are the file's `further_inputs`.
+
+use std::borrow::Cow;
 
 use linksyn_kinematics::Complex;
 use linksyn_kinematics::position::{
-    BranchReason, Defect as KinematicDefect, Linkage, MotionReport, SimOptions, Target,
+    BranchReason, Defect as KinematicDefect, InputJoint, Linkage, MotionReport, SimOptions, Target,
     TransmissionJoint, loops, outside_interval, simulate, transmission_joints,
 };
 
@@ -27,6 +38,8 @@ pub struct MotionFindings {
     /// Input angles at the precision positions, radians from position 0, unwrapped along
     /// the motion.
     pub input_angles: Vec<f64>,
+    /// The same for each further input (several inputs; empty for one).
+    pub coupled_angles: Vec<Vec<f64>>,
     /// Defects (empty when none).
     pub defects: Vec<Defect>,
     /// The smallest transmission angle along the motion, degrees: over the watched angles
@@ -56,6 +69,44 @@ pub const SAMPLE_STEP_DEG: f64 = 2.0;
 /// step, and its defects, if any, are the ones reported. Only the findings of the written
 /// solutions and the search's finalists pay for it.
 pub const CONFIRM_STEP_DEG: f64 = 0.5;
+
+/// The linkage with each further input's schedule: at the first input's angle
+/// `primary[j]` the `k`-th further input is at `coupled[k][j]`, linear in between.
+/// `None` when the first input does not turn strictly one way (the schedule would not be
+/// a function of its angle).
+pub(crate) fn scheduled<'a>(
+    linkage: &'a Linkage,
+    primary: &[f64],
+    coupled: &[Vec<f64>],
+) -> Option<Cow<'a, Linkage>> {
+    if linkage.coupled.is_empty() {
+        return Some(Cow::Borrowed(linkage));
+    }
+    let mut out = linkage.clone();
+    let up = primary.windows(2).all(|w| w[1] > w[0]);
+    let down = primary.windows(2).all(|w| w[1] < w[0]);
+    if !(up || down) || coupled.len() != out.coupled.len() {
+        return None;
+    }
+    for (c, angles) in out.coupled.iter_mut().zip(coupled) {
+        c.schedule = primary
+            .iter()
+            .copied()
+            .zip(angles.iter().copied())
+            .collect();
+    }
+    Some(Cow::Owned(out))
+}
+
+/// The relative rotation of joint `j` (second body against the first) at every position,
+/// from the bodies' rotations `rotations[body][position]`.
+pub(crate) fn joint_rotation(joint: InputJoint, rotations: &[Vec<f64>]) -> Vec<f64> {
+    rotations[joint.body_b]
+        .iter()
+        .zip(&rotations[joint.body_a])
+        .map(|(b, a)| b - a)
+        .collect()
+}
 
 /// Both unwrappings: turning on in the first step's direction, and smallest turns.
 fn unwrappings(rel: &[f64]) -> [Vec<f64>; 2] {
@@ -165,6 +216,8 @@ pub struct MotionInput {
     pub positions: Vec<Vec<Complex>>,
     /// Input rotation (second body relative to the first) at each position, any turn.
     pub input_rotation: Vec<f64>,
+    /// The same for each further input of the linkage (`linkage.coupled`, in its order).
+    pub coupled_rotation: Vec<Vec<f64>>,
     /// Transmission angles watched ([`watched_of`]).
     pub watched: Vec<TransmissionJoint>,
     /// δ of q_T, radians.
@@ -185,17 +238,30 @@ pub fn analyse_input(input: &MotionInput) -> Option<MotionFindings> {
         trace: (0..nodes).collect(),
         ..SimOptions::default()
     };
-    let run_at = |angles: &[f64], options: &SimOptions| -> Option<MotionReport> {
+    // An interpretation of the input angles: the first input's, and each further one's.
+    type Angles = (Vec<f64>, Vec<Vec<f64>>);
+    let run_at = |(angles, coupled): &Angles, options: &SimOptions| -> Option<MotionReport> {
         let targets: Vec<Target> = (1..n)
             .map(|j| Target {
                 input: angles[j],
                 expected: (0..nodes).map(|k| (k, input.positions[k][j])).collect(),
             })
             .collect();
-        simulate(&input.linkage, &reference, &targets, options).ok()
+        let linkage = scheduled(&input.linkage, angles, coupled)?;
+        simulate(&linkage, &reference, &targets, options).ok()
     };
-    let run = |angles: &[f64]| run_at(angles, &options);
+    let run = |angles: &Angles| run_at(angles, &options);
     let [monotone, smallest] = unwrappings(&input.input_rotation);
+    let further: Vec<[Vec<f64>; 2]> = input
+        .coupled_rotation
+        .iter()
+        .map(|r| unwrappings(r))
+        .collect();
+    let interpretation = |i: usize, first: Vec<f64>| -> Angles {
+        (first, further.iter().map(|u| u[i].clone()).collect())
+    };
+    let monotone = interpretation(0, monotone);
+    let smallest = interpretation(1, smallest);
     let mut best = (monotone.clone(), run(&monotone)?);
     if !best.1.defect_free()
         && smallest != monotone
@@ -204,17 +270,18 @@ pub fn analyse_input(input: &MotionInput) -> Option<MotionFindings> {
     {
         best = (smallest, r);
     }
-    let (angles, mut report) = best;
+    let ((angles, coupled_angles), mut report) = best;
     if report.defect_free() {
         let finer = SimOptions {
             step: CONFIRM_STEP_DEG.to_radians(),
             trace: Vec::new(),
             ..SimOptions::default()
         };
-        if let Some(confirmation) = run_at(&angles, &finer) {
+        if let Some(confirmation) = run_at(&(angles.clone(), coupled_angles.clone()), &finer) {
             report.defects = confirmation.defects;
         }
     }
+    let driven = scheduled(&input.linkage, &angles, &coupled_angles)?;
     let space = input.polygon.as_ref().map_or(0.0, |poly| {
         report
             .samples
@@ -228,6 +295,17 @@ pub fn analyse_input(input: &MotionInput) -> Option<MotionFindings> {
             .samples
             .iter()
             .map(|s| s.input.to_degrees())
+            .collect(),
+        further_inputs_deg: driven
+            .coupled
+            .iter()
+            .map(|c| {
+                report
+                    .samples
+                    .iter()
+                    .map(|s| c.angle_at(s.input).to_degrees())
+                    .collect()
+            })
             .collect(),
         positions: (0..nodes)
             .map(|k| {
@@ -243,6 +321,7 @@ pub fn analyse_input(input: &MotionInput) -> Option<MotionFindings> {
     let transmission = transmission_outside(&report, &input.watched, &input.positions, input.delta);
     Some(MotionFindings {
         input_angles: angles,
+        coupled_angles,
         defects: report.defects.iter().map(describe).collect(),
         min_transmission_deg: worst.map(|w| w.0),
         min_transmission_at: worst.map(|w| (w.1, w.2)),

@@ -6,10 +6,10 @@
 use std::collections::HashMap;
 
 use linksyn_kinematics::Complex;
-use linksyn_kinematics::position::{BodyDef, InputJoint, Linkage, TransmissionJoint};
+use linksyn_kinematics::position::{BodyDef, CoupledInput, InputJoint, Linkage, TransmissionJoint};
 
 use crate::motion::MotionInput;
-use crate::results::{Alternative, Solution};
+use crate::results::{Alternative, InputOut, Solution};
 
 /// Why a solution of a results file cannot be driven.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
@@ -61,16 +61,29 @@ pub fn motion_input(
         .map(|b| Ok(BodyDef::new(&nodes_of(&b.nodes)?)))
         .collect::<Result<Vec<_>, ReadbackError>>()?;
     let ground = sol.ground_index().ok_or(ReadbackError::NoGround)?;
-    let input_joint = sol
-        .joints
-        .iter()
-        .find(|j| j.node == sol.input.joint)
-        .ok_or_else(|| ReadbackError::UnknownInput(sol.input.joint.clone()))?;
-    let input = InputJoint {
-        node: node(&sol.input.joint)?,
-        body_a: body(input_joint.bodies[0])?,
-        body_b: body(input_joint.bodies[1])?,
+    let driven = |input: &InputOut| -> Result<InputJoint, ReadbackError> {
+        let joint = sol
+            .joints
+            .iter()
+            .find(|j| j.node == input.joint)
+            .ok_or_else(|| ReadbackError::UnknownInput(input.joint.clone()))?;
+        Ok(InputJoint {
+            node: node(&input.joint)?,
+            body_a: body(joint.bodies[0])?,
+            body_b: body(joint.bodies[1])?,
+        })
     };
+    let input = driven(&sol.input)?;
+    let coupled = sol
+        .further_inputs
+        .iter()
+        .map(|i| {
+            Ok(CoupledInput {
+                joint: driven(i)?,
+                schedule: Vec::new(),
+            })
+        })
+        .collect::<Result<Vec<_>, ReadbackError>>()?;
     let joints = sol
         .joints
         .iter()
@@ -81,6 +94,7 @@ pub fn motion_input(
         nodes: sol.nodes.len(),
         ground,
         input,
+        coupled,
         sliders: Vec::new(),
     };
     let watched = if sol.transmission_joints.is_empty() {
@@ -119,15 +133,16 @@ pub fn motion_input(
                     .collect()
             })
             .collect(),
-        input_rotation: sol
-            .input
-            .angles_deg
-            .iter()
-            .map(|d| d.to_radians())
-            .collect(),
+        input_rotation: radians(&sol.input),
+        coupled_rotation: sol.further_inputs.iter().map(radians).collect(),
         watched,
         delta,
         joints,
         polygon,
     })
+}
+
+/// A driven joint's angles in radians.
+fn radians(input: &InputOut) -> Vec<f64> {
+    input.angles_deg.iter().map(|d| d.to_radians()).collect()
 }

@@ -152,6 +152,7 @@ fn positions_on_both_sides_of_a_dead_point_are_never_defect_free() {
             body_a: 0,
             body_b: 1,
         },
+        coupled: Vec::new(),
         sliders: Vec::new(),
     };
     let positions = vec![
@@ -166,6 +167,7 @@ fn positions_on_both_sides_of_a_dead_point_are_never_defect_free() {
         linkage: linkage.clone(),
         positions: positions.clone(),
         input_rotation: rotations.to_vec(),
+        coupled_rotation: Vec::new(),
         delta: 15f64.to_radians(),
         joints: vec![0, 1, 2, 3],
         polygon: None,

@@ -27,14 +27,16 @@ impl Alternative<'_> {
     }
 
     /// The structural error of one output: `None` when the input joint is not the
-    /// actuator's joint to the ground or the position solver refuses the linkage.
+    /// actuator's joint to the ground, when the linkage has further inputs (f is a
+    /// function of one input; what the others do over the range is not defined), or the
+    /// position solver refuses the linkage.
     fn function_error(
         &self,
         body: &Body,
         task: &FunctionTask,
         m: &SizedMechanism,
     ) -> Option<FunctionError> {
-        let linkage = self.linkage.as_ref()?;
+        let linkage = self.linkage.as_ref().filter(|l| l.coupled.is_empty())?;
         let (a, b) = (linkage.input.body_a, linkage.input.body_b);
         let is_actuator = |v: usize| {
             let id = self.occurrence.link_ids[v];

@@ -2,7 +2,9 @@
 //! the input, and which joints the transmission angle watches.
 
 use linksyn_kinematics::Complex;
-use linksyn_kinematics::position::{BodyDef, InputJoint, Linkage, SliderJoint, TransmissionJoint};
+use linksyn_kinematics::position::{
+    BodyDef, CoupledInput, InputJoint, Linkage, SliderJoint, TransmissionJoint,
+};
 use linksyn_topology::JointType;
 
 use crate::decomposition::Decomposition;
@@ -11,7 +13,9 @@ use crate::number_synthesis::Occurrence;
 use crate::problem::Problem;
 
 /// The mechanism as a linkage for the position solver: bodies in the occurrence's vertex
-/// order, its ground and input joint, its prismatic joints as sliders ([`sliders_of`]).
+/// order, its ground and input joint, its further input joints as coupled inputs (their
+/// schedules set per mechanism by the motion analysis), its prismatic joints as sliders
+/// ([`sliders_of`]).
 pub fn linkage(problem: &Problem, occurrence: &Occurrence, model: &NodeModel) -> Option<Linkage> {
     let ground = occurrence.vertex(problem.ground().id)?;
     let sliders = sliders_of(problem, occurrence, model)?;
@@ -34,6 +38,19 @@ pub fn linkage(problem: &Problem, occurrence: &Occurrence, model: &NodeModel) ->
         nodes: model.nodes.len(),
         ground,
         input: input_joint(problem, occurrence, model)?,
+        coupled: further_inputs(problem, model)
+            .into_iter()
+            .map(|(node, a, b)| {
+                Some(CoupledInput {
+                    joint: InputJoint {
+                        node,
+                        body_a: occurrence.vertex(a)?,
+                        body_b: occurrence.vertex(b)?,
+                    },
+                    schedule: Vec::new(),
+                })
+            })
+            .collect::<Option<Vec<_>>>()?,
         sliders,
     })
 }
@@ -133,6 +150,18 @@ pub fn input_node(problem: &Problem, model: &NodeModel) -> Option<(usize, u32, u
             }
             _ => None,
         })
+}
+
+/// The problem's further input joints (after the first, which [`input_node`] drives), in
+/// the problem's order, as (node index, id of the body measured from, id of the driven
+/// body): a problem with several inputs drives them all, jointly.
+pub fn further_inputs(problem: &Problem, model: &NodeModel) -> Vec<(usize, u32, u32)> {
+    problem
+        .input_joints()
+        .iter()
+        .skip(1)
+        .filter_map(|j| Some((model.index(&j.name)?, j.bodies[0], j.bodies[1])))
+        .collect()
 }
 
 /// The transmission angles the alternative watches (q_T and the motion's minimum): those

@@ -153,11 +153,10 @@ impl<'a> Alternative<'a> {
     /// linkage).
     pub fn motion_input(&self, m: &SizedMechanism) -> Option<MotionInput> {
         let linkage = linkage::with_guides(self.linkage.clone()?, &m.positions);
-        let (a, b) = (linkage.input.body_a, linkage.input.body_b);
+        let rotation = |joint| crate::motion::joint_rotation(joint, &m.rotations);
         Some(MotionInput {
-            input_rotation: (0..m.positions[0].len())
-                .map(|j| m.rotations[b][j] - m.rotations[a][j])
-                .collect(),
+            input_rotation: rotation(linkage.input),
+            coupled_rotation: linkage.coupled.iter().map(|c| rotation(c.joint)).collect(),
             linkage,
             positions: m.positions.clone(),
             watched: self.watched.clone(),

@@ -9,6 +9,7 @@ use crate::results::{
     WatchedOut,
 };
 use crate::sizing::fitness::Evaluation;
+use linksyn_kinematics::position::InputJoint;
 
 use super::Alternative;
 
@@ -82,7 +83,11 @@ impl Alternative<'_> {
         // of its second body relative to its first (the contract), which a reader recomputes
         // from these bodies. The node model keeps the smaller id first, which for a problem
         // whose input joint names its bodies the other way round would reverse the drive.
-        let driven = super::linkage::input_node(self.problem, model);
+        // The same holds for every further input.
+        let driven: Vec<(usize, u32, u32)> = super::linkage::input_node(self.problem, model)
+            .into_iter()
+            .chain(super::linkage::further_inputs(self.problem, model))
+            .collect();
         let joints = model
             .nodes
             .iter()
@@ -91,9 +96,9 @@ impl Alternative<'_> {
                 NodeKind::Joint { bodies, kind, .. } => Some(JointOut {
                     node: n.name.clone(),
                     kind: JointKind::from(*kind),
-                    bodies: match driven {
-                        Some((node, from, to)) if node == i => [from, to],
-                        _ => *bodies,
+                    bodies: match driven.iter().find(|d| d.0 == i) {
+                        Some(&(_, from, to)) => [from, to],
+                        None => *bodies,
                     },
                 }),
                 NodeKind::GuidedPoint { .. } => None,
@@ -108,6 +113,7 @@ impl Alternative<'_> {
             nodes,
             joints,
             input: self.input_out(s),
+            further_inputs: self.further_inputs_out(s),
             branches: s.branches.clone(),
             variables: self
                 .variables
@@ -150,10 +156,22 @@ impl Alternative<'_> {
                 angles_deg: Vec::new(),
             };
         };
-        let (va, vb) = (joint.body_a, joint.body_b);
-        let rel: Vec<f64> = (0..self.problem.precision_positions)
-            .map(|j| s.mechanism.rotations[vb][j] - s.mechanism.rotations[va][j])
-            .collect();
+        self.joint_angles_out(joint, s)
+    }
+
+    /// The further input joints' angles, as [`Self::input_out`]'s (empty with one input).
+    fn further_inputs_out(&self, s: &SizedSolution) -> Vec<InputOut> {
+        self.linkage.as_ref().map_or(Vec::new(), |l| {
+            l.coupled
+                .iter()
+                .map(|c| self.joint_angles_out(c.joint, s))
+                .collect()
+        })
+    }
+
+    /// One driven joint's angles, position by position (see [`Self::input_out`]).
+    fn joint_angles_out(&self, joint: InputJoint, s: &SizedSolution) -> InputOut {
+        let rel = crate::motion::joint_rotation(joint, &s.mechanism.rotations);
         let mut angles = vec![0.0];
         for j in 1..rel.len() {
             let step = linksyn_kinematics::wrap(rel[j] - rel[j - 1]);
@@ -171,6 +189,9 @@ fn apply_motion(s: &mut Solution, findings: Option<MotionFindings>) {
     match findings {
         Some(f) => {
             s.input.angles_deg = f.input_angles.iter().map(|a| a.to_degrees()).collect();
+            for (out, angles) in s.further_inputs.iter_mut().zip(&f.coupled_angles) {
+                out.angles_deg = angles.iter().map(|a| a.to_degrees()).collect();
+            }
             s.defects = f.defects;
             s.min_transmission_deg = f.min_transmission_deg;
             s.min_transmission_at = f

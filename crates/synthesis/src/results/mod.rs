@@ -166,6 +166,12 @@ pub struct Solution {
     pub joints: Vec<JointOut>,
     /// The driven joint.
     pub input: InputOut,
+    /// *Extension* (several inputs): the further driven joints, in the problem's order,
+    /// each with its angles at the precision positions like `input`'s; the motion analysis
+    /// drives all inputs jointly (see [`Trajectories::further_inputs_deg`]). Absent with
+    /// one input.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub further_inputs: Vec<InputOut>,
     /// *Extension*: the solution branch chosen in each SOC.
     #[serde(default)]
     pub branches: Vec<usize>,
@@ -377,6 +383,11 @@ pub struct TransmissionAt {
 pub struct Trajectories {
     /// Input angle of each sample, degrees relative to position 0.
     pub input_deg: Vec<f64>,
+    /// *Extension* (several inputs): each further input's angle at each sample (in the
+    /// order of [`Solution::further_inputs`]), degrees relative to position 0: between
+    /// consecutive precision positions every input turns linearly, in step with the first.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub further_inputs_deg: Vec<Vec<f64>>,
     /// `positions[k][s]`: node `k` (in the order of [`Solution::nodes`]) at sample `s`.
     pub positions: Vec<Vec<[f64; 2]>>,
 }

@@ -102,11 +102,18 @@ impl MotionCheck {
                 .filter(|(t, _)| !t.on_input)
                 .fold(0.0, |q, (_, &p)| q + p),
         };
-        let (a, b) = (self.linkage.input.body_a, self.linkage.input.body_b);
-        let rel: Vec<f64> = (0..n)
-            .map(|j| m.rotations[b][j] - m.rotations[a][j])
+        let rotation = |joint| crate::motion::joint_rotation(joint, &m.rotations);
+        let angles = crate::motion::turning_on(&rotation(self.linkage.input));
+        let coupled: Vec<Vec<f64>> = self
+            .linkage
+            .coupled
+            .iter()
+            .map(|c| crate::motion::turning_on(&rotation(c.joint)))
             .collect();
-        let angles = crate::motion::turning_on(&rel);
+        // Several inputs: each further one on its schedule (see `crate::motion`).
+        let Some(linkage) = crate::motion::scheduled(&self.linkage, &angles, &coupled) else {
+            return refused;
+        };
         let reference: Vec<Complex> = positions.iter().map(|p| p[0]).collect();
         let targets: Vec<Target> = (1..n)
             .map(|j| Target {
@@ -114,7 +121,7 @@ impl MotionCheck {
                 expected: (0..positions.len()).map(|k| (k, positions[k][j])).collect(),
             })
             .collect();
-        let Ok(report) = sweep(&self.linkage, &reference, &targets, &self.options) else {
+        let Ok(report) = sweep(&linkage, &reference, &targets, &self.options) else {
             return refused;
         };
         let transmission = report
