@@ -1403,3 +1403,100 @@ fn five_bar_solution_is_met(s: &Value, want: &[P]) {
         assert!(miss < 1e-9, "position {j}: the path point misses by {miss}");
     }
 }
+
+/// A mixed problem (issue 17): the coupler's point of `examples/mixed-guidance-function.toml`
+/// follows its path with the crank's timing while the output rocker generates its angle
+/// pairs, both from one input. Recomputed from results.json and the problem file read
+/// here: in every solution the path point, carried by the coupler through two of its
+/// joints, lands on each prescribed point; every node of the output link turns about its
+/// pivot by the prescribed rotations and every node of the crank about its own by the input
+/// angles; the output is written `guided` with the task `function`. Several alternatives
+/// meet every constraint without a motion defect.
+#[test]
+fn a_mixed_guidance_and_function_problem_meets_both_tasks() {
+    let path = example("mixed-guidance-function.toml");
+    let out = scratch("mixed-guidance-function");
+    synth(&path, &out, &[]);
+    let r: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    let t: toml::Value = std::fs::read_to_string(&path).unwrap().parse().unwrap();
+    let rotations = |body: usize| -> Vec<f64> {
+        let r = t["bodies"][body]["rotations_deg"]
+            .as_array()
+            .unwrap()
+            .iter();
+        r.map(|x| x.as_float().unwrap().to_radians()).collect()
+    };
+    let (crank, output) = (rotations(2), rotations(3));
+    let want = guided_points(&path);
+    let mut clean = 0;
+    for alt in r["alternatives"].as_array().unwrap() {
+        for s in alt["solutions"].as_array().unwrap_or(&Vec::new()) {
+            mixed_solution_meets_both_tasks(s, &want, &crank, &output);
+            let zero = ["min_length", "transmission", "space"]
+                .iter()
+                .all(|k| s["violations"][k].as_f64() == Some(0.0));
+            if zero && s["defects"].as_array().is_some_and(Vec::is_empty) {
+                clean += 1;
+            }
+        }
+    }
+    assert!(
+        clean >= 3,
+        "{clean} solutions meet every constraint without a defect"
+    );
+}
+
+fn mixed_solution_meets_both_tasks(s: &Value, want: &[P], crank: &[f64], output: &[f64]) {
+    let node = |name: &str| -> Vec<P> {
+        let n = s["nodes"].as_array().unwrap().iter();
+        let n = n.clone().find(|n| n["name"] == name).unwrap();
+        n["positions"].as_array().unwrap().iter().map(pt).collect()
+    };
+    let joints: Vec<&str> = s["joints"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|j| j["node"].as_str().unwrap())
+        .collect();
+    let bodies = s["bodies"].as_array().unwrap();
+    let body = |id: u64| bodies.iter().find(|b| b["id"] == id).unwrap();
+    for b in bodies {
+        let task = if b["id"] == 3 { Some("function") } else { None };
+        assert_eq!(b["task"].as_str(), task, "{b}");
+    }
+    assert_eq!(body(3)["role"], "guided");
+    let angles = s["input"]["angles_deg"].as_array().unwrap();
+    for (a, c) in angles.iter().zip(crank) {
+        assert!((a.as_f64().unwrap().to_radians() - c).abs() < 1e-9);
+    }
+    // Every node of a link on a pivot turns about it by the link's rotations.
+    for (id, pivot, turns) in [(2, "O2", crank), (3, "O6", output)] {
+        let o = node(pivot)[0];
+        for name in strs(&body(id)["nodes"]).into_iter().filter(|n| *n != pivot) {
+            let p = node(name);
+            for (j, turn) in turns.iter().enumerate() {
+                let turned = wrap(angle(sub(p[j], o)) - angle(sub(p[0], o)) - turn);
+                assert!(turned.abs() < 1e-9, "{name} of body {id} at position {j}");
+            }
+        }
+    }
+    // The path point, placed by the coupler's first two joints.
+    let coupler = strs(&body(1)["nodes"]);
+    let pins: Vec<&str> = coupler
+        .iter()
+        .copied()
+        .filter(|n| joints.contains(n))
+        .collect();
+    let (q0, q1, p0) = (node(pins[0]), node(pins[1]), node("P")[0]);
+    for (j, target) in want.iter().enumerate() {
+        let th = angle(sub(q1[j], q0[j])) - angle(sub(q1[0], q0[0]));
+        let arm = sub(p0, q0[0]);
+        let placed = (
+            q0[j].0 + th.cos() * arm.0 - th.sin() * arm.1,
+            q0[j].1 + th.sin() * arm.0 + th.cos() * arm.1,
+        );
+        let miss = norm(sub(placed, *target));
+        assert!(miss < 1e-9, "position {j}: the path point misses by {miss}");
+    }
+}

@@ -5,8 +5,8 @@ use crate::motion::MotionFindings;
 use crate::nodes::NodeKind;
 use crate::problem::BodyRole;
 use crate::results::{
-    BodyOut, Defect, InputOut, JointKind, JointOut, NodeOut, Role, Solution, TransmissionAt,
-    WatchedOut,
+    BodyOut, BodyTask, Defect, InputOut, JointKind, JointOut, NodeOut, Role, Solution,
+    TransmissionAt, WatchedOut,
 };
 use crate::sizing::fitness::Evaluation;
 use linksyn_kinematics::position::InputJoint;
@@ -65,6 +65,9 @@ impl Alternative<'_> {
                 BodyOut {
                     id: *id,
                     role,
+                    task: self.problem.body(*id).and_then(|b| {
+                        matches!(b.role, BodyRole::Output(_)).then_some(BodyTask::Function)
+                    }),
                     name,
                     nodes: nodes.iter().map(|&i| model.nodes[i].name.clone()).collect(),
                 }

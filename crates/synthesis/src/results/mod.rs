@@ -326,6 +326,21 @@ pub struct BodyOut {
     pub name: Option<String>,
     /// Names of all its nodes.
     pub nodes: Vec<String>,
+    /// *Extension*: which task a `guided` body has, where the role alone does not tell:
+    /// `"function"` for the output link of a function-generation task (its role stays
+    /// `guided`: it is guided in rotation about its pivot, so readers of the role are
+    /// unchanged). Absent on every other body.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub task: Option<BodyTask>,
+}
+
+/// *Extension*: the task of a body where its role does not tell it ([`BodyOut::task`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum BodyTask {
+    /// The output link of a function-generation task: its rotation about its grounded
+    /// pivot is prescribed against the input's.
+    Function,
 }
 
 /// A node of a solution.

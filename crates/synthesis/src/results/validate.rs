@@ -152,17 +152,20 @@ fn solution(sol: &Solution, n: usize) -> Result<(), String> {
             ));
         }
     }
-    if !sol.joints.iter().any(|j| j.node == sol.input.joint) {
-        return Err(format!(
-            "the input joint {} is not one of the joints",
-            sol.input.joint
-        ));
-    }
-    if sol.input.angles_deg.len() != n || !sol.input.angles_deg.iter().all(|a| a.is_finite()) {
-        return Err(format!(
-            "the input has {} angles, expected {n} finite ones",
-            sol.input.angles_deg.len()
-        ));
+    let further = sol.further_inputs.iter().map(|i| ("further input", i));
+    for (what, input) in std::iter::once(("input", &sol.input)).chain(further) {
+        if !sol.joints.iter().any(|j| j.node == input.joint) {
+            return Err(format!(
+                "the {what} joint {} is not one of the joints",
+                input.joint
+            ));
+        }
+        if input.angles_deg.len() != n || !input.angles_deg.iter().all(|a| a.is_finite()) {
+            return Err(format!(
+                "the {what} has {} angles, expected {n} finite ones",
+                input.angles_deg.len()
+            ));
+        }
     }
     if let Some(t) = &sol.trajectories {
         let samples = t.input_deg.len();
@@ -171,6 +174,12 @@ fn solution(sol: &Solution, n: usize) -> Result<(), String> {
         {
             return Err(format!(
                 "the trajectories do not have one row of {samples} samples per node"
+            ));
+        }
+        let further = &t.further_inputs_deg;
+        if further.len() != sol.further_inputs.len() || further.iter().any(|r| r.len() != samples) {
+            return Err(format!(
+                "the trajectories do not have one row of {samples} samples per further input"
             ));
         }
     }
