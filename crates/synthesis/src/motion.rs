@@ -14,12 +14,13 @@
 //!
 //! Several inputs: the further input joints (a 2- or 3-DOF problem's) are driven jointly
 //! with the first: between consecutive precision positions every input turns linearly
-//! from its angle at the one to its angle at the next, all in step (each further input on
-//! the schedule [`scheduled`] gives it, the first input's angle remaining the motion's
-//! parameter). Each further input's angles are unwrapped the way the first's are (turning
-//! on in the direction of its own first step, or the smallest turns), in the same
-//! interpretation. The order defect concerns the first input; a further input may reverse
-//! (it is a motor of its own). The chosen angles are the file's `further_inputs`.
+//! from its angle at the one to its angle at the next, all in step (each further input a
+//! `CoupledInput` of the position solver on a schedule of the first input's angle, which
+//! remains the motion's parameter). Each further input's angles are unwrapped the way the
+//! first's are (turning on in the direction of its own first step, or the smallest turns),
+//! in the same interpretation. The order defect concerns the first input; a further input
+//! may reverse (it is a motor of its own). The chosen angles are the file's
+//! `further_inputs`.
 
 use std::borrow::Cow;
 
