@@ -1186,6 +1186,16 @@ fn four_and_five_point_path_generators_pass_through_every_point() {
     }
 }
 
+/// `examples/NAME.toml` synthesised with its own settings: the problem's path and the
+/// results read back.
+fn synth_example(name: &str) -> (PathBuf, Value) {
+    let path = example(&format!("{name}.toml"));
+    let out = scratch(name);
+    synth(&path, &out, &[]);
+    let text = std::fs::read_to_string(out.join("results.json")).unwrap();
+    (path, serde_json::from_str(&text).unwrap())
+}
+
 /// The prescribed positions of the guided point of body 1 (the second body) of a problem
 /// file, read with the toml crate.
 fn guided_points(path: &Path) -> Vec<P> {
@@ -1209,11 +1219,7 @@ fn guided_points(path: &Path) -> Vec<P> {
 }
 
 fn path_generator_passes_through_every_point(name: &str, n: usize) {
-    let path = example(&format!("{name}.toml"));
-    let out = scratch(name);
-    synth(&path, &out, &[]);
-    let r: Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    let (path, r) = synth_example(name);
     let want = guided_points(&path);
     let alt = &r["alternatives"][0];
     assert_eq!(alt["status"], "sized");
@@ -1263,11 +1269,7 @@ fn path_generator_passes_through_every_point(name: &str, n: usize) {
 /// coupler through its two joints, lands on the points of the problem file.
 #[test]
 fn a_two_input_five_bar_is_driven_jointly_through_its_positions() {
-    let path = example("fivebar-two-inputs.toml");
-    let out = scratch("fivebar-two-inputs");
-    synth(&path, &out, &[]);
-    let r: Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    let (path, r) = synth_example("fivebar-two-inputs");
     let want = guided_points(&path);
     let alts = r["alternatives"].as_array().unwrap();
     assert_eq!(alts.len(), 2, "the coupler next to either crank");
@@ -1414,11 +1416,7 @@ fn five_bar_solution_is_met(s: &Value, want: &[P]) {
 /// meet every constraint without a motion defect.
 #[test]
 fn a_mixed_guidance_and_function_problem_meets_both_tasks() {
-    let path = example("mixed-guidance-function.toml");
-    let out = scratch("mixed-guidance-function");
-    synth(&path, &out, &[]);
-    let r: Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    let (path, r) = synth_example("mixed-guidance-function");
     let t: toml::Value = std::fs::read_to_string(&path).unwrap().parse().unwrap();
     let rotations = |body: usize| -> Vec<f64> {
         let r = t["bodies"][body]["rotations_deg"]

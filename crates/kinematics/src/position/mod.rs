@@ -3,10 +3,12 @@
 //! through precision positions, defects (branch/circuit, order, dead points) and
 //! transmission angles.
 //!
-//! * [`model`]: [`Linkage`], [`BodyDef`], [`InputJoint`], [`Pose`], [`Configuration`]. A
-//!   linkage is generic: bodies are sets of nodes, a node on two or more bodies is a revolute
-//!   joint; no topology types are needed. Body-local coordinates are the reference node
-//!   positions, so a pose is the rigid displacement of a body from the reference.
+//! * [`model`]: [`Linkage`], [`BodyDef`], [`InputJoint`], [`CoupledInput`], [`Pose`],
+//!   [`Configuration`]. A linkage is generic: bodies are sets of nodes, a node on two or more
+//!   bodies is a revolute joint; no topology types are needed. A linkage with several inputs
+//!   drives its further ones on schedules of the first's angle ([`CoupledInput`]).
+//!   Body-local coordinates are the reference node positions, so a pose is the rigid
+//!   displacement of a body from the reference.
 //! * [`solver`]: [`PositionSolver`] — `solve_at`, `drive` (continuation), dead points.
 //! * [`transmission`]: the one transmission angle — which joints are watched, through which
 //!   joints, folded to `[0, π/2]`, and q_T's admissible interval.
