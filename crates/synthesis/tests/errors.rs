@@ -830,3 +830,26 @@ fn optimiser_work_beyond_the_budget_is_refused() {
         assert_eq!(e.line(), 39, "{text}: {e}");
     }
 }
+
+// Guards the 2-DOF problems with one input (issue 17): their mechanisms cannot be driven,
+// so the loader says so before any sizing; the shipped two-input example loads clean.
+#[test]
+fn fewer_inputs_than_dof_is_a_warning() {
+    let path = format!(
+        "{}/../../examples/fivebar-two-inputs.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let src = std::fs::read_to_string(&path).unwrap();
+    let (_, w) = parse(&src, &path).unwrap();
+    assert!(w.is_empty(), "{w:?}");
+    let at = src.rfind("input = true").unwrap();
+    let one = format!("{}input = false{}", &src[..at], &src[at + 12..]);
+    let (_, w) = parse(&one, &path).unwrap();
+    assert_eq!(w.len(), 1, "{w:?}");
+    assert_eq!(w[0].field, "joints");
+    assert!(
+        w[0].message.starts_with("1 input joint(s) for 2 DOF"),
+        "{}",
+        w[0]
+    );
+}

@@ -471,10 +471,19 @@ fn warnings(ctx: &Ctx<'_>, p: &Problem) -> Vec<Warning> {
             "no body has role \"guided\" or \"output\": the problem has no kinematic task".into(),
         ));
     }
-    if p.input_joints().is_empty() {
+    let inputs = p.input_joints().len();
+    if inputs == 0 {
         w.push(warn(
             "joints",
             "no joint has input = true: the input joint will have to be chosen later".into(),
+        ));
+    } else if inputs < p.atlas.dof as usize {
+        w.push(warn(
+            "joints",
+            format!(
+                "{inputs} input joint(s) for {} DOF: the mechanisms cannot be driven through                  their positions, so the motion analysis will report every solution not                  analysed (make one input joint per degree of freedom)",
+                p.atlas.dof
+            ),
         ));
     }
     for (i, b) in p.bodies.iter().enumerate() {
