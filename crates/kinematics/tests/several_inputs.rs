@@ -2,7 +2,9 @@
 //! on a schedule of the first's angle), against the five-bar's closed form (two circles
 //! intersected at every sample); its transmission angles on both input links reported but
 //! not counted; a schedule that pulls the cranks apart stops at the dead point where the
-//! two couplers stretch out; and the structural checks (inputs against mobility, schedule).
+//! two couplers stretch out; a 3-DOF six-link loop driven by three inputs (one of them
+//! between two moving links) against its closed form; and the structural checks (inputs
+//! against mobility, schedule).
 
 use linksyn_kinematics::Complex;
 use linksyn_kinematics::position::{
@@ -182,4 +184,94 @@ fn inputs_must_match_the_mobility_and_schedules_be_monotone() {
     wrong_joint.coupled[0].joint.node = 2;
     let err = simulate(&wrong_joint, &reference, &targets, &SimOptions::default()).unwrap_err();
     assert!(err.to_string().contains("coupled input 0"), "{err}");
+}
+
+/// Where `p` goes when turned by `deg` degrees about `o`.
+fn turned(o: Complex, p: Complex, deg: f64) -> Complex {
+    o + (p - o) * Complex::from_polar(1.0, deg.to_radians())
+}
+
+/// The intersection of the circles about `a` (radius `ra`) and `b` (radius `rb`) on the
+/// side `side` (+1: left of a -> b).
+fn circles(a: Complex, ra: f64, b: Complex, rb: f64, side: f64) -> Complex {
+    let l = (b - a).norm();
+    let x = (ra * ra - rb * rb + l * l) / (2.0 * l);
+    a + (b - a) / l * Complex::new(x, side * (ra * ra - x * x).sqrt())
+}
+
+#[test]
+fn a_three_input_loop_follows_its_closed_form() {
+    // Ground O1-O2; crank A (O1 -> a), link L1 (a -> r) driven relative to A at a, links
+    // L2 (r -> s) and L3 (s -> b), crank B (b -> O2). Nodes: O1 0, a 1, r 2, s 3, b 4, O2 5.
+    let (o1, o2) = (Complex::new(0.0, 0.0), Complex::new(3.0, 0.0));
+    let (a0, r0, b0) = (
+        Complex::new(0.0, 1.0),
+        Complex::new(0.9, 1.8),
+        Complex::new(3.2, 1.1),
+    );
+    let (l2, l3) = (1.6, 1.4);
+    let s0 = circles(r0, l2, b0, l3, 1.0);
+    let joint = |node, body_a, body_b| InputJoint {
+        node,
+        body_a,
+        body_b,
+    };
+    // Turns (degrees from the reference) at the positions: A, L1 relative to A, B.
+    let turns: [(f64, f64, f64); 3] = [(0.0, 0.0, 0.0), (15.0, -10.0, 8.0), (35.0, -25.0, 20.0)];
+    let knots = |k: usize| -> Vec<(f64, f64)> {
+        let of = |t: &(f64, f64, f64)| [t.0, t.1, t.2][k].to_radians();
+        turns.iter().map(|t| (t.0.to_radians(), of(t))).collect()
+    };
+    let linkage = Linkage {
+        bodies: vec![
+            BodyDef::new(&[0, 5]),
+            BodyDef::new(&[0, 1]),
+            BodyDef::new(&[1, 2]),
+            BodyDef::new(&[2, 3]),
+            BodyDef::new(&[3, 4]),
+            BodyDef::new(&[4, 5]),
+        ],
+        nodes: 6,
+        ground: 0,
+        input: joint(0, 0, 1),
+        coupled: vec![
+            CoupledInput {
+                joint: joint(1, 1, 2),
+                schedule: knots(1),
+            },
+            CoupledInput {
+                joint: joint(5, 0, 5),
+                schedule: knots(2),
+            },
+        ],
+        sliders: Vec::new(),
+    };
+    assert_eq!(linkage.mobility(), 3);
+    let place = |ta: f64, tl: f64, tb: f64| -> [Complex; 6] {
+        let a = turned(o1, a0, ta);
+        let r = turned(a, turned(o1, r0, ta), tl);
+        let b = turned(o2, b0, tb);
+        [o1, a, r, circles(r, l2, b, l3, 1.0), b, o2]
+    };
+    let reference = [o1, a0, r0, s0, b0, o2].to_vec();
+    let targets: Vec<Target> = turns[1..]
+        .iter()
+        .map(|t| Target {
+            input: t.0.to_radians(),
+            expected: place(t.0, t.1, t.2).into_iter().enumerate().collect(),
+        })
+        .collect();
+    let options = SimOptions {
+        trace: (0..6).collect(),
+        ..SimOptions::default()
+    };
+    let report = simulate(&linkage, &reference, &targets, &options).unwrap();
+    assert!(report.defect_free(), "{:?}", report.defects);
+    for smp in &report.samples {
+        let [l1, b] = [0, 1].map(|k| linkage.coupled[k].angle_at(smp.input).to_degrees());
+        let want = place(smp.input.to_degrees(), l1, b);
+        for (k, p) in smp.nodes.iter().enumerate() {
+            assert!((p - want[k]).norm() < 1e-9, "node {k}: {p} vs {}", want[k]);
+        }
+    }
 }
