@@ -70,6 +70,12 @@ fn strs(v: &Value) -> Vec<&str> {
         .collect()
 }
 
+/// The node names of a solution, in its order.
+fn node_names(s: &Value) -> Vec<&str> {
+    let nodes = s["nodes"].as_array().unwrap().iter();
+    nodes.map(|n| n["name"].as_str().unwrap()).collect()
+}
+
 fn pt(v: &Value) -> P {
     (v[0].as_f64().unwrap(), v[1].as_f64().unwrap())
 }
@@ -333,12 +339,7 @@ fn check_solution(task: &Task, alt: &Value, s: &Value, l_min: f64) -> Result<(),
     // the reference's side, over the trajectory samples and the precision positions.
     let pi = std::f64::consts::PI;
     let traj = &s["trajectories"];
-    let names: Vec<&str> = s["nodes"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|n| n["name"].as_str().unwrap())
-        .collect();
+    let names = node_names(s);
     let sample = |name: &str, k: usize| -> P {
         let i = names.iter().position(|n| *n == name).unwrap();
         let p = &traj["positions"][i][k];
@@ -757,12 +758,7 @@ fn defect_free_solutions_stay_defect_free_under_a_finer_newton_simulation() {
             if !s["defects"].as_array().unwrap().is_empty() {
                 continue;
             }
-            let names: Vec<&str> = s["nodes"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(|n| n["name"].as_str().unwrap())
-                .collect();
+            let names = node_names(s);
             let idx = |n: &str| names.iter().position(|m| *m == n).unwrap();
             let bodies: Vec<BodyDef> = s["bodies"]
                 .as_array()
@@ -1307,12 +1303,7 @@ fn five_bar_solution_is_met(s: &Value, want: &[P]) {
             "{got:?}"
         );
     }
-    let names: Vec<&str> = s["nodes"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|n| n["name"].as_str().unwrap())
-        .collect();
+    let names = node_names(s);
     let at = |name: &str| names.iter().position(|n| *n == name).unwrap();
     let node0 = |name: &str| pt(&s["nodes"][at(name)]["positions"][0]);
     let bodies = s["bodies"].as_array().unwrap();
