@@ -76,6 +76,12 @@ fn node_names(s: &Value) -> Vec<&str> {
     nodes.map(|n| n["name"].as_str().unwrap()).collect()
 }
 
+/// The node names of a solution's joints.
+fn joint_nodes(s: &Value) -> Vec<&str> {
+    let joints = s["joints"].as_array().unwrap().iter();
+    joints.map(|j| j["node"].as_str().unwrap()).collect()
+}
+
 fn pt(v: &Value) -> P {
     (v[0].as_f64().unwrap(), v[1].as_f64().unwrap())
 }
@@ -1316,12 +1322,7 @@ fn five_bar_solution_is_met(s: &Value, want: &[P]) {
         other.to_string()
     };
     let (tip_a, tip_b) = (other_node("OA"), other_node("OB"));
-    let joints: Vec<&str> = s["joints"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|j| j["node"].as_str().unwrap())
-        .collect();
+    let joints = joint_nodes(s);
     let mid = *joints
         .iter()
         .find(|j| !["OA", "OB", tip_a.as_str(), tip_b.as_str()].contains(j))
@@ -1442,12 +1443,7 @@ fn mixed_solution_meets_both_tasks(s: &Value, want: &[P], crank: &[f64], output:
         let n = n.clone().find(|n| n["name"] == name).unwrap();
         n["positions"].as_array().unwrap().iter().map(pt).collect()
     };
-    let joints: Vec<&str> = s["joints"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|j| j["node"].as_str().unwrap())
-        .collect();
+    let joints = joint_nodes(s);
     let bodies = s["bodies"].as_array().unwrap();
     let body = |id: u64| bodies.iter().find(|b| b["id"] == id).unwrap();
     for b in bodies {
