@@ -70,6 +70,18 @@ fn strs(v: &Value) -> Vec<&str> {
         .collect()
 }
 
+/// The node names of a solution, in its order.
+fn node_names(s: &Value) -> Vec<&str> {
+    let nodes = s["nodes"].as_array().unwrap().iter();
+    nodes.map(|n| n["name"].as_str().unwrap()).collect()
+}
+
+/// The node names of a solution's joints.
+fn joint_nodes(s: &Value) -> Vec<&str> {
+    let joints = s["joints"].as_array().unwrap().iter();
+    joints.map(|j| j["node"].as_str().unwrap()).collect()
+}
+
 fn pt(v: &Value) -> P {
     (v[0].as_f64().unwrap(), v[1].as_f64().unwrap())
 }
@@ -333,12 +345,7 @@ fn check_solution(task: &Task, alt: &Value, s: &Value, l_min: f64) -> Result<(),
     // the reference's side, over the trajectory samples and the precision positions.
     let pi = std::f64::consts::PI;
     let traj = &s["trajectories"];
-    let names: Vec<&str> = s["nodes"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|n| n["name"].as_str().unwrap())
-        .collect();
+    let names = node_names(s);
     let sample = |name: &str, k: usize| -> P {
         let i = names.iter().position(|n| *n == name).unwrap();
         let p = &traj["positions"][i][k];
@@ -757,12 +764,7 @@ fn defect_free_solutions_stay_defect_free_under_a_finer_newton_simulation() {
             if !s["defects"].as_array().unwrap().is_empty() {
                 continue;
             }
-            let names: Vec<&str> = s["nodes"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(|n| n["name"].as_str().unwrap())
-                .collect();
+            let names = node_names(s);
             let idx = |n: &str| names.iter().position(|m| *m == n).unwrap();
             let bodies: Vec<BodyDef> = s["bodies"]
                 .as_array()
@@ -808,6 +810,7 @@ fn defect_free_solutions_stay_defect_free_under_a_finer_newton_simulation() {
                     body_a: body(&joint["bodies"][0]),
                     body_b: body(&joint["bodies"][1]),
                 },
+                coupled: Vec::new(),
                 sliders: Vec::new(),
             };
             let pos = |k: usize, j: usize| {
@@ -1185,19 +1188,26 @@ fn four_and_five_point_path_generators_pass_through_every_point() {
     }
 }
 
-fn path_generator_passes_through_every_point(name: &str, n: usize) {
+/// `examples/NAME.toml` synthesised with its own settings: the problem's path and the
+/// results read back.
+fn synth_example(name: &str) -> (PathBuf, Value) {
     let path = example(&format!("{name}.toml"));
     let out = scratch(name);
     synth(&path, &out, &[]);
-    let r: Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
-    let t: toml::Value = std::fs::read_to_string(&path).unwrap().parse().unwrap();
+    let text = std::fs::read_to_string(out.join("results.json")).unwrap();
+    (path, serde_json::from_str(&text).unwrap())
+}
+
+/// The prescribed positions of the guided point of body 1 (the second body) of a problem
+/// file, read with the toml crate.
+fn guided_points(path: &Path) -> Vec<P> {
+    let t: toml::Value = std::fs::read_to_string(path).unwrap().parse().unwrap();
     let b = &t["bodies"][1];
     let r0 = (
         b["reference"][0].as_float().unwrap(),
         b["reference"][1].as_float().unwrap(),
     );
-    let want: Vec<P> = b["displacements"]
+    b["displacements"]
         .as_array()
         .unwrap()
         .iter()
@@ -1207,7 +1217,12 @@ fn path_generator_passes_through_every_point(name: &str, n: usize) {
                 r0.1 + d[1].as_float().unwrap(),
             )
         })
-        .collect();
+        .collect()
+}
+
+fn path_generator_passes_through_every_point(name: &str, n: usize) {
+    let (path, r) = synth_example(name);
+    let want = guided_points(&path);
     let alt = &r["alternatives"][0];
     assert_eq!(alt["status"], "sized");
     let sols = alt["solutions"].as_array().unwrap();
@@ -1244,5 +1259,229 @@ fn path_generator_passes_through_every_point(name: &str, n: usize) {
                 norm(sub(p, want[j]))
             );
         }
+    }
+}
+
+/// Several inputs (issue 17): the five-bar of `examples/fivebar-two-inputs.toml` (a 2-DOF
+/// problem, both cranks prescribed inputs with their timings) is sized and driven with both
+/// cranks jointly, without defect. Recomputed here from results.json alone, by the
+/// five-bar's closed form (two circles intersected): at every sample of the motion the two
+/// cranks turned by the file's input angles place the couplers' joint where the
+/// trajectories have it, and at the precision positions the path point, carried by the
+/// coupler through its two joints, lands on the points of the problem file.
+#[test]
+fn a_two_input_five_bar_is_driven_jointly_through_its_positions() {
+    let (path, r) = synth_example("fivebar-two-inputs");
+    let want = guided_points(&path);
+    let alts = r["alternatives"].as_array().unwrap();
+    assert_eq!(alts.len(), 2, "the coupler next to either crank");
+    for alt in alts {
+        assert_eq!(alt["status"], "sized");
+        for s in alt["solutions"].as_array().unwrap() {
+            five_bar_solution_is_met(s, &want);
+        }
+    }
+}
+
+fn five_bar_solution_is_met(s: &Value, want: &[P]) {
+    assert_eq!(
+        s["defects"].as_array().map(Vec::len),
+        Some(0),
+        "{}",
+        s["defects"]
+    );
+    let degrees = |v: &Value| -> Vec<f64> {
+        let v = v.as_array().unwrap().iter();
+        v.map(|x| x.as_f64().unwrap()).collect()
+    };
+    let (a_in, b_in) = (&s["input"], &s["further_inputs"][0]);
+    assert_eq!(
+        (a_in["joint"].as_str(), b_in["joint"].as_str()),
+        (Some("OA"), Some("OB"))
+    );
+    // The problem's timings of crank A and crank B.
+    for (got, prescribed) in [(&a_in, [0.0, 20.0, 45.0]), (&b_in, [0.0, -15.0, -35.0])] {
+        let got = degrees(&got["angles_deg"]);
+        assert!(
+            got.iter()
+                .zip(prescribed)
+                .all(|(g, p)| (g - p).abs() < 1e-9),
+            "{got:?}"
+        );
+    }
+    let names = node_names(s);
+    let at = |name: &str| names.iter().position(|n| *n == name).unwrap();
+    let node0 = |name: &str| pt(&s["nodes"][at(name)]["positions"][0]);
+    let bodies = s["bodies"].as_array().unwrap();
+    let other_node = |of: &str| -> String {
+        let body = bodies
+            .iter()
+            .find(|b| b["role"] == "actuator" && strs(&b["nodes"]).contains(&of))
+            .unwrap();
+        let other = strs(&body["nodes"]).into_iter().find(|n| *n != of).unwrap();
+        other.to_string()
+    };
+    let (tip_a, tip_b) = (other_node("OA"), other_node("OB"));
+    let joints = joint_nodes(s);
+    let mid = *joints
+        .iter()
+        .find(|j| !["OA", "OB", tip_a.as_str(), tip_b.as_str()].contains(j))
+        .unwrap();
+    let (oa, ob, a0, b0, m0) = (
+        node0("OA"),
+        node0("OB"),
+        node0(&tip_a),
+        node0(&tip_b),
+        node0(mid),
+    );
+    let (ra, rb) = (norm(sub(m0, a0)), norm(sub(m0, b0)));
+    let side = |a: P, b: P, m: P| (b.0 - a.0) * (m.1 - a.1) - (b.1 - a.1) * (m.0 - a.0);
+    let turn = |o: P, p: P, deg: f64| {
+        let (c, sn) = (deg.to_radians().cos(), deg.to_radians().sin());
+        let d = sub(p, o);
+        (o.0 + c * d.0 - sn * d.1, o.1 + sn * d.0 + c * d.1)
+    };
+    // The couplers' joint by the closed form, on the reference's side of A_tip -> B_tip.
+    let closed_form = |a_deg: f64, b_deg: f64| -> P {
+        let (pa, pb) = (turn(oa, a0, a_deg), turn(ob, b0, b_deg));
+        let l = norm(sub(pb, pa));
+        let x = (ra * ra - rb * rb + l * l) / (2.0 * l);
+        let h = (ra * ra - x * x).max(0.0).sqrt() * side(a0, b0, m0).signum();
+        let u = (sub(pb, pa).0 / l, sub(pb, pa).1 / l);
+        (pa.0 + x * u.0 - h * u.1, pa.1 + x * u.1 + h * u.0)
+    };
+    let tr = &s["trajectories"];
+    let a_samples = degrees(&tr["input_deg"]);
+    let b_samples = degrees(&tr["further_inputs_deg"][0]);
+    assert!(a_samples.len() > 20);
+    let traced = &tr["positions"][at(mid)];
+    for (k, (a, b)) in a_samples.iter().zip(&b_samples).enumerate() {
+        let m = closed_form(*a, *b);
+        let d = norm(sub(m, pt(&traced[k])));
+        assert!(
+            d < 1e-7,
+            "sample {k}: the couplers' joint is {d} off the closed form"
+        );
+    }
+    // Jointly: between positions B turns in step with A.
+    let a_pos = degrees(&a_in["angles_deg"]);
+    let b_pos = degrees(&b_in["angles_deg"]);
+    for (a, b) in a_samples.iter().zip(&b_samples) {
+        let j = if *a <= a_pos[1] { 0 } else { 1 };
+        let f = (a - a_pos[j]) / (a_pos[j + 1] - a_pos[j]);
+        assert!((b - (b_pos[j] + f * (b_pos[j + 1] - b_pos[j]))).abs() < 1e-9);
+    }
+    // The path point: carried by the coupler (the guided body) through its two joints.
+    let coupler = bodies.iter().find(|b| b["role"] == "guided").unwrap();
+    let c_nodes = strs(&coupler["nodes"]);
+    let pins: Vec<&str> = c_nodes
+        .iter()
+        .copied()
+        .filter(|n| joints.contains(n))
+        .collect();
+    let p = *c_nodes.iter().find(|n| !joints.contains(n)).unwrap();
+    let p0 = node0(p);
+    for (j, target) in want.iter().enumerate() {
+        // A coupler pin is the couplers' joint or a crank's tip.
+        let pos = |name: &str| match name {
+            n if n == mid => closed_form(a_pos[j], b_pos[j]),
+            n if n == tip_a => turn(oa, a0, a_pos[j]),
+            _ => turn(ob, b0, b_pos[j]),
+        };
+        let (q0, q1) = (node0(pins[0]), node0(pins[1]));
+        let (w0, w1) = (pos(pins[0]), pos(pins[1]));
+        let th = angle(sub(w1, w0)) - angle(sub(q1, q0));
+        let here = turn((0.0, 0.0), sub(p0, q0), th.to_degrees());
+        let placed = (w0.0 + here.0, w0.1 + here.1);
+        let miss = norm(sub(placed, *target));
+        assert!(miss < 1e-9, "position {j}: the path point misses by {miss}");
+    }
+}
+
+/// A mixed problem (issue 17): the coupler's point of `examples/mixed-guidance-function.toml`
+/// follows its path with the crank's timing while the output rocker generates its angle
+/// pairs, both from one input. Recomputed from results.json and the problem file read
+/// here: in every solution the path point, carried by the coupler through two of its
+/// joints, lands on each prescribed point; every node of the output link turns about its
+/// pivot by the prescribed rotations and every node of the crank about its own by the input
+/// angles; the output is written `guided` with the task `function`. Several alternatives
+/// meet every constraint without a motion defect.
+#[test]
+fn a_mixed_guidance_and_function_problem_meets_both_tasks() {
+    let (path, r) = synth_example("mixed-guidance-function");
+    let t: toml::Value = std::fs::read_to_string(&path).unwrap().parse().unwrap();
+    let rotations = |body: usize| -> Vec<f64> {
+        let r = t["bodies"][body]["rotations_deg"]
+            .as_array()
+            .unwrap()
+            .iter();
+        r.map(|x| x.as_float().unwrap().to_radians()).collect()
+    };
+    let (crank, output) = (rotations(2), rotations(3));
+    let want = guided_points(&path);
+    let mut clean = 0;
+    for alt in r["alternatives"].as_array().unwrap() {
+        for s in alt["solutions"].as_array().unwrap_or(&Vec::new()) {
+            mixed_solution_meets_both_tasks(s, &want, &crank, &output);
+            let zero = ["min_length", "transmission", "space"]
+                .iter()
+                .all(|k| s["violations"][k].as_f64() == Some(0.0));
+            if zero && s["defects"].as_array().is_some_and(Vec::is_empty) {
+                clean += 1;
+            }
+        }
+    }
+    assert!(
+        clean >= 3,
+        "{clean} solutions meet every constraint without a defect"
+    );
+}
+
+fn mixed_solution_meets_both_tasks(s: &Value, want: &[P], crank: &[f64], output: &[f64]) {
+    let node = |name: &str| -> Vec<P> {
+        let n = s["nodes"].as_array().unwrap().iter();
+        let n = n.clone().find(|n| n["name"] == name).unwrap();
+        n["positions"].as_array().unwrap().iter().map(pt).collect()
+    };
+    let joints = joint_nodes(s);
+    let bodies = s["bodies"].as_array().unwrap();
+    let body = |id: u64| bodies.iter().find(|b| b["id"] == id).unwrap();
+    for b in bodies {
+        let task = if b["id"] == 3 { Some("function") } else { None };
+        assert_eq!(b["task"].as_str(), task, "{b}");
+    }
+    assert_eq!(body(3)["role"], "guided");
+    let angles = s["input"]["angles_deg"].as_array().unwrap();
+    for (a, c) in angles.iter().zip(crank) {
+        assert!((a.as_f64().unwrap().to_radians() - c).abs() < 1e-9);
+    }
+    // Every node of a link on a pivot turns about it by the link's rotations.
+    for (id, pivot, turns) in [(2, "O2", crank), (3, "O6", output)] {
+        let o = node(pivot)[0];
+        for name in strs(&body(id)["nodes"]).into_iter().filter(|n| *n != pivot) {
+            let p = node(name);
+            for (j, turn) in turns.iter().enumerate() {
+                let turned = wrap(angle(sub(p[j], o)) - angle(sub(p[0], o)) - turn);
+                assert!(turned.abs() < 1e-9, "{name} of body {id} at position {j}");
+            }
+        }
+    }
+    // The path point, placed by the coupler's first two joints.
+    let coupler = strs(&body(1)["nodes"]);
+    let pins: Vec<&str> = coupler
+        .iter()
+        .copied()
+        .filter(|n| joints.contains(n))
+        .collect();
+    let (q0, q1, p0) = (node(pins[0]), node(pins[1]), node("P")[0]);
+    for (j, target) in want.iter().enumerate() {
+        let th = angle(sub(q1[j], q0[j])) - angle(sub(q1[0], q0[0]));
+        let arm = sub(p0, q0[0]);
+        let placed = (
+            q0[j].0 + th.cos() * arm.0 - th.sin() * arm.1,
+            q0[j].1 + th.sin() * arm.0 + th.cos() * arm.1,
+        );
+        let miss = norm(sub(placed, *target));
+        assert!(miss < 1e-9, "position {j}: the path point misses by {miss}");
     }
 }

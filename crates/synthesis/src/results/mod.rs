@@ -166,6 +166,12 @@ pub struct Solution {
     pub joints: Vec<JointOut>,
     /// The driven joint.
     pub input: InputOut,
+    /// *Extension* (several inputs): the further driven joints, in the problem's order,
+    /// each with its angles at the precision positions like `input`'s; the motion analysis
+    /// drives all inputs jointly (see [`Trajectories::further_inputs_deg`]). Absent with
+    /// one input.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub further_inputs: Vec<InputOut>,
     /// *Extension*: the solution branch chosen in each SOC.
     #[serde(default)]
     pub branches: Vec<usize>,
@@ -320,6 +326,21 @@ pub struct BodyOut {
     pub name: Option<String>,
     /// Names of all its nodes.
     pub nodes: Vec<String>,
+    /// *Extension*: which task a `guided` body has, where the role alone does not tell:
+    /// `"function"` for the output link of a function-generation task (its role stays
+    /// `guided`: it is guided in rotation about its pivot, so readers of the role are
+    /// unchanged). Absent on every other body.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub task: Option<BodyTask>,
+}
+
+/// *Extension*: the task of a body where its role does not tell it ([`BodyOut::task`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum BodyTask {
+    /// The output link of a function-generation task: its rotation about its grounded
+    /// pivot is prescribed against the input's.
+    Function,
 }
 
 /// A node of a solution.
@@ -377,6 +398,11 @@ pub struct TransmissionAt {
 pub struct Trajectories {
     /// Input angle of each sample, degrees relative to position 0.
     pub input_deg: Vec<f64>,
+    /// *Extension* (several inputs): each further input's angle at each sample (in the
+    /// order of [`Solution::further_inputs`]), degrees relative to position 0: between
+    /// consecutive precision positions every input turns linearly, in step with the first.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub further_inputs_deg: Vec<Vec<f64>>,
     /// `positions[k][s]`: node `k` (in the order of [`Solution::nodes`]) at sample `s`.
     pub positions: Vec<Vec<[f64; 2]>>,
 }
