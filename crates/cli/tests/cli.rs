@@ -348,11 +348,13 @@ fn named_atlases() {
     assert!(String::from_utf8_lossy(&unknown.stderr).contains("the named atlases are"));
 }
 
-/// Issue 16, part 1: a problem whose atlas admits sliders is refused by the commands that size
-/// (exit 2, the file, the field and the reason; nothing written), never sized as pins; the
+/// Issue 16: an atlas that admits sliders is sized (the slider modules take a block on a
+/// ground guide; other sliders leave their occurrence not decomposable with the reason), but
+/// a prescribed prismatic joint (a linear actuator) is not yet: `decompose` and `synth`
+/// refuse it (exit 2, the file, the field and the reason; nothing written), and the
 /// enumerating commands still accept it.
 #[test]
-fn prismatic_problems_are_refused_by_decompose_and_synth() {
+fn prescribed_sliders_are_refused_and_rp_atlases_decompose() {
     let dir = scratch("prismatic-refused");
     let text = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
@@ -370,6 +372,12 @@ fn prismatic_problems_are_refused_by_decompose_and_synth() {
         ),
     )
     .unwrap();
+    for file in [&named, &typed] {
+        let o = linksyn(&["decompose", file.to_str().unwrap()]);
+        let said = String::from_utf8_lossy(&o.stdout);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        assert!(said.contains("slider"), "{said}");
+    }
     let slider = dir.join("prescribed-slider.toml");
     std::fs::write(
         &slider,
@@ -380,41 +388,37 @@ fn prismatic_problems_are_refused_by_decompose_and_synth() {
             ),
     )
     .unwrap();
-    for (file, field) in [
-        (&named, "atlas.name"),
-        (&typed, "atlas.joint_types"),
-        (&slider, "joints[0].kind"),
+    let topologies = linksyn(&["topologies", slider.to_str().unwrap()]);
+    assert!(
+        topologies.status.success(),
+        "{}",
+        String::from_utf8_lossy(&topologies.stderr)
+    );
+    let out = dir.join("out-slider");
+    for cmd in [
+        vec!["decompose", slider.to_str().unwrap()],
+        vec![
+            "synth",
+            slider.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ],
     ] {
-        let topologies = linksyn(&["topologies", file.to_str().unwrap()]);
+        let o = linksyn(&cmd);
+        assert_eq!(o.status.code(), Some(2), "{cmd:?}");
+        let err = String::from_utf8_lossy(&o.stderr);
         assert!(
-            topologies.status.success(),
-            "{}",
-            String::from_utf8_lossy(&topologies.stderr)
-        );
-        let out = dir.join(format!("out-{field}"));
-        for cmd in [
-            vec!["decompose", file.to_str().unwrap()],
-            vec![
-                "synth",
-                file.to_str().unwrap(),
-                "--out",
-                out.to_str().unwrap(),
-            ],
-        ] {
-            let o = linksyn(&cmd);
-            assert_eq!(o.status.code(), Some(2), "{cmd:?}");
-            let err = String::from_utf8_lossy(&o.stderr);
-            assert!(
-                err.contains(file.to_str().unwrap()) && err.contains(field) && err.contains("pin"),
-                "{cmd:?}: {err}"
-            );
-        }
-        assert!(
-            !out.exists(),
-            "synth wrote {} although it refused",
-            out.display()
+            err.contains(slider.to_str().unwrap())
+                && err.contains("joints[0].kind")
+                && err.contains("prescribed prismatic"),
+            "{cmd:?}: {err}"
         );
     }
+    assert!(
+        !out.exists(),
+        "synth wrote {} although it refused",
+        out.display()
+    );
 }
 
 /// Refusals come before side effects: `--mechanisms-graph6` with `--prismatic` (graph6

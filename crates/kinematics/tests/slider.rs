@@ -319,3 +319,45 @@ fn sliders_are_validated() {
     linkage.sliders[0].direction = c(0.0, 0.0);
     assert!(linkage.validate().is_err());
 }
+
+/// The watched transmission angles of the slider-crank: the loop closes through the slider,
+/// the angle at the block's pin B is taken against the guide's normal and is counted, and
+/// over a whole crank turn its folded value is the closed form `cos μ = |e − r sin θ| / l`
+/// (the angle at the crank pin is on the input link, reported only).
+#[test]
+fn the_transmission_angle_at_the_block_follows_the_closed_form() {
+    use linksyn_kinematics::position::{loops, transmission_joints};
+    let (linkage, reference) = slider_crank_linkage(false);
+    let watched = transmission_joints(&linkage, &loops(&linkage));
+    let at_b: Vec<_> = watched.iter().filter(|t| t.node == 2).collect();
+    assert_eq!(at_b.len(), 1, "{watched:?}");
+    let t = at_b[0];
+    assert!(!t.on_input && t.through == (1, 3));
+    let normal = t.across.expect("the block's line is the guide's normal");
+    assert_eq!(normal.slider, 3);
+    assert!((normal.normal - c(0.0, 1.0)).norm() < 1e-15);
+    assert!(watched.iter().filter(|t| t.node != 2).all(|t| t.on_input));
+    let solver = PositionSolver::new(&linkage, &reference, SolverOptions::default()).unwrap();
+    let (r, l, e) = (1.0, 3.2, 0.4);
+    let mut cfg = solver.reference_configuration();
+    for step in 1..=72 {
+        let input = deg(5.0 * f64::from(step));
+        cfg = solver.drive(&cfg, input).unwrap();
+        let theta = deg(20.0) + input;
+        let mu = t.folded_angle(&solver.node_positions(&cfg));
+        assert!(
+            (mu.cos() - (e - r * theta.sin()).abs() / l).abs() < 1e-9,
+            "step {step}"
+        );
+    }
+}
+
+/// The guide's direction from a slider node's positions: the largest displacement from
+/// position 0; none when the node does not move.
+#[test]
+fn the_guide_direction_is_the_longest_travel() {
+    use linksyn_kinematics::position::guide_direction;
+    let u = guide_direction(&[c(1.0, 1.0), c(2.0, 1.5), c(-1.0, 0.0)]).unwrap();
+    assert!((u - c(-2.0, -1.0)).norm() < 1e-15);
+    assert_eq!(guide_direction(&[c(1.0, 1.0), c(1.0, 1.0)]), None);
+}

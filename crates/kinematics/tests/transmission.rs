@@ -63,14 +63,16 @@ fn four_bar_watches_the_coupler_rocker_joint_with_the_classical_angle() {
                 node: 1,
                 bodies: (1, 2),
                 through: (0, 2),
-                on_input: true
+                on_input: true,
+                across: None
             },
             // B: coupler (through A) – rocker (through O4).
             TransmissionJoint {
                 node: 2,
                 bodies: (2, 3),
                 through: (1, 3),
-                on_input: false
+                on_input: false,
+                across: None
             },
         ]
     );

@@ -6,10 +6,12 @@
 use std::collections::HashMap;
 
 use linksyn_kinematics::Complex;
-use linksyn_kinematics::position::{BodyDef, InputJoint, Linkage, TransmissionJoint};
+use linksyn_kinematics::position::{
+    BodyDef, GuideNormal, InputJoint, Linkage, SliderJoint, TransmissionJoint,
+};
 
 use crate::motion::MotionInput;
-use crate::results::{Alternative, Solution};
+use crate::results::{Alternative, JointKind, Solution};
 
 /// Why a solution of a results file cannot be driven.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
@@ -26,6 +28,10 @@ pub enum ReadbackError {
     /// The input joint is not among the joints.
     #[error("the input joint {0} is not among the joints")]
     UnknownInput(String),
+    /// A prismatic joint without its block, guide and direction, or a watched angle with a
+    /// guide normal through no slider.
+    #[error("{0}: a slider needs block, guide and direction (and a guide normal a slider's node)")]
+    Slider(String),
 }
 
 /// The motion input of solution `sol` of alternative `alt`; `polygon` is the allowed space
@@ -55,10 +61,34 @@ pub fn motion_input(
             .position(|b| b.id == id)
             .ok_or(ReadbackError::UnknownBody(id))
     };
+    let sliders = sol
+        .joints
+        .iter()
+        .filter(|j| j.kind == JointKind::Prismatic)
+        .map(|j| {
+            let (Some(block), Some(guide), Some(u)) = (j.block, j.guide, j.direction) else {
+                return Err(ReadbackError::Slider(j.node.clone()));
+            };
+            Ok(SliderJoint {
+                node: node(&j.node)?,
+                block: body(block)?,
+                guide: body(guide)?,
+                direction: Complex::new(u[0], u[1]),
+            })
+        })
+        .collect::<Result<Vec<_>, ReadbackError>>()?;
+    // A slider's node is a point of its block, not of its guide.
     let bodies = sol
         .bodies
         .iter()
-        .map(|b| Ok(BodyDef::new(&nodes_of(&b.nodes)?)))
+        .enumerate()
+        .map(|(v, b)| {
+            let own: Vec<usize> = nodes_of(&b.nodes)?
+                .into_iter()
+                .filter(|&x| !sliders.iter().any(|s| s.node == x && s.guide == v))
+                .collect();
+            Ok(BodyDef::new(&own))
+        })
         .collect::<Result<Vec<_>, ReadbackError>>()?;
     let ground = sol.ground_index().ok_or(ReadbackError::NoGround)?;
     let input_joint = sol
@@ -81,7 +111,7 @@ pub fn motion_input(
         nodes: sol.nodes.len(),
         ground,
         input,
-        sliders: Vec::new(),
+        sliders,
     };
     let watched = if sol.transmission_joints.is_empty() {
         crate::motion::watched_of(&linkage)
@@ -98,11 +128,25 @@ pub fn motion_input(
             .map(|w| {
                 let n = node(&w.joint)?;
                 let (t0, t1) = (node(&w.through[0])?, node(&w.through[1])?);
+                let across = match w.guide_normal {
+                    Some(g) => {
+                        let slider = [t0, t1]
+                            .into_iter()
+                            .find(|&t| linkage.sliders.iter().any(|s| s.node == t))
+                            .ok_or_else(|| ReadbackError::Slider(w.joint.clone()))?;
+                        Some(GuideNormal {
+                            slider,
+                            normal: Complex::new(g[0], g[1]),
+                        })
+                    }
+                    None => None,
+                };
                 Ok(TransmissionJoint {
                     node: n,
                     bodies: (on(n, t0), on(n, t1)),
                     through: (t0, t1),
                     on_input: !w.counted,
+                    across,
                 })
             })
             .collect::<Result<Vec<_>, ReadbackError>>()?

@@ -32,10 +32,10 @@ pub use motion::{
     BranchReason, Defect, MotionReport, PositionReport, Sample, SimOptions, Target,
     TransmissionSummary, simulate,
 };
-pub use slider::{pin_on_guide, slider_transmission};
+pub use slider::{guide_direction, pin_on_guide, slider_transmission};
 pub use solver::{DriveStop, Method, PositionSolver, SolverOptions, StepFailure, StopKind};
 pub use sweep::{SweepOptions, SweepReport, sweep};
 pub use transmission::{
-    TransmissionJoint, TransmissionRange, fold, loops, outside_interval, signed_angle,
+    GuideNormal, TransmissionJoint, TransmissionRange, fold, loops, outside_interval, signed_angle,
     transmission_joints,
 };

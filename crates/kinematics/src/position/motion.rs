@@ -421,7 +421,7 @@ fn expected_transmissions(
             joints
                 .iter()
                 .map(|j| {
-                    let (a, b, c) = (lookup(j.node)?, lookup(j.through.0)?, lookup(j.through.1)?);
+                    let (a, b, c) = j.lines(lookup)?;
                     let (u, v) = (b - a, c - a);
                     (u.norm() > 0.0 && v.norm() > 0.0).then(|| (v / u).arg())
                 })

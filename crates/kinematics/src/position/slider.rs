@@ -67,3 +67,17 @@ pub fn slider_transmission(force_line: Complex, guide: Complex) -> f64 {
     let sin_phi = (cross(guide, force_line).abs() / (f * g)).min(1.0);
     sin_phi.acos()
 }
+
+/// The direction of a guide from the positions of its slider's node: the largest
+/// displacement from position 0 (the positions lie on the guide's line); `None` when the
+/// node does not move (no direction is given by the positions).
+pub fn guide_direction(positions: &[Complex]) -> Option<Complex> {
+    let first = *positions.first()?;
+    let longest = positions
+        .iter()
+        .map(|q| q - first)
+        .fold(Complex::new(0.0, 0.0), |m, d| {
+            if d.norm() > m.norm() { d } else { m }
+        });
+    (longest.norm() > 0.0 && is_finite(longest)).then_some(longest)
+}

@@ -37,6 +37,17 @@
 //!   alignment with the next link (a crank-rocker's crank and coupler in line) is a limit of
 //!   the *output*, not a dead point of the input, as in the classical transmission angle,
 //!   which is taken on the driven side.
+//!
+//! ## At a slider
+//!
+//! A prismatic joint is an edge of the link graph like a pin (its node joins the block to
+//! the guide), so a slider closes loops. At the pin `n` of a link and a block on a **ground**
+//! guide, the block carries the force across its guide: its line is the guide's normal
+//! ([`GuideNormal`]), not the line to the slider's node (which is the block's pin itself in
+//! linksyn's sliders). The angle between the link's line and that normal is `90° − φ`, `φ`
+//! the pressure angle between the force line and the guide ([`super::slider_transmission`]):
+//! 0 when the link stands normal to the guide (the block's dead point), 90° when it pushes
+//! along it. A block on a moving guide has no watched angle (no module sizes one).
 
 use super::model::Linkage;
 use crate::complex::{Complex, is_finite};
@@ -54,17 +65,100 @@ pub struct TransmissionJoint {
     /// The angle involves the input link (driven by the actuator): reported, but left out
     /// of the smallest transmission angle and of q_T.
     pub on_input: bool,
+    /// At the pin of a block on a ground guide: the line on the block's side (whose
+    /// `through` is the slider's node) is the guide's normal (module documentation).
+    pub across: Option<GuideNormal>,
+}
+
+/// The guide's normal standing in for a block's force line (see the module
+/// documentation): the slider's node and the unit normal of its ground guide (fixed, as the
+/// guide does not move).
+#[derive(Debug, Clone, Copy)]
+pub struct GuideNormal {
+    /// The slider's node (the `through` it replaces).
+    pub slider: usize,
+    /// The guide direction turned by +90°, unit length.
+    pub normal: Complex,
+}
+
+impl GuideNormal {
+    /// The normal of a guide with direction `direction` (nonzero) at the slider `slider`.
+    pub fn of(slider: usize, direction: Complex) -> Self {
+        let n = Complex::new(0.0, 1.0) * direction;
+        GuideNormal {
+            slider,
+            normal: n / n.norm(),
+        }
+    }
+
+    fn key(&self) -> (usize, u64, u64) {
+        (
+            self.slider,
+            self.normal.re.to_bits(),
+            self.normal.im.to_bits(),
+        )
+    }
+}
+
+impl PartialEq for GuideNormal {
+    fn eq(&self, other: &Self) -> bool {
+        self.key() == other.key()
+    }
+}
+impl Eq for GuideNormal {}
+impl PartialOrd for GuideNormal {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for GuideNormal {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        self.key().cmp(&other.key())
+    }
 }
 
 impl TransmissionJoint {
     /// Signed angle `arg((P[through.1] − P[node]) / (P[through.0] − P[node]))` in `(−π, π]`
     /// (0 when a line is degenerate).
     pub fn signed_angle(&self, positions: &[Complex]) -> f64 {
-        signed_angle(
-            positions[self.node],
-            positions[self.through.0],
-            positions[self.through.1],
-        )
+        self.signed_angle_of(|n| Some(positions[n])).unwrap_or(0.0)
+    }
+
+    /// The signed angle with the nodes' positions given by `at` (`None` when a node has no
+    /// position); at a slider the block's line is the guide's normal ([`GuideNormal`]).
+    pub fn signed_angle_of(&self, at: impl Fn(usize) -> Option<Complex>) -> Option<f64> {
+        let (o, a, b) = self.lines(at)?;
+        Some(signed_angle(o, a, b))
+    }
+
+    /// The joint and the far ends of its two lines, `(P[node], end 0, end 1)`: the joints
+    /// `through`, or at a slider the point one unit along the guide's normal.
+    pub fn lines(
+        &self,
+        at: impl Fn(usize) -> Option<Complex>,
+    ) -> Option<(Complex, Complex, Complex)> {
+        let o = at(self.node)?;
+        let end = |k: usize| match self.across {
+            Some(g) if g.slider == k => Some(o + g.normal),
+            _ => at(k),
+        };
+        Some((o, end(self.through.0)?, end(self.through.1)?))
+    }
+
+    /// This angle in a mechanism whose nodes are at `positions[node][j]` (precision
+    /// positions): at a slider, the normal of that mechanism's guide, whose direction is
+    /// [`super::guide_direction`] of the slider node's positions (unchanged when the node
+    /// does not move).
+    pub fn oriented(&self, positions: &[Vec<Complex>]) -> Self {
+        let mut t = *self;
+        if let Some(g) = &mut t.across
+            && let Some(u) = positions
+                .get(g.slider)
+                .and_then(|p| super::guide_direction(p))
+        {
+            *g = GuideNormal::of(g.slider, u);
+        }
+        t
     }
 
     /// The folded angle `min(|ψ|, π − |ψ|) ∈ [0, π/2]`.
@@ -101,7 +195,8 @@ pub fn outside_interval(psi: f64, reference_sign: f64, delta: f64) -> f64 {
 }
 
 /// The joints as edges of the link graph, like the position solver's equations: a node
-/// carried by bodies `b0 < b1 < …` joins `b0` to each other one. `(node, b0, bi)`.
+/// carried by bodies `b0 < b1 < …` joins `b0` to each other one, `(node, b0, bi)`; then
+/// each slider, `(node, block, guide)`.
 fn joint_edges(linkage: &Linkage) -> Vec<(usize, usize, usize)> {
     let mut out = Vec::new();
     for (n, bodies) in linkage.node_bodies().iter().enumerate() {
@@ -109,7 +204,27 @@ fn joint_edges(linkage: &Linkage) -> Vec<(usize, usize, usize)> {
             out.push((n, bodies[0], b));
         }
     }
+    out.extend(linkage.sliders.iter().map(|s| (s.node, s.block, s.guide)));
     out
+}
+
+/// The guide normal replacing the line from a joint of `block` to the slider node `node`
+/// between `block` and `next`, when that is a slider of `block` on a ground guide.
+fn guide_normal(linkage: &Linkage, block: usize, next: usize, node: usize) -> Option<GuideNormal> {
+    linkage
+        .sliders
+        .iter()
+        .find(|s| s.node == node && s.block == block && s.guide == next && next == linkage.ground)
+        .map(|s| GuideNormal::of(s.node, s.direction))
+}
+
+/// Whether `node` is a slider between two moving links (a guide on a moving link): no
+/// angle is watched there.
+fn moving_slider(linkage: &Linkage, node: usize) -> bool {
+    linkage
+        .sliders
+        .iter()
+        .any(|s| s.node == node && s.guide != linkage.ground && s.block != linkage.ground)
 }
 
 /// The joint node between two bodies (the first in node order), if any.
@@ -262,6 +377,11 @@ pub fn transmission_joints(linkage: &Linkage, loops: &[Vec<usize>]) -> Vec<Trans
             ) else {
                 continue;
             };
+            if moving_slider(linkage, n) {
+                continue;
+            }
+            let across =
+                guide_normal(linkage, b2, next, j2).or(guide_normal(linkage, b1, prev, j1));
             let (bodies, through) = if b1 < b2 {
                 ((b1, b2), (j1, j2))
             } else {
@@ -272,6 +392,7 @@ pub fn transmission_joints(linkage: &Linkage, loops: &[Vec<usize>]) -> Vec<Trans
                 bodies,
                 through,
                 on_input: n == inp.node || on_input_link(b1) || on_input_link(b2),
+                across,
             });
         }
     }

@@ -2,7 +2,9 @@
 //! the input, and which joints the transmission angle watches.
 
 use linksyn_kinematics::Complex;
-use linksyn_kinematics::position::{BodyDef, InputJoint, Linkage, SliderJoint, TransmissionJoint};
+use linksyn_kinematics::position::{
+    BodyDef, InputJoint, Linkage, SliderJoint, TransmissionJoint, guide_direction,
+};
 use linksyn_topology::JointType;
 
 use crate::decomposition::Decomposition;
@@ -47,19 +49,11 @@ pub fn sliders_of(
     occurrence: &Occurrence,
     model: &NodeModel,
 ) -> Option<Vec<SliderJoint>> {
-    let ground = problem.ground().id;
     model
         .nodes
         .iter()
         .enumerate()
-        .filter_map(|(x, n)| match n.kind {
-            NodeKind::Joint {
-                bodies: [a, b],
-                kind: JointType::Prismatic,
-                ..
-            } => Some((x, if b == ground { [b, a] } else { [a, b] })),
-            _ => None,
-        })
+        .filter_map(|(x, n)| Some((x, guide_and_block(problem, n)?)))
         .map(|(node, [guide, block])| {
             Some(SliderJoint {
                 node,
@@ -71,21 +65,28 @@ pub fn sliders_of(
         .collect()
 }
 
+/// The ids of a prismatic joint's `[guide, block]`: the guide is the ground when the joint
+/// is on it, else its first body. `None` for a node that is no prismatic joint.
+pub fn guide_and_block(problem: &Problem, node: &crate::nodes::Node) -> Option<[u32; 2]> {
+    let ground = problem.ground().id;
+    match node.kind {
+        NodeKind::Joint {
+            bodies: [a, b],
+            kind: JointType::Prismatic,
+            ..
+        } => Some(if b == ground { [b, a] } else { [a, b] }),
+        _ => None,
+    }
+}
+
 /// The linkage of one mechanism: each slider's guide direction is the line of its node's
 /// positions (the largest displacement from position 0; the slider modules put every
 /// position on that line). Only a guide on the ground (the slider modules' shape) is
 /// oriented so.
 pub fn with_guides(mut linkage: Linkage, positions: &[Vec<Complex>]) -> Linkage {
     for s in &mut linkage.sliders {
-        let p = &positions[s.node];
-        let longest = p
-            .iter()
-            .map(|q| q - p[0])
-            .fold(Complex::new(0.0, 0.0), |m, d| {
-                if d.norm() > m.norm() { d } else { m }
-            });
-        if longest.norm() > 0.0 {
-            s.direction = longest;
+        if let Some(u) = guide_direction(&positions[s.node]) {
+            s.direction = u;
         }
     }
     linkage

@@ -52,23 +52,20 @@ pub struct Alternative<'a> {
 
 impl<'a> Alternative<'a> {
     /// Decomposes `occurrence`; the alternative when a decomposition is feasible, else the
-    /// outcome that says why none is. An occurrence with a prismatic joint is refused even
-    /// when it decomposes: the stages after the precision positions (motion, results,
-    /// drawings) would take its slider for a pin.
+    /// outcome that says why none is. A prismatic joint decomposes only in the shape the
+    /// slider modules size (a block on a ground guide pinned to a link of known motion),
+    /// which every later stage takes (docs/prismatic.md).
     pub fn decompose(
         problem: &'a Problem,
         occurrence: &'a Occurrence,
     ) -> Result<Self, DecompositionOutcome> {
         let model = NodeModel::new(problem, occurrence);
         let mut outcome = decompose_on(problem, occurrence, &model);
+        if let Some(why) = crate::problem::unsized_joint(problem) {
+            outcome.best = None;
+            outcome.reason = Some(why);
+        }
         match outcome.best.take() {
-            Some(_) if has_slider(&model) => {
-                outcome.reason = Some(
-                    "decomposable with the slider modules, but not sized: the motion analysis, results.json and the drawings do not take prismatic joints yet"
-                        .to_string(),
-                );
-                Err(outcome)
-            }
             Some(d) => Ok(Self::new(problem, occurrence, model, d)),
             None => Err(outcome),
         }
@@ -160,7 +157,11 @@ impl<'a> Alternative<'a> {
                 .collect(),
             linkage,
             positions: m.positions.clone(),
-            watched: self.watched.clone(),
+            watched: self
+                .watched
+                .iter()
+                .map(|t| t.oriented(&m.positions))
+                .collect(),
             delta: self.problem.sizing.delta,
             joints: (0..self.model.nodes.len())
                 .filter(|&k| matches!(self.model.nodes[k].kind, NodeKind::Joint { .. }))
@@ -174,17 +175,4 @@ impl<'a> Alternative<'a> {
     pub fn drive(&self, m: &SizedMechanism) -> Option<MotionFindings> {
         analyse_input(&self.motion_input(m)?)
     }
-}
-
-/// Whether the node model has a prismatic joint.
-fn has_slider(model: &NodeModel) -> bool {
-    model.nodes.iter().any(|n| {
-        matches!(
-            n.kind,
-            crate::nodes::NodeKind::Joint {
-                kind: linksyn_topology::JointType::Prismatic,
-                ..
-            }
-        )
-    })
 }

@@ -1,5 +1,8 @@
 //! A sized mechanism of an alternative, and its entry in `results.json`.
 
+use linksyn_kinematics::Complex;
+use linksyn_kinematics::position::guide_direction;
+
 use crate::chain_solver::SizedMechanism;
 use crate::motion::MotionFindings;
 use crate::nodes::NodeKind;
@@ -88,14 +91,23 @@ impl Alternative<'_> {
             .iter()
             .enumerate()
             .filter_map(|(i, n)| match &n.kind {
-                NodeKind::Joint { bodies, kind, .. } => Some(JointOut {
-                    node: n.name.clone(),
-                    kind: JointKind::from(*kind),
-                    bodies: match driven {
-                        Some((node, from, to)) if node == i => [from, to],
-                        _ => *bodies,
-                    },
-                }),
+                NodeKind::Joint { bodies, kind, .. } => {
+                    let mut joint = JointOut::pin(
+                        n.name.clone(),
+                        JointKind::from(*kind),
+                        match driven {
+                            Some((node, from, to)) if node == i => [from, to],
+                            _ => *bodies,
+                        },
+                    );
+                    if let Some([guide, block]) = super::linkage::guide_and_block(self.problem, n) {
+                        let u = guide_direction(&m.positions[i]).unwrap_or(Complex::new(1.0, 0.0));
+                        let u = u / u.norm();
+                        (joint.guide, joint.block) = (Some(guide), Some(block));
+                        joint.direction = Some([u.re, u.im]);
+                    }
+                    Some(joint)
+                }
                 NodeKind::GuidedPoint { .. } => None,
             })
             .collect();
@@ -126,6 +138,7 @@ impl Alternative<'_> {
         out.transmission_joints = self
             .watched
             .iter()
+            .map(|t| t.oriented(&m.positions))
             .map(|t| WatchedOut {
                 joint: out.nodes[t.node].name.clone(),
                 through: [
@@ -133,6 +146,7 @@ impl Alternative<'_> {
                     out.nodes[t.through.1].name.clone(),
                 ],
                 counted: !t.on_input,
+                guide_normal: t.across.map(|g| [g.normal.re, g.normal.im]),
             })
             .collect();
         apply_motion(&mut out, s.motion.clone());

@@ -131,7 +131,7 @@ pub use model::{
     Optimizer, OutputTask, Problem, SizingSettings,
 };
 pub use semantics::{MAX_EVALUATIONS_PER_VARIABLE, MAX_INDIVIDUALS_PER_VARIABLE, MAX_ROTATION_DEG};
-pub use support::check_sizable;
+pub use support::{check_sizable, unsized_joint};
 
 /// Largest `max_links` accepted.
 pub const MAX_LINKS: usize = 12;

@@ -1,19 +1,46 @@
 //! What the dimensional synthesis can size today, checked before any work is done.
 //!
 //! The atlas and the number synthesis type joints as revolute or prismatic (the paper's joint
-//! code 2), but the precision-position modules, the fitness, the motion analysis and the
-//! drawings treat every joint as a pin. A prismatic joint sized as a revolute one is a wrong
-//! answer that looks right, so until sliders are supported end to end (issue 16) `decompose`
-//! and `synth` refuse such a problem with the reason; `atlas` and `topologies`, which only
-//! enumerate, still accept it.
+//! code 2). A prismatic joint the synthesis types is sized end to end in the shape the slider
+//! modules take (a block on a ground guide pinned to a link of known motion; any other slider
+//! leaves its occurrence not decomposable, with the reason: docs/prismatic.md). A joint the
+//! problem **prescribes** as prismatic (a linear actuator, a prescribed track) is not sized
+//! yet: its stroke input and prescribed guide are not in the modules, so `decompose` and
+//! `synth` refuse it with the reason, and on every other path into the library
+//! (`Alternative::decompose`) its occurrences are left unsized with [`unsized_joint`].
+//! Flexible hinges and clamped joints are refused the same way. `atlas` and `topologies`,
+//! which only enumerate, accept them all.
 
 use linksyn_topology::JointType;
 
 use super::error::{ErrorDetails, ErrorKind, ProblemError};
 use super::model::Problem;
 
-/// `Ok` when every joint the problem can contain is one the sizing handles (revolute); else
-/// the error naming `file`, the field that admits the unsupported joint, and why.
+/// Why the problem's prescribed joints cannot be sized (the first that is not revolute), or
+/// `None` when they can.
+pub fn unsized_joint(problem: &Problem) -> Option<String> {
+    problem
+        .joints
+        .iter()
+        .find(|j| j.kind != JointType::Revolute)
+        .map(|j| prescribed_reason(&j.name, j.kind))
+}
+
+fn prescribed_reason(name: &str, kind: JointType) -> String {
+    match kind {
+        JointType::Prismatic => format!(
+            "joint {name} is a prescribed prismatic joint: only sliders the synthesis adds (a block on a ground guide) are sized yet, not a prescribed slider or linear actuator"
+        ),
+        _ => format!(
+            "joint {name} is {}: only revolute and (synthesised) prismatic joints can be sized",
+            kind_name(kind)
+        ),
+    }
+}
+
+/// `Ok` when every joint the problem can contain is one the sizing handles (revolute, and
+/// prismatic joints the synthesis adds); else the error naming `file`, the field that
+/// admits the unsupported joint, and why.
 pub fn check_sizable(problem: &Problem, file: &str) -> Result<(), ProblemError> {
     let refuse = |field: String, message: String, help: &str| -> ProblemError {
         ErrorDetails {
@@ -35,19 +62,15 @@ pub fn check_sizable(problem: &Problem, file: &str) -> Result<(), ProblemError> 
     {
         return Err(refuse(
             format!("joints[{i}].kind"),
-            format!(
-                "joint {} is {}: only revolute joints can be sized yet (a slider would be sized and drawn as a pin)",
-                j.name,
-                kind_name(j.kind)
-            ),
-            "`linksyn topologies` lists the topologies; to size them, make the joint revolute",
+            prescribed_reason(&j.name, j.kind),
+            "`linksyn topologies` lists the topologies; to size them, make the joint revolute (an RP atlas adds sliders itself)",
         ));
     }
     if let Some(&kind) = problem
         .atlas
         .joint_types
         .iter()
-        .find(|&&k| k != JointType::Revolute)
+        .find(|&&k| k != JointType::Revolute && k != JointType::Prismatic)
     {
         let field = if problem.atlas.name.is_some() {
             "atlas.name"
@@ -57,10 +80,10 @@ pub fn check_sizable(problem: &Problem, file: &str) -> Result<(), ProblemError> 
         return Err(refuse(
             field.to_string(),
             format!(
-                "the atlas admits {} joints, which the decomposition and sizing cannot handle yet (they would be sized and drawn as pins)",
+                "the atlas admits {} joints, which the decomposition and sizing cannot handle",
                 kind_name(kind)
             ),
-            "`linksyn topologies` lists the topologies with sliders; to size, use a revolute-only atlas (e.g. name = \"RigidOneDofR\" or joint_types = [\"revolute\"])",
+            "`linksyn topologies` lists those topologies; to size, use a revolute or revolute-prismatic atlas (e.g. name = \"RigidOneDofRP\" or joint_types = [\"revolute\", \"prismatic\"])",
         ));
     }
     Ok(())

@@ -340,6 +340,31 @@ pub struct JointOut {
     pub kind: JointKind,
     /// The two links it connects.
     pub bodies: [u32; 2],
+    /// *Extension* (a prismatic joint): the body the node is fixed in, which slides.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub block: Option<u32>,
+    /// *Extension* (a prismatic joint): the body carrying the guide line.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub guide: Option<u32>,
+    /// *Extension* (a prismatic joint): the guide's unit direction at position 0; the node
+    /// lies at every position on the guide's line through its position 0 with this
+    /// direction turned with the guide, and block and guide keep their relative rotation.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub direction: Option<[f64; 2]>,
+}
+
+impl JointOut {
+    /// A joint that is not a slider: kind and bodies only.
+    pub fn pin(node: String, kind: JointKind, bodies: [u32; 2]) -> Self {
+        JointOut {
+            node,
+            kind,
+            bodies,
+            block: None,
+            guide: None,
+            direction: None,
+        }
+    }
 }
 
 /// The driven joint and its angles.
@@ -361,6 +386,11 @@ pub struct WatchedOut {
     pub through: [String; 2],
     /// Counted in q_T and in the smallest transmission angle (not on the input link).
     pub counted: bool,
+    /// *Extension* (at the pin of a slider's block on a ground guide): the unit normal of
+    /// the guide, `[nx, ny]`, which is the line on the side whose `through` is the slider's
+    /// node (the block carries the force across its guide; docs/prismatic.md).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub guide_normal: Option<[f64; 2]>,
 }
 
 /// *Extension*: where along the motion a transmission angle is smallest.

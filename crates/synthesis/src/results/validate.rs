@@ -7,7 +7,9 @@
 //! node between two different known bodies; the input joint is one of the joints, with one
 //! finite angle per precision position; the sampled trajectories, when present, have one row
 //! per node and one sample per input angle; the alternative's SOCs name its nodes and links,
-//! one link fewer than nodes. Across the file: alternative ids unique, and the
+//! one link fewer than nodes; a prismatic joint names its block and guide (its two bodies)
+//! and a finite unit direction, and its node lies on the guide's line at every position
+//! (for a ground guide; docs/prismatic.md). Across the file: alternative ids unique, and the
 //! number of precision positions in 2..=5.
 
 use std::collections::HashSet;
@@ -152,6 +154,13 @@ fn solution(sol: &Solution, n: usize) -> Result<(), String> {
             ));
         }
     }
+    for j in sol
+        .joints
+        .iter()
+        .filter(|j| j.kind == super::JointKind::Prismatic)
+    {
+        slider(sol, j)?;
+    }
     if !sol.joints.iter().any(|j| j.node == sol.input.joint) {
         return Err(format!(
             "the input joint {} is not one of the joints",
@@ -172,6 +181,53 @@ fn solution(sol: &Solution, n: usize) -> Result<(), String> {
             return Err(format!(
                 "the trajectories do not have one row of {samples} samples per node"
             ));
+        }
+    }
+    Ok(())
+}
+
+/// Relative tolerance of a slider's node on its guide line (the modules place it exactly).
+const ON_GUIDE: f64 = 1e-7;
+
+/// A prismatic joint: block and guide are its two bodies, the direction a finite unit
+/// vector, and (on a ground guide) the node on the guide's line at every position.
+fn slider(sol: &Solution, j: &super::JointOut) -> Result<(), String> {
+    let (Some(block), Some(guide), Some(u)) = (j.block, j.guide, j.direction) else {
+        return Err(format!(
+            "prismatic joint {} lacks its block, guide or direction",
+            j.node
+        ));
+    };
+    if !(j.bodies.contains(&block) && j.bodies.contains(&guide) && block != guide) {
+        return Err(format!(
+            "prismatic joint {}: block {block} and guide {guide} are not its bodies {:?}",
+            j.node, j.bodies
+        ));
+    }
+    if !finite(&u) || ((u[0] * u[0] + u[1] * u[1]).sqrt() - 1.0).abs() > 1e-9 {
+        return Err(format!(
+            "prismatic joint {}: direction {u:?} is not a unit vector",
+            j.node
+        ));
+    }
+    let on_ground = sol.ground().is_some_and(|g| g.id == guide);
+    let Some(node) = sol.nodes.iter().find(|n| n.name == j.node) else {
+        return Ok(());
+    };
+    if on_ground && let Some(p0) = node.positions.first() {
+        let scale = node
+            .positions
+            .iter()
+            .map(|p| (p[0] - p0[0]).hypot(p[1] - p0[1]))
+            .fold(1.0, f64::max);
+        for (k, p) in node.positions.iter().enumerate() {
+            let off = u[0] * (p[1] - p0[1]) - u[1] * (p[0] - p0[0]);
+            if off.abs() > ON_GUIDE * scale {
+                return Err(format!(
+                    "prismatic joint {} is {off:e} off its guide line at position {k}",
+                    j.node
+                ));
+            }
         }
     }
     Ok(())

@@ -25,9 +25,19 @@
 //!   solutions take the largest along the whole motion instead
 //!   ([`super::motion_search`], [`crate::motion`]), of which this is a lower bound.
 //!   δ = 15° by default (`delta_deg`).
+//!
+//! **Sliders** (docs/prismatic.md): a prismatic joint's node S is a point of its block at
+//! the block's pin, sliding along a line of its guide. The guide counts in F* by its length,
+//! the stroke range (S's travel along the guide, largest minus smallest, over the precision
+//! positions) plus the block's length, [`block_length`] = L_min (the ground guide too: it is
+//! material to be built, unlike the frame). S is not a point of the guide and coincides with
+//! the block's pin, so q_L leaves S out of every pair; instead a stroke range below L_min
+//! counts as a shortfall. q_A counts S like any joint (at the positions here, along the motion
+//! in `space_violation_continuous`), so the guide's used length lies in the allowed space.
 
 use linksyn_kinematics::Complex;
-use linksyn_kinematics::position::{TransmissionJoint, outside_interval, signed_angle};
+use linksyn_kinematics::position::{TransmissionJoint, outside_interval};
+use linksyn_topology::JointType;
 
 use crate::chain_solver::SizedMechanism;
 use crate::nodes::{NodeKind, NodeModel};
@@ -64,6 +74,28 @@ pub struct FitnessModel {
     pub lambdas: [f64; 3],
     /// δ, radians.
     pub delta: f64,
+    /// The prismatic joints' nodes.
+    pub sliders: Vec<usize>,
+}
+
+/// The length of a slider's block along its guide: L_min, the shortest link the problem
+/// admits (drawn so; counted in the guide's length).
+pub fn block_length(l_min: f64) -> f64 {
+    l_min
+}
+
+/// A slider node's stroke range over the precision positions: its largest minus its
+/// smallest travel along the line of its positions (0 when it does not move).
+pub fn stroke_range(positions: &[Complex]) -> f64 {
+    let Some(u) = linksyn_kinematics::position::guide_direction(positions) else {
+        return 0.0;
+    };
+    let u = u / u.norm();
+    let along = positions.iter().map(|p| (u.conj() * (p - positions[0])).re);
+    let (lo, hi) = along.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), s| {
+        (lo.min(s), hi.max(s))
+    });
+    hi - lo
 }
 
 impl FitnessModel {
@@ -83,6 +115,17 @@ impl FitnessModel {
             l_min: c_h / 10.0,
             lambdas: [lambda_max / (2.0 * c_h), lambda_max / 2.0, lambda_max / c_h],
             delta: problem.sizing.delta,
+            sliders: (0..model.nodes.len())
+                .filter(|&i| {
+                    matches!(
+                        model.nodes[i].kind,
+                        NodeKind::Joint {
+                            kind: JointType::Prismatic,
+                            ..
+                        }
+                    )
+                })
+                .collect(),
         }
     }
 
@@ -97,7 +140,12 @@ impl FitnessModel {
             .map(|(nodes, _)| {
                 spanning_tree_length(&nodes.iter().map(|&i| p[i][0]).collect::<Vec<_>>())
             })
-            .sum();
+            .sum::<f64>()
+            + self
+                .sliders
+                .iter()
+                .map(|&s| stroke_range(&p[s]) + block_length(self.l_min))
+                .sum::<f64>();
         let violations = Violations {
             min_length: self.min_length_term(m, |_| true),
             transmission: self.transmission_term(m, |_| true),
@@ -111,17 +159,22 @@ impl FitnessModel {
         self.with_transmission(e, violations.transmission)
     }
 
-    /// q_L over the node pairs for which `keep(node)` holds for both nodes.
+    /// q_L over the node pairs for which `keep(node)` holds for both nodes, and the stroke
+    /// ranges of the sliders whose node `keep`s (a slider's node is in no pair).
     pub fn min_length_term(&self, m: &SizedMechanism, keep: impl Fn(usize) -> bool) -> f64 {
+        let kept = |x: usize| keep(x) && !self.sliders.contains(&x);
         let mut q = 0.0;
         for nodes in &self.bodies {
             for (x, &a) in nodes.iter().enumerate() {
                 for &b in &nodes[x + 1..] {
-                    if keep(a) && keep(b) {
+                    if kept(a) && kept(b) {
                         q += (self.l_min - (m.positions[a][0] - m.positions[b][0]).norm()).max(0.0);
                     }
                 }
             }
+        }
+        for &s in self.sliders.iter().filter(|&&s| keep(s)) {
+            q += (self.l_min - stroke_range(&m.positions[s])).max(0.0);
         }
         q
     }
@@ -171,10 +224,13 @@ impl FitnessModel {
 
 /// The largest distance of a watched angle outside its admissible interval (margin
 /// `delta`) over the precision positions of `m`.
+/// At a slider, the angle is taken against the normal of this mechanism's guide
+/// ([`TransmissionJoint::oriented`]).
 pub fn outside_at_positions(t: &TransmissionJoint, m: &SizedMechanism, delta: f64) -> f64 {
+    let t = t.oriented(&m.positions);
     let psi = |j: usize| {
-        let at = |n: usize| m.positions[n][j];
-        signed_angle(at(t.node), at(t.through.0), at(t.through.1))
+        t.signed_angle_of(|n| Some(m.positions[n][j]))
+            .unwrap_or(0.0)
     };
     let sign = psi(0);
     (0..m.positions[t.node].len())

@@ -28,6 +28,7 @@ use linksyn_kinematics::position::{
 };
 
 use super::fitness::outside_at_positions;
+use crate::alternative::linkage::with_guides;
 use crate::chain_solver::SizedMechanism;
 
 /// A defective candidate costs at least this many λ_max (see the module documentation).
@@ -114,7 +115,15 @@ impl MotionCheck {
                 expected: (0..positions.len()).map(|k| (k, positions[k][j])).collect(),
             })
             .collect();
-        let Ok(report) = sweep(&self.linkage, &reference, &targets, &self.options) else {
+        // A slider's guide lies along its node's positions, per mechanism.
+        let guided;
+        let linkage = if self.linkage.sliders.is_empty() {
+            &self.linkage
+        } else {
+            guided = with_guides(self.linkage.clone(), positions);
+            &guided
+        };
+        let Ok(report) = sweep(linkage, &reference, &targets, &self.options) else {
             return refused;
         };
         let transmission = report
