@@ -17,7 +17,9 @@
 //! name at its centre. Per joint, a CIRCLE of radius 2 % of the mechanism's size (the
 //! diagonal of its bounding box) and a TEXT with the joint's name, on the ground's layer for
 //! a ground pivot, else on the layer of the joint's first body. The ground body gets no
-//! lines: it is the frame, drawn by its pivots. Coordinates are the results' own, in
+//! lines: it is the frame, drawn by its pivots. A slider adds its guide (a LINE on the
+//! guide's layer) and its block (four LINEs on the block's layer, the rectangle of
+//! `crate::slider`). Coordinates are the results' own, in
 //! problem units, at full precision.
 
 use std::collections::HashMap;
@@ -26,6 +28,7 @@ use std::fmt::Write;
 use linksyn_synthesis::results::{BodyOut, Role, Solution};
 
 use crate::sketch::convex_hull;
+use crate::slider::sliders;
 
 /// The layer name of a body: `L<id>` and `_<name>` when it has a name (the ground's name is
 /// `ground` when it has none), characters other than ASCII letters, digits, `-` and `_`
@@ -458,6 +461,21 @@ fn entities<'a>(
                     n,
                 );
             }
+        }
+    }
+    for g in sliders(solution) {
+        let Some(&c) = at.get(solution.nodes[g.k].name.as_str()) else {
+            continue;
+        };
+        let mut line = |body: u32, a: [f64; 2], b: [f64; 2]| {
+            doc.entity("LINE", owner, layer(body), "AcDbLine");
+            doc.point(10, a);
+            doc.point(11, b);
+        };
+        line(g.guide, g.ends[0], g.ends[1]);
+        let corners = g.corners(c);
+        for i in 0..4 {
+            line(g.block, corners[i], corners[(i + 1) % 4]);
         }
     }
     for j in &solution.joints {

@@ -81,7 +81,7 @@ td.ids{max-width:60em;word-wrap:break-word}
 .build{display:flex;flex-wrap:wrap;gap:16px;align-items:flex-start}caption{font-weight:bold;text-align:left}
 "#;
 
-const SCRIPT: &str = r#"
+const SCRIPT_HEAD: &str = r#"
 (function () {
   'use strict';
   // As mechanism::label_point: beside a bar, above a polygon's centroid.
@@ -142,7 +142,18 @@ const SCRIPT: &str = r#"
           var q = fr[it.k];
           if (tag === 'circle') {
             el.setAttribute('cx', q[0]); el.setAttribute('cy', q[1]);
-          } else if (tag === 'polygon') {
+"#;
+
+/// The animation's extra case for a slider's block (a polygon with `data-shape`:
+/// its corners as offsets from the node), written only into reports with sliders so that
+/// the others keep their bytes.
+const SCRIPT_SLIDER: &str = r#"          } else if (tag === 'polygon' && el.hasAttribute('data-shape')) {
+            el.setAttribute('points', el.getAttribute('data-shape').split(' ').map(function (d) {
+              var o = d.split(','); return (q[0] + Number(o[0])) + ',' + (q[1] + Number(o[1]));
+            }).join(' '));
+"#;
+
+const SCRIPT_TAIL: &str = r#"          } else if (tag === 'polygon') {
             el.setAttribute('points', [[q[0], q[1] - 5], [q[0] + 5, q[1]], [q[0], q[1] + 5], [q[0] - 5, q[1]]]
               .map(function (p) { return p[0] + ',' + p[1]; }).join(' '));
           } else if (tag === 'text') {
@@ -262,7 +273,16 @@ pub fn report_html(problem: &Problem, results: &Results) -> String {
     for (k, alt) in shown.into_iter().enumerate() {
         alternative_section(&mut h, problem, alt, &results.units, k == 0);
     }
-    let _ = write!(h, "<script>{SCRIPT}</script>\n</body>\n</html>\n");
+    let with_sliders = results.alternatives.iter().any(|a| {
+        a.solutions
+            .iter()
+            .any(|s| s.joints.iter().any(|j| j.kind == JointKind::Prismatic))
+    });
+    let slider = if with_sliders { SCRIPT_SLIDER } else { "" };
+    let _ = write!(
+        h,
+        "<script>{SCRIPT_HEAD}{slider}{SCRIPT_TAIL}</script>\n</body>\n</html>\n"
+    );
     h
 }
 

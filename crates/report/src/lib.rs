@@ -19,6 +19,7 @@ pub mod motion_svg;
 pub mod occurrence_sketch;
 pub mod png;
 pub mod sketch;
+mod slider;
 pub mod svg;
 pub mod topology_graph;
 

@@ -11,7 +11,9 @@
 //! Elements carry classes and data attributes for tests and for the animation of the HTML
 //! report: joints are `<circle class="joint" data-node="NAME" data-k="K">` (K: the index of
 //! the node in [`Solution::nodes`]), guided points `<polygon class="guided-point">`, links
-//! `class="link" data-body="ID" data-nodes="K,K,…"`.
+//! `class="link" data-body="ID" data-nodes="K,K,…"`, a slider's block `<polygon
+//! class="slider-block" data-k="K" data-shape="DX,DY …">` (corners as offsets from the
+//! node) and its guide `<line class="slider-guide">`.
 
 use std::collections::HashMap;
 
@@ -19,6 +21,7 @@ use linksyn_synthesis::Problem;
 use linksyn_synthesis::results::{Role, Solution};
 
 use crate::sketch::convex_hull;
+use crate::slider::{SliderShape, sliders};
 use crate::svg::{Svg, escape, num};
 
 /// One colour per precision position (cycled beyond six).
@@ -118,6 +121,9 @@ pub fn mechanism_view(problem: &Problem, solution: &Solution) -> View {
             pts.extend(k.iter().copied());
         }
     }
+    for g in sliders(solution) {
+        pts.extend(g.ends);
+    }
     View::fit(&pts, WIDTH, HEIGHT)
 }
 
@@ -163,6 +169,8 @@ pub(crate) struct Geo<'a> {
     pub pivot: Vec<bool>,
     /// The non-ground links.
     pub links: Vec<LinkGeo>,
+    /// The sliders (block and guide, [`crate::slider`]).
+    pub sliders: Vec<SliderShape>,
 }
 
 impl<'a> Geo<'a> {
@@ -176,6 +184,7 @@ impl<'a> Geo<'a> {
             .collect();
         let mut joint = vec![false; n];
         let mut pivot = vec![false; n];
+        let sliders = sliders(solution);
         let ground: Option<u32> = solution
             .ground()
             .map(|b| b.id)
@@ -183,7 +192,9 @@ impl<'a> Geo<'a> {
         for j in &solution.joints {
             if let Some(&k) = index.get(j.node.as_str()) {
                 joint[k] = true;
-                if ground.is_some_and(|g| j.bodies.contains(&g)) {
+                // A slider on the ground is drawn as its block and guide, not as a pivot.
+                if ground.is_some_and(|g| j.bodies.contains(&g)) && !sliders.iter().any(|s| s.k == k)
+                {
                     pivot[k] = true;
                 }
             }
@@ -228,6 +239,7 @@ impl<'a> Geo<'a> {
             joint,
             pivot,
             links,
+            sliders,
         }
     }
 
@@ -447,6 +459,7 @@ pub(crate) fn draw_state(
             num(paint.opacity),
         ));
     }
+    draw_sliders(svg, geo, view, at, paint);
     // Ground pivots (they do not move; drawn under the joint circles).
     for k in (0..geo.solution.nodes.len()).filter(|&k| geo.pivot[k]) {
         let Some((x, y)) = map(k) else { continue };
@@ -502,6 +515,47 @@ pub(crate) fn draw_state(
                 escape(&l.label),
             ));
         }
+    }
+}
+
+/// Each slider's guide (a fixed line) and its block at `at(k)`: a polygon that carries its
+/// corners as offsets from the node in `data-shape`, so the animation moves it with the
+/// node (the block does not turn on a ground guide).
+fn draw_sliders(
+    svg: &mut Svg,
+    geo: &Geo,
+    view: &View,
+    at: &dyn Fn(usize) -> Option<[f64; 2]>,
+    paint: &Paint,
+) {
+    let stroke = paint.colour.unwrap_or("#333");
+    for g in &geo.sliders {
+        let (a, b) = (view.map(g.ends[0]), view.map(g.ends[1]));
+        svg.raw(&format!(
+            r#"<line class="slider-guide" data-body="{}" x1="{}" y1="{}" x2="{}" y2="{}" stroke="{stroke}" stroke-opacity="{}" stroke-width="2"/>"#,
+            g.guide,
+            num(a.0),
+            num(a.1),
+            num(b.0),
+            num(b.1),
+            num(paint.opacity),
+        ));
+        let Some(c) = at(g.k) else { continue };
+        let (cx, cy) = view.map(c);
+        let corners: Vec<(f64, f64)> = g.corners(c).iter().map(|&p| view.map(p)).collect();
+        let shape = corners
+            .iter()
+            .map(|(x, y)| format!("{},{}", num(x - cx), num(y - cy)))
+            .collect::<Vec<_>>()
+            .join(" ");
+        svg.raw(&format!(
+            r##"<polygon class="slider-block" data-body="{}" data-k="{}" data-shape="{shape}" points="{}" fill="{}" fill-opacity="{}" stroke="{stroke}" stroke-width="1.5"/>"##,
+            g.block,
+            g.k,
+            points_attr(&corners),
+            paint.colour.unwrap_or("#e8c77a"),
+            num(0.85 * paint.opacity),
+        ));
     }
 }
 

@@ -11,7 +11,7 @@ use crate::results::{
     BodyOut, Defect, InputOut, JointKind, JointOut, NodeOut, Role, Solution, TransmissionAt,
     WatchedOut,
 };
-use crate::sizing::fitness::Evaluation;
+use crate::sizing::fitness::{Evaluation, block_length};
 
 use super::Alternative;
 
@@ -105,6 +105,7 @@ impl Alternative<'_> {
                         let u = u / u.norm();
                         (joint.guide, joint.block) = (Some(guide), Some(block));
                         joint.direction = Some([u.re, u.im]);
+                        joint.block_length = Some(block_length(self.problem.l_min()));
                     }
                     Some(joint)
                 }

@@ -351,6 +351,10 @@ pub struct JointOut {
     /// direction turned with the guide, and block and guide keep their relative rotation.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub direction: Option<[f64; 2]>,
+    /// *Extension* (a prismatic joint): the block's length along the guide (L_min; the
+    /// guide's counted length is the stroke range plus this), problem units.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub block_length: Option<f64>,
 }
 
 impl JointOut {
@@ -363,6 +367,7 @@ impl JointOut {
             block: None,
             guide: None,
             direction: None,
+            block_length: None,
         }
     }
 }
