@@ -216,6 +216,58 @@ fn task(path: &Path) -> Task {
     }
 }
 
+/// A prismatic joint as the file states it.
+struct SliderOut {
+    node: String,
+    block: u32,
+    guide: u32,
+    direction: P,
+    block_length: f64,
+}
+
+/// The prismatic joints of a solution (each with its block, guide, unit direction and block
+/// length, or the test fails).
+fn sliders_of(s: &Value) -> Vec<SliderOut> {
+    s["joints"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|j| j["kind"] == "prismatic")
+        .map(|j| {
+            let direction = pt(&j["direction"]);
+            assert!((norm(direction) - 1.0).abs() < 1e-12, "{j}");
+            SliderOut {
+                node: j["node"].as_str().unwrap().to_string(),
+                block: j["block"].as_u64().unwrap() as u32,
+                guide: j["guide"].as_u64().unwrap() as u32,
+                direction,
+                block_length: j["block_length"].as_f64().unwrap(),
+            }
+        })
+        .collect()
+}
+
+/// A watched angle's guide normal: `(the slider's node, the unit normal)`, which must be
+/// normal to that slider's direction and one of the angle's `through`; `None` without one.
+fn guide_normal<'a>(w: &'a Value, sliders: &[SliderOut]) -> Result<Option<(&'a str, P)>, String> {
+    if w.get("guide_normal").is_none() {
+        return Ok(None);
+    }
+    let n = pt(&w["guide_normal"]);
+    let (slider, x) = (0..2)
+        .filter_map(|i| {
+            let t = w["through"][i].as_str().unwrap();
+            sliders.iter().find(|x| x.node == t).map(|x| (t, x))
+        })
+        .next()
+        .ok_or_else(|| format!("{w}: a guide normal through no slider"))?;
+    let along = n.0 * x.direction.0 + n.1 * x.direction.1;
+    if along.abs() > 1e-12 || (norm(n) - 1.0).abs() > 1e-12 {
+        return Err(format!("{w}: not the unit normal of {slider}'s guide"));
+    }
+    Ok(Some((slider, n)))
+}
+
 /// Checks one solution; returns a description of the first failure.
 fn check_solution(task: &Task, alt: &Value, s: &Value, l_min: f64) -> Result<(), String> {
     let nodes: std::collections::HashMap<&str, Vec<P>> = s["nodes"]
@@ -231,22 +283,24 @@ fn check_solution(task: &Task, alt: &Value, s: &Value, l_min: f64) -> Result<(),
         .collect();
     let npos = task.guided[0].2.len();
     let tol = 1e-8;
+    // Sliders: a prismatic joint's node is a point of its block, not of its guide, so the
+    // guide's rigidity test skips it; a block whose nodes all coincide (its pin at the
+    // slider node) turns with its guide.
+    let sliders = sliders_of(s);
+    let off_guide = |body: u32, n: &str| sliders.iter().any(|x| x.guide == body && x.node == n);
     // Rigid bodies: every node pair keeps its length and turns by the body's rotation.
     let mut rotation_of: std::collections::HashMap<u32, Vec<f64>> = Default::default();
     for b in s["bodies"].as_array().unwrap() {
         let id = b["id"].as_u64().unwrap() as u32;
-        let names: Vec<&str> = strs(&b["nodes"]);
-        if names.len() < 2 {
-            return Err(format!("body {id} lists fewer than two nodes"));
-        }
+        let names: Vec<&str> = strs(&b["nodes"])
+            .into_iter()
+            .filter(|n| !off_guide(id, n))
+            .collect();
         let mut rot: Option<Vec<f64>> = None;
         for (i, a) in names.iter().enumerate() {
             for bname in &names[i + 1..] {
                 let (pa, pb) = (&nodes[a], &nodes[bname]);
                 let d0 = sub(pb[0], pa[0]);
-                let r: Vec<f64> = (0..npos)
-                    .map(|j| wrap(angle(sub(pb[j], pa[j])) - angle(d0)))
-                    .collect();
                 for j in 0..npos {
                     if (norm(sub(pb[j], pa[j])) - norm(d0)).abs() > tol * (1.0 + norm(d0)) {
                         return Err(format!(
@@ -254,6 +308,12 @@ fn check_solution(task: &Task, alt: &Value, s: &Value, l_min: f64) -> Result<(),
                         ));
                     }
                 }
+                if norm(d0) < 1e-9 {
+                    continue;
+                }
+                let r: Vec<f64> = (0..npos)
+                    .map(|j| wrap(angle(sub(pb[j], pa[j])) - angle(d0)))
+                    .collect();
                 match &rot {
                     None => rot = Some(r),
                     Some(r0) => {
@@ -270,8 +330,28 @@ fn check_solution(task: &Task, alt: &Value, s: &Value, l_min: f64) -> Result<(),
                     return Err(format!("ground node {n} moves"));
                 }
             }
+            rot = Some(vec![0.0; npos]);
         }
-        rotation_of.insert(id, rot.unwrap());
+        if let Some(r) = rot {
+            rotation_of.insert(id, r);
+        }
+    }
+    for x in &sliders {
+        let guide = rotation_of[&x.guide].clone();
+        match rotation_of.get(&x.block) {
+            Some(r) if r.iter().zip(&guide).any(|(a, g)| wrap(a - g).abs() > 1e-7) => {
+                return Err(format!("block {} does not turn with its guide", x.block));
+            }
+            Some(_) => {}
+            None => {
+                rotation_of.insert(x.block, guide);
+            }
+        }
+    }
+    for b in s["bodies"].as_array().unwrap() {
+        if !rotation_of.contains_key(&(b["id"].as_u64().unwrap() as u32)) {
+            return Err(format!("body {} has no two distinct nodes", b["id"]));
+        }
     }
     // The task: guided points and body rotations.
     for (id, node, pos, rot) in &task.guided {
@@ -309,14 +389,37 @@ fn check_solution(task: &Task, alt: &Value, s: &Value, l_min: f64) -> Result<(),
     let mut size = 0.0;
     for b in s["bodies"].as_array().unwrap() {
         let names: Vec<&str> = strs(&b["nodes"]);
-        for (i, a) in names.iter().enumerate() {
-            for c in &names[i + 1..] {
+        // A slider's node is in no pair (it is no point of its guide, and sits on its
+        // block's pin).
+        let paired: Vec<&str> = names
+            .iter()
+            .copied()
+            .filter(|n| !sliders.iter().any(|x| x.node == *n))
+            .collect();
+        for (i, a) in paired.iter().enumerate() {
+            for c in &paired[i + 1..] {
                 q_l += (l_min - norm(sub(nodes[c][0], nodes[a][0]))).max(0.0);
             }
         }
         if b["role"].as_str() != Some("ground") {
             size += mst(&names.iter().map(|n| nodes[n][0]).collect::<Vec<_>>());
         }
+    }
+    // A guide counts by its stroke range (over the positions) plus the block's length, L_min;
+    // a stroke range below L_min is a shortfall.
+    for x in &sliders {
+        let p = &nodes[x.node.as_str()];
+        let along: Vec<f64> = p
+            .iter()
+            .map(|q| (q.0 - p[0].0) * x.direction.0 + (q.1 - p[0].1) * x.direction.1)
+            .collect();
+        let range = along.iter().copied().fold(f64::MIN, f64::max)
+            - along.iter().copied().fold(f64::MAX, f64::min);
+        if (x.block_length - l_min).abs() > 1e-12 * l_min {
+            return Err(format!("block {} is not L_min long", x.block));
+        }
+        size += range + x.block_length;
+        q_l += (l_min - range).max(0.0);
     }
     let q_a = s["joints"]
         .as_array()
@@ -367,8 +470,17 @@ fn check_solution(task: &Task, alt: &Value, s: &Value, l_min: f64) -> Result<(),
             w["through"][0].as_str().unwrap(),
             w["through"][1].as_str().unwrap(),
         );
-        // The signed angle from o → a to o → b.
-        let psi = |po: P, pa: P, pb: P| wrap(angle(sub(pb, po)) - angle(sub(pa, po)));
+        let normal = guide_normal(w, &sliders)?;
+        // The signed angle from o → a to o → b; at a block's pin, the line to the slider's
+        // node is the guide's normal.
+        let psi = |po: P, pa: P, pb: P| {
+            let end = |name: &str, p: P| match normal {
+                Some((slider, n)) if slider == name => (po.0 + n.0, po.1 + n.1),
+                _ => p,
+            };
+            let (pa, pb) = (end(a, pa), end(b, pb));
+            wrap(angle(sub(pb, po)) - angle(sub(pa, po)))
+        };
         let at_position = |j: usize| psi(nodes[o][j], nodes[a][j], nodes[b][j]);
         let sign = if at_position(0) < 0.0 { -1.0 } else { 1.0 };
         let outside = |p: f64| {
@@ -399,12 +511,17 @@ fn check_solution(task: &Task, alt: &Value, s: &Value, l_min: f64) -> Result<(),
             if w["counted"] != true {
                 continue;
             }
+            let normal = guide_normal(w, &sliders)?;
             for k in 0..samples {
-                let (o, a, b) = (
-                    sample(w["joint"].as_str().unwrap(), k),
-                    sample(w["through"][0].as_str().unwrap(), k),
-                    sample(w["through"][1].as_str().unwrap(), k),
-                );
+                let o = sample(w["joint"].as_str().unwrap(), k);
+                let end = |i: usize| {
+                    let name = w["through"][i].as_str().unwrap();
+                    match normal {
+                        Some((slider, n)) if slider == name => (o.0 + n.0, o.1 + n.1),
+                        _ => sample(name, k),
+                    }
+                };
+                let (a, b) = (end(0), end(1));
                 let m = wrap(angle(sub(b, o)) - angle(sub(a, o))).abs();
                 smallest = smallest.min(m.min(pi - m).to_degrees());
             }
@@ -1242,6 +1359,227 @@ fn path_generator_passes_through_every_point(name: &str, n: usize) {
                 norm(sub(p, want[j])) < 1e-9,
                 "point {j} missed by {}",
                 norm(sub(p, want[j]))
+            );
+        }
+    }
+}
+
+/// The slider constraint of every prismatic joint of a solution, from the file alone: the
+/// guide is the ground (the only guide sized), the slider's node stays on the line through
+/// its position 0 along the joint's direction at every precision position and every sample
+/// of the motion; the block keeps the guide's rotation (a block with two distinct nodes keeps
+/// their vector; a block whose nodes coincide keeps them together, at every position and
+/// sample). Returns the number of sliders checked.
+fn check_sliders(s: &Value) -> Result<usize, String> {
+    let sliders = sliders_of(s);
+    let ground = s["bodies"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|b| b["role"] == "ground")
+        .unwrap();
+    let index = |name: &str| {
+        s["nodes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .position(|n| n["name"] == name)
+            .unwrap()
+    };
+    // Node k at the precision positions, then at every sample of the motion.
+    let track = |k: usize| -> Vec<P> {
+        let mut out: Vec<P> = s["nodes"][k]["positions"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(pt)
+            .collect();
+        if let Some(row) = s["trajectories"]["positions"][k].as_array() {
+            out.extend(row.iter().map(pt));
+        }
+        out
+    };
+    for x in &sliders {
+        if ground["id"].as_u64() != Some(u64::from(x.guide)) {
+            return Err(format!("slider {} has a guide that is not the ground", x.node));
+        }
+        let p = track(index(&x.node));
+        let scale = 1.0 + p.iter().map(|q| norm(sub(*q, p[0]))).fold(0.0, f64::max);
+        for (i, q) in p.iter().enumerate() {
+            let d = sub(*q, p[0]);
+            let off = x.direction.0 * d.1 - x.direction.1 * d.0;
+            if off.abs() > 1e-8 * scale {
+                return Err(format!("slider {} is {off:e} off its guide at {i}", x.node));
+            }
+        }
+        let block = s["bodies"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|b| b["id"].as_u64() == Some(u64::from(x.block)))
+            .unwrap();
+        let names = strs(&block["nodes"]);
+        for (i, a) in names.iter().enumerate() {
+            for b in &names[i + 1..] {
+                let (pa, pb) = (track(index(a)), track(index(b)));
+                let v0 = sub(pb[0], pa[0]);
+                for (k, (qa, qb)) in pa.iter().zip(&pb).enumerate() {
+                    if norm(sub(sub(*qb, *qa), v0)) > 1e-8 * scale {
+                        return Err(format!(
+                            "block {}: {a}-{b} turns or stretches at {k} (its guide does not turn)",
+                            x.block
+                        ));
+                    }
+                }
+            }
+        }
+    }
+    Ok(sliders.len())
+}
+
+/// Every solution of a results file checked from the files alone ([`check_solution`],
+/// [`check_sliders`]); returns the sliders checked.
+fn check_run(problem: &Path, out: &Path) -> (Value, usize) {
+    let r: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    let t = task(problem);
+    let mut sliders = 0;
+    for a in r["alternatives"].as_array().unwrap() {
+        for s in a["solutions"].as_array().unwrap() {
+            let checked = check_solution(&t, a, s, r["l_min"].as_f64().unwrap())
+                .and_then(|()| check_sliders(s));
+            match checked {
+                Ok(n) => sliders += n,
+                Err(e) => panic!("alternative {} rank {}: {e}", a["id"], s["rank"]),
+            }
+        }
+    }
+    (r, sliders)
+}
+
+/// Issue 16: `examples/slider-crank.toml` (a coupler guided by forward kinematics of a
+/// slider-crank, RP atlas) is sized end to end: its slider-crank alternative has zero
+/// violations and a defect-free motion, every solution recomputes from the files, each
+/// slider on its guide at every position and sample; it is drawn with its block and guide
+/// (SVG, HTML, DXF) and its node not as a ground pivot. Every other shipped example whose atlas
+/// admits sliders is run and checked the same way.
+#[test]
+fn the_slider_crank_example_is_sized_drawn_and_checked_from_the_files() {
+    let problem = example("slider-crank.toml");
+    let out = scratch("slider-crank");
+    synth(&problem, &out, &[]);
+    let (r, sliders) = check_run(&problem, &out);
+    assert!(sliders >= 1);
+    let alt = r["alternatives"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|a| {
+            a["status"] == "sized"
+                && a["solutions"][0]["joints"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .any(|j| j["kind"] == "prismatic")
+        })
+        .expect("the slider-crank is sized");
+    let s = &alt["solutions"][0];
+    for k in ["min_length", "transmission", "space"] {
+        assert_eq!(s["violations"][k].as_f64(), Some(0.0), "{k}");
+    }
+    assert!(s["defects"].as_array().unwrap().is_empty(), "{}", s["defects"]);
+    // The checker is not blind: a slider moved off its guide at one sample is caught.
+    let mut moved = s.clone();
+    let k = moved["nodes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .position(|n| n["name"] == sliders_of(s)[0].node.as_str())
+        .unwrap();
+    let y = &mut moved["trajectories"]["positions"][k][3][1];
+    *y = serde_json::json!(y.as_f64().unwrap() + 1e-4);
+    assert!(check_sliders(&moved).is_err());
+    // The transmission angle at the block's pin is watched and counted, against the guide.
+    assert!(
+        s["transmission_joints"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|w| w["counted"] == true && w.get("guide_normal").is_some())
+    );
+    // Drawn: the block and the guide, no ground pivot at the slider's node.
+    let stem = format!("alt-{}-rank-1", alt["id"]);
+    let svg = std::fs::read_to_string(out.join(format!("{stem}-pos-0.svg"))).unwrap();
+    assert_eq!(svg.matches("class=\"slider-block\"").count(), 1);
+    assert_eq!(svg.matches("class=\"slider-guide\"").count(), 1);
+    assert_eq!(svg.matches("class=\"ground-pivot\"").count(), 1, "O2 only");
+    let html = std::fs::read_to_string(out.join("report.html")).unwrap();
+    assert!(html.contains("class=\"slider-block\"") && html.contains("data-shape"));
+    let dxf = std::fs::read_to_string(out.join(format!("{stem}-pos-0.dxf"))).unwrap();
+    let four_bar_lines = 1 + 3; // crank bar, coupler triangle
+    assert_eq!(dxf.matches("\nLINE\n").count(), four_bar_lines + 1 + 4);
+    // The other shipped examples with sliders, if any.
+    for entry in std::fs::read_dir(example("")).unwrap() {
+        let path = entry.unwrap().path();
+        let text = std::fs::read_to_string(&path).unwrap_or_default();
+        if path.extension().is_some_and(|e| e == "toml")
+            && path != problem
+            && (text.contains("RP\"") || text.contains("\"prismatic\""))
+        {
+            let out = scratch(&format!("example-{}", path.display()).replace('/', "_"));
+            synth(&path, &out, &[]);
+            check_run(&path, &out);
+        }
+    }
+}
+
+/// Issue 16's bar: the V1 task over the RP four-bar and six-bar atlases (the six-bars with
+/// a small budget: the check is of the sliders, not of the optimum). Every solution with a
+/// prismatic joint recomputes from the files with its slider on its guide at every position
+/// and sample; no alternative with a slider reports the fitness of an all-revolute one.
+#[test]
+fn rp_atlases_over_the_v1_task_keep_every_slider_on_its_guide() {
+    let text = std::fs::read_to_string(example("fourbar-v1.toml")).unwrap();
+    let dir = scratch("rp-v1");
+    std::fs::create_dir_all(&dir).unwrap();
+    for (links, sizing) in [
+        (4, ""),
+        (
+            6,
+            "\n[sizing]\ngenerations = 2\nindividuals_per_variable = 2\nmax_combinations = 1\n",
+        ),
+    ] {
+        let problem = dir.join(format!("rp{links}.toml"));
+        let rp = text
+            .replace("RigidOneDofR\"", "RigidOneDofRP\"")
+            .replace("max_links = 4 ", &format!("max_links = {links} "));
+        std::fs::write(&problem, rp + sizing).unwrap();
+        let out = dir.join(format!("out{links}"));
+        synth(&problem, &out, &[]);
+        let (r, sliders) = check_run(&problem, &out);
+        assert!(sliders >= 1, "{links} links: no slider sized");
+        let fitness = |with: bool| -> Vec<f64> {
+            r["alternatives"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .flat_map(|a| a["solutions"].as_array().unwrap())
+                .filter(|s| {
+                    s["joints"]
+                        .as_array()
+                        .unwrap()
+                        .iter()
+                        .any(|j| j["kind"] == "prismatic")
+                        == with
+                })
+                .map(|s| s["fitness"].as_f64().unwrap())
+                .collect()
+        };
+        let revolute = fitness(false);
+        for f in fitness(true) {
+            assert!(
+                revolute.iter().all(|g| (f - g).abs() > 1e-9 * (1.0 + g)),
+                "{links} links: a slider alternative reports fitness {f} of an all-revolute one"
             );
         }
     }
