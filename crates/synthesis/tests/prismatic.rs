@@ -1,10 +1,10 @@
 //! Issue 16: sliders. A slider-crank body-guidance task built by forward kinematics is
 //! recovered exactly at the precision positions by the decomposition and the chain solver
-//! (slider modules for 3, 4 and 5 positions); and no topology with a slider is ever sized as
-//! if the slider were a pin, whatever path reaches the library (the CLI and the Python
-//! package refuse such problems before, `problem::check_sizable`): the pipeline leaves every
-//! RP-atlas occurrence with a slider unsized, with the reason, so none reports the fitness of
-//! the all-revolute four-bar.
+//! (slider modules for 3, 4 and 5 positions) and driven through them defect-free; over the
+//! RP atlases the pipeline sizes exactly the occurrences whose sliders the modules take (a
+//! block on a ground guide) and leaves the others not decomposable with the reason; a
+//! prescribed prismatic joint leaves every occurrence unsized with its reason. (The
+//! recomputation of every sized slider from results.json is in the CLI's synth tests.)
 
 use linksyn_kinematics::{Complex, cis};
 use linksyn_synthesis::alternative::Alternative;
@@ -49,9 +49,11 @@ fn split(problem: &Problem) -> (Vec<Occurrence>, Vec<Occurrence>) {
         .partition(|o| o.typed_edges().iter().any(|e| e.2 == JointType::Prismatic))
 }
 
-/// Every occurrence with a slider is left unsized by the pipeline, with the reason; the
-/// number of them that decompose (with a slider module) is returned.
-fn never_sized(problem: &Problem, with: &[Occurrence]) -> usize {
+/// Every occurrence with a slider: decomposable exactly with a slider module, in which
+/// case the pipeline sizes it (`sized` or `no-real-solution`, never `not-decomposable`) when
+/// `size` is set, else `Alternative::decompose` accepts it; otherwise the pipeline leaves it
+/// not decomposable with the reason. Returns the number that decompose.
+fn sized_when_supported(problem: &Problem, with: &[Occurrence], size: bool) -> usize {
     let mut decomposable = 0;
     for occurrence in with {
         let outcome = decompose(problem, occurrence);
@@ -63,26 +65,33 @@ fn never_sized(problem: &Problem, with: &[Occurrence]) -> usize {
                         .iter()
                         .any(|s| s.choice.module.implementation().slides())
                 );
+                if size {
+                    let alternative = process(problem, occurrence, 1);
+                    assert_ne!(alternative.status, Status::NotDecomposable);
+                } else {
+                    assert!(Alternative::decompose(problem, occurrence).is_ok());
+                }
             }
-            None => assert!(outcome.reason.unwrap().contains("prismatic")),
+            None => {
+                assert!(outcome.reason.unwrap().contains("prismatic"));
+                let alternative = process(problem, occurrence, 1);
+                assert_eq!(alternative.status, Status::NotDecomposable);
+                assert!(alternative.solutions.is_empty());
+                assert!(alternative.reason.unwrap().contains("prismatic"));
+            }
         }
-        // The whole pipeline leaves it unsized, with the reason.
-        let alternative = process(problem, occurrence, 1);
-        assert_eq!(alternative.status, Status::NotDecomposable);
-        assert!(alternative.solutions.is_empty());
-        assert!(alternative.reason.unwrap().contains("prismatic"));
     }
     decomposable
 }
 
 #[test]
-fn rp_fourbar_occurrences_with_a_slider_are_never_sized() {
+fn rp_fourbar_occurrences_are_sized_exactly_when_their_slider_is_supported() {
     let problem = rp_v1(4);
     let (with, without) = split(&problem);
     assert!(!with.is_empty() && !without.is_empty());
-    // The crank's block on a ground guide (the slider-crank) decomposes; sliders elsewhere
-    // (a guide on the coupler or the crank) have no module yet.
-    let decomposable = never_sized(&problem, &with);
+    // The coupler's block on a ground guide (the slider-crank) decomposes and is sized;
+    // sliders elsewhere (a guide on the coupler or the crank) have no module.
+    let decomposable = sized_when_supported(&problem, &with, true);
     assert!(
         decomposable >= 1 && decomposable < with.len(),
         "{decomposable}"
@@ -94,11 +103,33 @@ fn rp_fourbar_occurrences_with_a_slider_are_never_sized() {
 }
 
 #[test]
-fn rp_sixbar_occurrences_with_a_slider_are_never_sized() {
+fn rp_sixbar_occurrences_decompose_exactly_when_their_sliders_are_supported() {
     let problem = rp_v1(6);
     let (with, _) = split(&problem);
     assert!(with.len() > 10, "{}", with.len());
-    never_sized(&problem, &with);
+    let decomposable = sized_when_supported(&problem, &with, false);
+    assert!(decomposable >= 1 && decomposable < with.len());
+}
+
+/// A prescribed prismatic joint (a linear actuator) is not sized yet: every occurrence is
+/// left unsized with that reason, whatever path reaches the library.
+#[test]
+fn a_prescribed_slider_leaves_every_occurrence_unsized_with_the_reason() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/fourbar-v1.toml"
+    ))
+    .unwrap()
+    .replace("kind = \"revolute\"", "kind = \"prismatic\"")
+    .replace("RigidOneDofR\"", "RigidOneDofRP\"");
+    let problem = parse(&text, "prescribed-slider.toml").unwrap().0;
+    let all = occurrences(&problem);
+    assert!(!all.is_empty());
+    for occurrence in &all {
+        let alternative = process(&problem, occurrence, 1);
+        assert_eq!(alternative.status, Status::NotDecomposable);
+        assert!(alternative.reason.unwrap().contains("prescribed prismatic"));
+    }
 }
 
 /// A built pose: the coupler point P, the coupler's angle (degrees), the joints [O2, A, B].
