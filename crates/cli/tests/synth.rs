@@ -1401,7 +1401,10 @@ fn check_sliders(s: &Value) -> Result<usize, String> {
     };
     for x in &sliders {
         if ground["id"].as_u64() != Some(u64::from(x.guide)) {
-            return Err(format!("slider {} has a guide that is not the ground", x.node));
+            return Err(format!(
+                "slider {} has a guide that is not the ground",
+                x.node
+            ));
         }
         let p = track(index(&x.node));
         let scale = 1.0 + p.iter().map(|q| norm(sub(*q, p[0]))).fold(0.0, f64::max);
@@ -1487,7 +1490,11 @@ fn the_slider_crank_example_is_sized_drawn_and_checked_from_the_files() {
     for k in ["min_length", "transmission", "space"] {
         assert_eq!(s["violations"][k].as_f64(), Some(0.0), "{k}");
     }
-    assert!(s["defects"].as_array().unwrap().is_empty(), "{}", s["defects"]);
+    assert!(
+        s["defects"].as_array().unwrap().is_empty(),
+        "{}",
+        s["defects"]
+    );
     // The checker is not blind: a slider moved off its guide at one sample is caught.
     let mut moved = s.clone();
     let k = moved["nodes"]

@@ -193,7 +193,8 @@ impl<'a> Geo<'a> {
             if let Some(&k) = index.get(j.node.as_str()) {
                 joint[k] = true;
                 // A slider on the ground is drawn as its block and guide, not as a pivot.
-                if ground.is_some_and(|g| j.bodies.contains(&g)) && !sliders.iter().any(|s| s.k == k)
+                if ground.is_some_and(|g| j.bodies.contains(&g))
+                    && !sliders.iter().any(|s| s.k == k)
                 {
                     pivot[k] = true;
                 }

@@ -4,9 +4,12 @@
 //! `results::read` with a message, or gives a file whose every solution can be turned into a
 //! motion input and driven without a panic.
 //!
-//! The seed file is a four-bar results.json as `linksyn synth` wrote it
+//! The seed files are a four-bar results.json as `linksyn synth` wrote it
 //! (`fixtures/fourbar-results.json`, a fixed copy: also a check that older files stay
-//! readable).
+//! readable) and the slider-crank alternative of `examples/slider-crank.toml`
+//! (`fixtures/slider-crank-results.json`, its trajectories thinned to every fourth sample):
+//! a prismatic joint with its block, guide, direction and block length, and a watched angle
+//! against the guide's normal (issue 16).
 
 use linksyn_synthesis::motion::analyse_input;
 use linksyn_synthesis::readback::motion_input;
@@ -15,6 +18,7 @@ use proptest::prelude::*;
 use serde_json::Value;
 
 const SEED: &str = include_str!("fixtures/fourbar-results.json");
+const SLIDER_SEED: &str = include_str!("fixtures/slider-crank-results.json");
 
 fn seed() -> Value {
     serde_json::from_str(SEED).unwrap()
@@ -220,12 +224,100 @@ fn the_cases_of_the_issue_are_refused_with_a_reason() {
     }
 }
 
+/// The slider-crank read back from its file alone drives as the file says: defect-free,
+/// the same smallest transmission angle (at the block's pin, against the guide's normal),
+/// its slider node on the guide at every sample.
+#[test]
+fn the_slider_seed_is_read_and_driven_as_its_file_says() {
+    let r = read(SLIDER_SEED).unwrap();
+    let alt = &r.alternatives[0];
+    let sol = &alt.solutions[0];
+    let input = motion_input(alt, sol, None, 15f64.to_radians()).unwrap();
+    assert_eq!(input.linkage.sliders.len(), 1);
+    let findings = analyse_input(&input).unwrap();
+    assert!(findings.defects.is_empty(), "{:?}", findings.defects);
+    let (file, again) = (
+        sol.min_transmission_deg.unwrap(),
+        findings.min_transmission_deg.unwrap(),
+    );
+    assert!((file - again).abs() < 1e-9, "{file} {again}");
+    let slider = &input.linkage.sliders[0];
+    let track = &findings.trajectories.positions[slider.node];
+    let u = slider.direction;
+    for p in track {
+        let d = [p[0] - track[0][0], p[1] - track[0][1]];
+        assert!((u.re * d[1] - u.im * d[0]).abs() < 1e-9);
+    }
+}
+
+#[test]
+fn damaged_sliders_are_refused_with_a_reason() {
+    type Edit = Box<dyn Fn(&mut Value)>;
+    fn joint(v: &mut Value) -> &mut Value {
+        v["alternatives"][0]["solutions"][0]["joints"]
+            .as_array_mut()
+            .unwrap()
+            .iter_mut()
+            .find(|j| j["kind"] == "prismatic")
+            .unwrap()
+    }
+    let edit = |f: fn(&mut Value)| -> Edit { Box::new(move |v: &mut Value| f(joint(v))) };
+    let cases: Vec<(&str, Edit)> = vec![
+        (
+            "lacks its block, guide or direction",
+            edit(|j| {
+                j.as_object_mut().unwrap().remove("direction");
+            }),
+        ),
+        (
+            "are not its bodies",
+            edit(|j| j["block"] = serde_json::json!(2)),
+        ),
+        (
+            "is not a unit vector",
+            edit(|j| j["direction"] = serde_json::json!([1.0, 1.0])),
+        ),
+        (
+            "off its guide line at position 2",
+            Box::new(|v: &mut Value| {
+                let s = &mut v["alternatives"][0]["solutions"][0];
+                let k = s["nodes"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .position(|n| n["name"] == "P4")
+                    .unwrap();
+                let y = s["nodes"][k]["positions"][2][1].as_f64().unwrap();
+                s["nodes"][k]["positions"][2][1] = serde_json::json!(y + 1e-3);
+            }),
+        ),
+    ];
+    for (why, edit) in cases {
+        let mut v: Value = serde_json::from_str(SLIDER_SEED).unwrap();
+        edit(&mut v);
+        let e = read(&serde_json::to_string(&v).unwrap()).expect_err(why);
+        assert!(e.to_string().contains(why), "{why}: {e}");
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(400))]
 
     #[test]
     fn damaged_results_never_panic(choices in prop::collection::vec((any::<prop::sample::Index>(), damage()), 1..4)) {
         let mut v = seed();
+        for (at, d) in &choices {
+            let mut all = Vec::new();
+            paths(&v, &mut Vec::new(), &mut all);
+            let path = at.get(&all).clone();
+            apply(&mut v, &path, d);
+        }
+        drive_all(&serde_json::to_string(&v).unwrap());
+    }
+
+    #[test]
+    fn damaged_slider_results_never_panic(choices in prop::collection::vec((any::<prop::sample::Index>(), damage()), 1..4)) {
+        let mut v: Value = serde_json::from_str(SLIDER_SEED).unwrap();
         for (at, d) in &choices {
             let mut all = Vec::new();
             paths(&v, &mut Vec::new(), &mut all);
