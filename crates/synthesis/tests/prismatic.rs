@@ -334,3 +334,28 @@ fn a_slider_crank_guidance_task_is_recovered_exactly() {
     recovers(&[20.0, 55.0, 90.0, 130.0], Module::SliderPoint);
     recovers(&[20.0, 55.0, 90.0, 130.0, 170.0], Module::SliderPoint);
 }
+
+/// `[sizing.bounds]` takes a slider's guide variable by its name, `gamma<block>` (radians),
+/// when the atlas admits sliders; without sliders the name is a typo, refused.
+#[test]
+fn the_guide_direction_takes_bounds_by_name() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/slider-crank.toml"
+    ))
+    .unwrap()
+        + "\n[sizing.bounds]\n\"gamma4\" = [-0.1, 0.2]\n";
+    let problem = parse(&text, "slider-crank-bounds.toml").unwrap().0;
+    let all = occurrences(&problem);
+    let bounded: Vec<_> = all
+        .iter()
+        .filter_map(|o| Alternative::decompose(&problem, o).ok())
+        .flat_map(|a| a.variables.clone())
+        .filter(|v| v.name == "gamma4")
+        .collect();
+    assert_eq!(bounded.len(), 1);
+    assert_eq!((bounded[0].lower, bounded[0].upper), (-0.1, 0.2));
+    let revolute = text.replace("RigidOneDofRP\"", "RigidOneDofR\"");
+    let e = parse(&revolute, "slider-crank-r.toml").unwrap_err();
+    assert!(e.to_string().contains("gamma4"), "{e}");
+}

@@ -6,6 +6,8 @@
 //! Each is a located error: a problem that passes here can still have no solution, but never
 //! one that the pipeline would accept and then answer with nonsense marked complete.
 
+use linksyn_topology::JointType;
+
 use super::error::{ErrorKind, ProblemError, WithHelp};
 use super::model::{BodyRole, Problem};
 use super::reader::Ctx;
@@ -143,7 +145,8 @@ fn reachable_distance(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
 }
 
 /// A design variable is named `P<link>.x`, `P<link>.y` (a chosen pivot) or
-/// `theta<link>@<position>` (a chosen rotation), with `<link>` a body of the problem other
+/// `theta<link>@<position>` (a chosen rotation) or `gamma<link>` (a slider's guide direction,
+/// in radians, `<link>` its block), with `<link>` a body of the problem other
 /// than the ground or a link the synthesis adds (numbered from the largest id + 1), and
 /// `<position>` in 1..precision_positions. A name outside that set can never match, so it is
 /// a typo, not a bound to ignore.
@@ -166,6 +169,10 @@ fn bound_names(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
             };
             return matches!(axis, "x" | "y") && parse_id(id).is_some_and(is_link);
         }
+        if let Some(id) = name.strip_prefix("gamma") {
+            return p.atlas.joint_types.contains(&JointType::Prismatic)
+                && parse_id(id).is_some_and(is_link);
+        }
         if let Some(rest) = name.strip_prefix("theta") {
             let Some((id, j)) = rest.split_once('@') else {
                 return false;
@@ -183,8 +190,8 @@ fn bound_names(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
                     ErrorKind::InvalidValue,
                     format!(
                         "no design variable can be named {name:?}: variables are P<link>.x, \
-                         P<link>.y and theta<link>@<position>, with <link> a non-ground body or a \
-                         synthesised link ({first_new} to {}) and <position> from 1 to {}",
+                         P<link>.y, theta<link>@<position> and (with sliders) gamma<link>, with <link> a \
+                         non-ground body or a synthesised link ({first_new} to {}) and <position> from 1 to {}",
                         last_new.saturating_sub(1).max(first_new),
                         p.precision_positions - 1
                     ),
