@@ -595,6 +595,18 @@ fn every_flap_tab_solution_recomputes_from_the_files() {
     assert!(firsts.windows(2).all(|w| w[0] || !w[1]));
 }
 
+/// Every violation of a solution zero, and its motion defect-free.
+fn assert_met(s: &Value) {
+    for k in ["min_length", "transmission", "space"] {
+        assert_eq!(s["violations"][k].as_f64(), Some(0.0), "{k}");
+    }
+    assert!(
+        s["defects"].as_array().unwrap().is_empty(),
+        "{:?}",
+        s["defects"]
+    );
+}
+
 /// The V1 four-bar task with an allowed space around the linkage: all three violations 0.
 #[test]
 fn four_bar_task_is_solved_with_zero_violation() {
@@ -605,14 +617,7 @@ fn four_bar_task_is_solved_with_zero_violation() {
     let a = &r["alternatives"][0];
     assert_eq!(a["status"], "sized");
     let s = &a["solutions"][0];
-    for k in ["min_length", "transmission", "space"] {
-        assert_eq!(s["violations"][k].as_f64(), Some(0.0), "{k}");
-    }
-    assert!(
-        s["defects"].as_array().unwrap().is_empty(),
-        "{:?}",
-        s["defects"]
-    );
+    assert_met(s);
     check_solution(
         &task(&example("fourbar-v1.toml")),
         a,
@@ -1487,14 +1492,7 @@ fn the_slider_crank_example_is_sized_drawn_and_checked_from_the_files() {
         })
         .expect("the slider-crank is sized");
     let s = &alt["solutions"][0];
-    for k in ["min_length", "transmission", "space"] {
-        assert_eq!(s["violations"][k].as_f64(), Some(0.0), "{k}");
-    }
-    assert!(
-        s["defects"].as_array().unwrap().is_empty(),
-        "{}",
-        s["defects"]
-    );
+    assert_met(s);
     // The checker is not blind: a slider moved off its guide at one sample is caught.
     let mut moved = s.clone();
     let k = moved["nodes"]

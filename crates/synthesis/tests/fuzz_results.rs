@@ -300,31 +300,29 @@ fn damaged_sliders_are_refused_with_a_reason() {
     }
 }
 
+/// Applies the damages in turn (each at a path of the file as it then is) and drives what
+/// is read.
+fn damage_and_drive(mut v: Value, choices: &[(prop::sample::Index, Damage)]) {
+    for (at, d) in choices {
+        let mut all = Vec::new();
+        paths(&v, &mut Vec::new(), &mut all);
+        let path = at.get(&all).clone();
+        apply(&mut v, &path, d);
+    }
+    drive_all(&serde_json::to_string(&v).unwrap());
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(400))]
 
     #[test]
     fn damaged_results_never_panic(choices in prop::collection::vec((any::<prop::sample::Index>(), damage()), 1..4)) {
-        let mut v = seed();
-        for (at, d) in &choices {
-            let mut all = Vec::new();
-            paths(&v, &mut Vec::new(), &mut all);
-            let path = at.get(&all).clone();
-            apply(&mut v, &path, d);
-        }
-        drive_all(&serde_json::to_string(&v).unwrap());
+        damage_and_drive(seed(), &choices);
     }
 
     #[test]
     fn damaged_slider_results_never_panic(choices in prop::collection::vec((any::<prop::sample::Index>(), damage()), 1..4)) {
-        let mut v: Value = serde_json::from_str(SLIDER_SEED).unwrap();
-        for (at, d) in &choices {
-            let mut all = Vec::new();
-            paths(&v, &mut Vec::new(), &mut all);
-            let path = at.get(&all).clone();
-            apply(&mut v, &path, d);
-        }
-        drive_all(&serde_json::to_string(&v).unwrap());
+        damage_and_drive(serde_json::from_str(SLIDER_SEED).unwrap(), &choices);
     }
 
     #[test]
