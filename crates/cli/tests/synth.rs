@@ -1520,6 +1520,35 @@ fn the_slider_crank_example_is_sized_drawn_and_checked_from_the_files() {
     assert_eq!(svg.matches("class=\"ground-pivot\"").count(), 1, "O2 only");
     let html = std::fs::read_to_string(out.join("report.html")).unwrap();
     assert!(html.contains("class=\"slider-block\"") && html.contains("data-shape"));
+    assert!(html.contains("<table class=\"guides\">"));
+    // The build sheet lists the guide (at least the stroke over the positions plus the
+    // block) and no pivot at the slider's node.
+    let slider = &sliders_of(s)[0];
+    let csv_file = out.join("build.csv");
+    let o = Command::new(env!("CARGO_BIN_EXE_linksyn"))
+        .args(["export", out.join("results.json").to_str().unwrap()])
+        .args(["--alternative", &alt["id"].to_string(), "--csv"])
+        .arg(&csv_file)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(&csv_file).unwrap();
+    let guide: Vec<&str> = csv
+        .lines()
+        .find(|l| l.starts_with("guide,"))
+        .expect("a guide row")
+        .split(',')
+        .collect();
+    assert_eq!(guide[3], slider.node);
+    let p = &s["nodes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|n| n["name"] == slider.node.as_str())
+        .unwrap()["positions"];
+    let stroke = norm(sub(pt(&p[0]), pt(&p[2])));
+    assert!(guide[6].parse::<f64>().unwrap() >= stroke + slider.block_length - 1e-12);
+    assert!(!csv.contains(&format!("pivot,0,ground,{}", slider.node)));
     let dxf = std::fs::read_to_string(out.join(format!("{stem}-pos-0.dxf"))).unwrap();
     let four_bar_lines = 1 + 3; // crank bar, coupler triangle
     assert_eq!(dxf.matches("\nLINE\n").count(), four_bar_lines + 1 + 4);

@@ -1,10 +1,11 @@
-//! The build data of a solution in the report (`table.link-lengths`, `table.pivots`): every
-//! distance between two nodes of one link, the ground pivots and the input angles, in the
-//! problem's units and degrees: what a designer builds from (`synthesis::build_data`).
+//! The build data of a solution in the report (`table.link-lengths`, `table.pivots`,
+//! `table.guides` with sliders): every distance between two nodes of one link, the ground
+//! pivots, the sliders' guides and the input angles, in the problem's units and degrees: what
+//! a designer builds from (`synthesis::build_data`).
 
 use std::fmt::Write;
 
-use linksyn_synthesis::build_data::{ground_pivots, link_lengths};
+use linksyn_synthesis::build_data::{ground_pivots, guides, link_lengths};
 use linksyn_synthesis::results::Solution;
 
 use crate::svg::{escape, fmt};
@@ -45,6 +46,30 @@ pub fn build_tables(h: &mut String, s: &Solution, units: &str) {
         );
     }
     h.push_str("</table>\n");
+    let guides = guides(s);
+    if !guides.is_empty() {
+        let _ = writeln!(
+            h,
+            "<table class=\"guides\"><caption>Slider guides ({u}; the line through the node at position 0 along the direction)</caption>\
+             <tr><th class=\"text\">slider</th><th>x</th><th>y</th><th>direction</th><th>travel</th><th>block</th><th>guide length</th></tr>"
+        );
+        for g in guides {
+            let _ = writeln!(
+                h,
+                "<tr><td class=\"text\">{}</td><td>{}</td><td>{}</td><td>({}, {})</td><td>{} to {}</td><td>{}</td><td>{}</td></tr>",
+                escape(&g.node),
+                fmt(g.point[0]),
+                fmt(g.point[1]),
+                fmt(g.direction[0]),
+                fmt(g.direction[1]),
+                fmt(g.travel[0]),
+                fmt(g.travel[1]),
+                fmt(g.block_length),
+                fmt(g.length())
+            );
+        }
+        h.push_str("</table>\n");
+    }
     let _ = writeln!(
         h,
         "<table class=\"input-angles\"><caption>Input {} (degrees from position 0)</caption><tr>{}</tr><tr>{}</tr></table>",

@@ -2,7 +2,7 @@
 //! input angles) and the ranking of a run. Written with the `csv` crate, so that names with
 //! commas or quotes stay one field.
 
-use linksyn_synthesis::build_data::{classical_name, ground_pivots, link_lengths};
+use linksyn_synthesis::build_data::{classical_name, ground_pivots, guides, link_lengths};
 use linksyn_synthesis::results::{Results, Solution};
 
 fn write_rows(header: &[&str], rows: Vec<Vec<String>>) -> String {
@@ -19,8 +19,10 @@ fn num(x: f64) -> String {
 }
 
 /// The build sheet of a solution: rows `length` (a pair of nodes of one link and their
-/// distance), `pivot` (a ground pivot and its coordinates) and `input_deg` (the input angle at
-/// each precision position, degrees from position 0), in problem units.
+/// distance), `pivot` (a ground pivot and its coordinates), `guide` (a slider: its guide body,
+/// the node, the guide's length in `value`, its point at position 0 in `x`, `y`; the
+/// direction and travel are in `results.json`) and `input_deg` (the input angle at each
+/// precision position, degrees from position 0), in problem units.
 pub fn solution_csv(solution: &Solution) -> String {
     let mut rows = Vec::new();
     for l in link_lengths(solution) {
@@ -48,6 +50,19 @@ pub fn solution_csv(solution: &Solution) -> String {
             String::new(),
             num(p[0]),
             num(p[1]),
+        ]);
+    }
+    for g in guides(solution) {
+        rows.push(vec![
+            "guide".into(),
+            g.guide.to_string(),
+            String::new(),
+            g.node.clone(),
+            String::new(),
+            String::new(),
+            num(g.length()),
+            num(g.point[0]),
+            num(g.point[1]),
         ]);
     }
     for (j, a) in solution.input.angles_deg.iter().enumerate() {

@@ -2,10 +2,11 @@
 //! node, as long as `block_length` along the guide and half as high, turned with the guide;
 //! the guide, a line along the guide's direction through the node, over the node's travel
 //! (every precision position and every sampled trajectory point) plus half a block at each
-//! end. Everything from `results.json` alone (the joint's `direction` and `block_length`).
-//! Only ground guides are sized, so the block keeps the direction it has at position 0.
+//! end ([`linksyn_synthesis::build_data::guides`], from `results.json` alone). Only ground
+//! guides are sized, so the block keeps the direction it has at position 0.
 
-use linksyn_synthesis::results::{JointKind, Solution};
+use linksyn_synthesis::build_data::{Guide, guides};
+use linksyn_synthesis::results::Solution;
 
 /// One slider's drawing data.
 #[derive(Clone, Debug, PartialEq)]
@@ -34,36 +35,17 @@ impl SliderShape {
     }
 }
 
-/// The sliders of a solution (prismatic joints with their direction and block length).
+/// The sliders of a solution.
 pub(crate) fn sliders(solution: &Solution) -> Vec<SliderShape> {
-    solution
-        .joints
-        .iter()
-        .filter(|j| j.kind == JointKind::Prismatic)
-        .filter_map(|j| {
-            let k = solution.nodes.iter().position(|n| n.name == j.node)?;
-            let (u, length) = (j.direction?, j.block_length?);
-            let p0 = *solution.nodes[k].positions.first()?;
-            let sampled = solution
-                .trajectories
-                .as_ref()
-                .and_then(|t| t.positions.get(k))
-                .map_or(&[][..], Vec::as_slice);
-            let along = solution.nodes[k]
-                .positions
-                .iter()
-                .chain(sampled)
-                .map(|p| (p[0] - p0[0]) * u[0] + (p[1] - p0[1]) * u[1]);
-            let (lo, hi) = along.fold((0.0f64, 0.0f64), |(lo, hi), s| (lo.min(s), hi.max(s)));
-            let end = |s: f64| [p0[0] + s * u[0], p0[1] + s * u[1]];
-            Some(SliderShape {
-                k,
-                block: j.block?,
-                guide: j.guide?,
-                u,
-                length,
-                ends: [end(lo - length / 2.0), end(hi + length / 2.0)],
-            })
+    guides(solution)
+        .into_iter()
+        .map(|g: Guide| SliderShape {
+            k: g.index,
+            block: g.block,
+            guide: g.guide,
+            u: g.direction,
+            length: g.block_length,
+            ends: g.ends(),
         })
         .collect()
 }
