@@ -361,3 +361,36 @@ fn the_guide_direction_is_the_longest_travel() {
     assert!((u - c(-2.0, -1.0)).norm() < 1e-15);
     assert_eq!(guide_direction(&[c(1.0, 1.0), c(1.0, 1.0)]), None);
 }
+
+/// The same angle whichever side of the loop the block lies on: with the bodies numbered so
+/// that the loop meets the block before the coupler, the watched angle at B is still taken
+/// against the guide's normal and is the same at every sample.
+#[test]
+fn the_angle_at_the_block_does_not_depend_on_the_body_order() {
+    use linksyn_kinematics::position::{loops, transmission_joints};
+    let (linkage, reference) = slider_crank_linkage(false);
+    // Ground 0, block 1, coupler 2, crank 3.
+    let mut swapped = linkage.clone();
+    swapped.bodies = vec![
+        linkage.bodies[0].clone(),
+        linkage.bodies[3].clone(),
+        linkage.bodies[2].clone(),
+        linkage.bodies[1].clone(),
+    ];
+    swapped.input.body_b = 3;
+    swapped.sliders[0].block = 1;
+    let angle_at_b = |l: &Linkage| {
+        let w = transmission_joints(l, &loops(l));
+        let t = *w.iter().find(|t| t.node == 2).unwrap();
+        assert!(t.across.is_some() && !t.on_input, "{w:?}");
+        t
+    };
+    let (t, u) = (angle_at_b(&linkage), angle_at_b(&swapped));
+    let solver = PositionSolver::new(&linkage, &reference, SolverOptions::default()).unwrap();
+    let mut cfg = solver.reference_configuration();
+    for step in 1..=36 {
+        cfg = solver.drive(&cfg, deg(10.0 * f64::from(step))).unwrap();
+        let p = solver.node_positions(&cfg);
+        assert!((t.folded_angle(&p) - u.folded_angle(&p)).abs() < 1e-12);
+    }
+}
