@@ -28,6 +28,7 @@ use linksyn_kinematics::position::{
 };
 
 use super::fitness::outside_at_positions;
+use crate::alternative::linkage::with_guides;
 use crate::chain_solver::SizedMechanism;
 
 /// A defective candidate costs at least this many λ_max (see the module documentation).
@@ -121,6 +122,12 @@ impl MotionCheck {
                 expected: (0..positions.len()).map(|k| (k, positions[k][j])).collect(),
             })
             .collect();
+        // A slider's guide lies along its node's positions, per mechanism.
+        let linkage = if linkage.sliders.is_empty() {
+            linkage
+        } else {
+            std::borrow::Cow::Owned(with_guides(linkage.into_owned(), positions))
+        };
         let Ok(report) = sweep(&linkage, &reference, &targets, &self.options) else {
             return refused;
         };
