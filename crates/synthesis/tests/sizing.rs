@@ -219,11 +219,13 @@ fn optimiser_comparison() {
     let _ = Optimizer::Genetic;
 }
 
-/// The search variants compared on every decomposable flap-tab alternative × 5 seeds at the
-/// same evaluation budget: alternatives with a defect-free solution, the best defect-free
-/// fitness and λ_A q_A + λ_L q_L, the median time per alternative. A measurement, not a
-/// check (`cargo test --release -p linksyn-synthesis --test sizing -- --ignored --nocapture
-/// search_variants`); the numbers are in BENCHMARKS.md.
+/// The search variants compared on every decomposable flap-tab alternative (the numeric
+/// module's included) × 5 seeds at the same evaluation budget, interleaved (alternative by
+/// alternative, seed by seed, variant by variant) so that the machine's load weighs on the
+/// variants alike and their times compare: alternatives with a defect-free solution, the best
+/// defect-free fitness and λ_A q_A + λ_L q_L, and the time of a run over all of them. A
+/// measurement, not a check (`cargo test --release -p linksyn-synthesis --test sizing --
+/// --ignored --nocapture search_variants`); the numbers are in BENCHMARKS.md.
 #[test]
 #[ignore]
 fn search_variants() {
@@ -234,33 +236,52 @@ fn search_variants() {
         ("DE, 3 restarts", Optimizer::DifferentialEvolution, 3),
         ("paper's GA", Optimizer::Genetic, 1),
     ];
-    let alts: Vec<Occurrence> = decomposable(&base);
+    let alts: Vec<Occurrence> = occurrences(
+        &base,
+        &linksyn_synthesis::number_synthesis::SearchSettings::from_problem(&base),
+    )
+    .unwrap()
+    .into_iter()
+    .filter(|o| Alternative::decompose(&base, o).is_ok())
+    .collect();
     let c_h = base.characteristic_length();
     let (la, ll) = (
         base.sizing.lambda_max / c_h,
         base.sizing.lambda_max / (2.0 * c_h),
     );
-    for (name, optimizer, restarts) in variants {
-        let mut p = base.clone();
-        p.sizing.optimizer = optimizer;
-        p.sizing.restarts = restarts;
-        for seed in 1..=5 {
-            let mut times = Vec::new();
-            let (mut free, mut best_f, mut best_p) = (0, f64::INFINITY, f64::INFINITY);
-            for o in &alts {
+    let problems: Vec<Problem> = variants
+        .iter()
+        .map(|&(_, optimizer, restarts)| {
+            let mut p = base.clone();
+            p.sizing.optimizer = optimizer;
+            p.sizing.restarts = restarts;
+            p
+        })
+        .collect();
+    // [variant][seed]: defect-free count, best fitness, best penalty, seconds.
+    let mut stats = vec![[(0usize, f64::INFINITY, f64::INFINITY, 0f64); 5]; variants.len()];
+    for o in &alts {
+        for seed in 1..=5u64 {
+            for (v, p) in problems.iter().enumerate() {
                 let t = std::time::Instant::now();
-                let a = process(&p, o, seed);
-                times.push(t.elapsed().as_secs_f64());
+                let a = process(p, o, seed);
+                let st = &mut stats[v][(seed - 1) as usize];
+                st.3 += t.elapsed().as_secs_f64();
                 if let Some(s) = a.solutions.iter().find(|s| s.defects.is_empty()) {
-                    free += 1;
-                    best_f = best_f.min(s.fitness);
-                    best_p = best_p.min(la * s.violations.space + ll * s.violations.min_length);
+                    st.0 += 1;
+                    st.1 = st.1.min(s.fitness);
+                    st.2 =
+                        st.2.min(la * s.violations.space + ll * s.violations.min_length);
                 }
             }
+        }
+    }
+    for (v, (name, _, _)) in variants.iter().enumerate() {
+        for (seed, (free, best_f, best_p, secs)) in stats[v].iter().enumerate() {
             println!(
-                "{name:>15} seed {seed}: {free} of {} defect-free, best fitness {best_f:.2}, best penalty {best_p:.2}, median {:.2} s per alternative",
+                "{name:>15} seed {}: {free} of {} defect-free, best fitness {best_f:.2}, best penalty {best_p:.2}, {secs:.1} s",
+                seed + 1,
                 alts.len(),
-                median(times)
             );
         }
     }
