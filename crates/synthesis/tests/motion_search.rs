@@ -34,9 +34,17 @@ fn four_bar_b(
     (h2 >= 0.0).then(|| (pa, pa + (o4 - pa) / e * c(x, side * h2.sqrt())))
 }
 
-/// The `reference`, `displacements` and `rotations_deg` lines of a guided body whose node
-/// is at `poses[j].0` with the body turned by `poses[j].1` (radians) at position `j`.
-fn guided_fields(poses: &[(Complex, f64)]) -> String {
+/// A guidance task for one body `body` (its node `node` at `poses[j].0`, the body turned by
+/// `poses[j].1` radians at position `j`), driven by a crank on the ground pivot O2 at the
+/// origin, in the square allowed space `[lo, hi]²`, over the 1-DOF revolute atlas of up to
+/// `max_links` links.
+fn crank_driven_task(
+    body: &str,
+    node: &str,
+    poses: &[(Complex, f64)],
+    (lo, hi): (f64, f64),
+    max_links: usize,
+) -> linksyn_synthesis::problem::Problem {
     let (p0, r0) = poses[0];
     let displacements: Vec<String> = poses
         .iter()
@@ -46,13 +54,50 @@ fn guided_fields(poses: &[(Complex, f64)]) -> String {
         .iter()
         .map(|(_, r)| format!("{}", (r - r0).to_degrees()))
         .collect();
-    format!(
-        "reference = [{}, {}]\ndisplacements = [{}]\nrotations_deg = [{}]",
+    let toml = format!(
+        r#"
+[problem]
+name = "{body}"
+precision_positions = 3
+[[bodies]]
+id = 0
+name = "ground"
+role = "ground"
+[[bodies]]
+id = 1
+name = "{body}"
+role = "guided"
+node = "{node}"
+reference = [{}, {}]
+displacements = [{}]
+rotations_deg = [{}]
+d_min = 2
+d_max = 2
+[[bodies]]
+id = 2
+name = "crank"
+role = "actuator"
+[[joints]]
+id = 3
+name = "O2"
+kind = "revolute"
+bodies = [0, 2]
+location = [0.0, 0.0]
+input = true
+[allowed_space]
+polygon = [[{lo}, {lo}], [{hi}, {lo}], [{hi}, {hi}], [{lo}, {hi}]]
+[atlas]
+name = "RigidOneDofR"
+max_links = {max_links}
+"#,
         p0.re,
         p0.im,
         displacements.join(", "),
         rotations.join(", ")
-    )
+    );
+    linksyn_synthesis::parse(&toml, &format!("{body}.toml"))
+        .unwrap()
+        .0
 }
 
 #[test]
@@ -76,43 +121,7 @@ fn a_crank_rocker_task_is_sized_again_defect_free_with_good_transmission() {
             .to_degrees();
         assert!(mu > 50.0 && mu < 90.0, "{mu}");
     }
-    let toml = format!(
-        r#"
-[problem]
-name = "crank-rocker"
-precision_positions = 3
-[[bodies]]
-id = 0
-name = "ground"
-role = "ground"
-[[bodies]]
-id = 1
-name = "coupler"
-role = "guided"
-node = "P"
-{}
-d_min = 2
-d_max = 2
-[[bodies]]
-id = 2
-name = "crank"
-role = "actuator"
-[[joints]]
-id = 3
-name = "O2"
-kind = "revolute"
-bodies = [0, 2]
-location = [0.0, 0.0]
-input = true
-[allowed_space]
-polygon = [[-1.5, -1.5], [5.5, -1.5], [5.5, 5.5], [-1.5, 5.5]]
-[atlas]
-name = "RigidOneDofR"
-max_links = 4
-"#,
-        guided_fields(&poses)
-    );
-    let (problem, _) = linksyn_synthesis::parse(&toml, "crank-rocker.toml").unwrap();
+    let problem = crank_driven_task("coupler", "P", &poses, (-1.5, 5.5), 4);
     let occ = occurrences(&problem, &SearchSettings::from_problem(&problem)).unwrap();
     assert_eq!(occ.len(), 1);
     let alt = process(&problem, &occ[0], 1);
@@ -179,43 +188,7 @@ fn a_stephenson_six_bar_task_is_sized_again_defect_free_with_good_transmission()
             (pc + c(0.5, 0.3) * (pd - pc), (pd - pc).arg())
         })
         .collect();
-    let toml = format!(
-        r#"
-[problem]
-name = "stephenson"
-precision_positions = 3
-[[bodies]]
-id = 0
-name = "ground"
-role = "ground"
-[[bodies]]
-id = 1
-name = "follower"
-role = "guided"
-node = "Q"
-{}
-d_min = 2
-d_max = 2
-[[bodies]]
-id = 2
-name = "crank"
-role = "actuator"
-[[joints]]
-id = 3
-name = "O2"
-kind = "revolute"
-bodies = [0, 2]
-location = [0.0, 0.0]
-input = true
-[allowed_space]
-polygon = [[-2.5, -2.5], [6.5, -2.5], [6.5, 6.5], [-2.5, 6.5]]
-[atlas]
-name = "RigidOneDofR"
-max_links = 6
-"#,
-        guided_fields(&follower)
-    );
-    let (problem, _) = linksyn_synthesis::parse(&toml, "stephenson.toml").unwrap();
+    let problem = crank_driven_task("follower", "Q", &follower, (-2.5, 6.5), 6);
     // The occurrence of the built topology: the ground–crank joint O2 and three new links,
     // the ternary coupler (crank, rocker, follower), the rocker (coupler, ground) and the
     // follower's link to the ground.
