@@ -108,11 +108,12 @@ fn default_sizing_is_no_worse_than_random_search_on_the_motion_aware_objective()
 #[ignore = "3.5 minutes; the CI runs the first eight alternatives"]
 fn default_sizing_on_every_alternative_has_only_the_known_gaps() {
     let (missed, worse) = against_random_search(usize::MAX);
-    // Known gaps (issues 12 and 13): defective on 70 and 80 where this random search finds a
-    // defect-free point, and beaten by it by more than 5% on 52, 89 and 93.
+    // Known gaps (issues 12 and 13, re-measured after the speed-ups of issue 13): defective
+    // on 70 and 80 where this random search finds a defect-free point, and beaten by it by
+    // more than 5% on 52 and 93 (89 no longer).
     assert!(missed.iter().all(|id| [70, 80].contains(id)), "{missed:?}");
     assert!(
-        worse.iter().all(|id| [52, 89, 93].contains(id)),
+        worse.iter().all(|id| [52, 93].contains(id)),
         "{worse:?}"
     );
 }
