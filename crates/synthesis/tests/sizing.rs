@@ -112,10 +112,7 @@ fn default_sizing_on_every_alternative_has_only_the_known_gaps() {
     // on 70 and 80 where this random search finds a defect-free point, and beaten by it by
     // more than 5% on 52 and 93 (89 no longer).
     assert!(missed.iter().all(|id| [70, 80].contains(id)), "{missed:?}");
-    assert!(
-        worse.iter().all(|id| [52, 93].contains(id)),
-        "{worse:?}"
-    );
+    assert!(worse.iter().all(|id| [52, 93].contains(id)), "{worse:?}");
 }
 
 /// Alternatives (of the first `count` decomposable ones) where linksyn's default sizing is

@@ -102,7 +102,7 @@ pub fn differential_evolution<O: Objective + ?Sized>(
 }
 
 /// A DE population with its values, to continue a run where another stopped.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct DePopulation {
     /// The individuals.
     pub members: Vec<Vec<f64>>,

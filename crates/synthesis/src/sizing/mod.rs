@@ -272,32 +272,17 @@ fn race(
         .unwrap_or(0);
     let rest = search - n * scout;
     if rest > 0 {
-        let (r, p) = std::mem::replace(
-            &mut scouts[winner],
-            (
-                OptimResult {
-                    x: Vec::new(),
-                    f: f64::INFINITY,
-                    evaluations: 0,
-                    history: Vec::new(),
-                },
-                DePopulation {
-                    members: Vec::new(),
-                    values: Vec::new(),
-                },
-            ),
-        );
+        let start = std::mem::take(&mut scouts[winner].1);
         let seed = seed_of(winner) ^ CONTINUATION_STREAM;
-        let (more, p) = differential_evolution_from(&objectives[winner], &de(rest, seed), Some(p));
-        let evaluations = r.evaluations + more.evaluations;
-        let best = if more.f < r.f { more } else { r };
-        scouts[winner] = (
-            OptimResult {
-                evaluations,
-                ..best
-            },
-            p,
-        );
+        let (more, end) =
+            differential_evolution_from(&objectives[winner], &de(rest, seed), Some(start));
+        let (best, population) = &mut scouts[winner];
+        let evaluations = best.evaluations + more.evaluations;
+        if more.f < best.f {
+            *best = more;
+        }
+        best.evaluations = evaluations;
+        *population = end;
     }
     scouts
         .into_iter()
