@@ -1,7 +1,7 @@
 //! Sizing (steps D3 and D4, section 4.2): for every combination of SOC solution branches,
 //! an optimiser over the design variables minimises the fitness of [`fitness`]; the best
 //! mechanism of each combination is a solution of the alternative. The combinations share
-//! the alternative's evaluation budget by default ([`combination_budget`],
+//! the alternative's evaluation budget by default ([`BranchBudget`],
 //! `[sizing] branch_budget`).
 //!
 //! Seeds: the optimiser of alternative `a`, combination `c` is seeded from
