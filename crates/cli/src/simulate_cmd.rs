@@ -101,11 +101,20 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<()> {
             .collect();
         each.join(", ")
     };
-    println!(
-        "input {} angles at the precision positions: [{}] deg",
-        sol.input.joint,
-        degrees(&f.input_angles)
-    );
+    if f.input_is_stroke {
+        let each: Vec<String> = f.input_angles.iter().map(|s| format!("{s:.6}")).collect();
+        println!(
+            "input {} strokes at the precision positions: [{}]",
+            sol.input.joint,
+            each.join(", ")
+        );
+    } else {
+        println!(
+            "input {} angles at the precision positions: [{}] deg",
+            sol.input.joint,
+            degrees(&f.input_angles)
+        );
+    }
     for (further, angles) in sol.further_inputs.iter().zip(&f.coupled_angles) {
         println!(
             "input {} (driven jointly) angles at the precision positions: [{}] deg",
@@ -123,8 +132,13 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<()> {
     }
     match (f.min_transmission_deg, f.min_transmission_at) {
         (Some(t), Some((at, node))) => println!(
-            "smallest transmission angle along the motion: {t:.3} deg, at joint {} with the input at {at:.2} deg",
-            sol.nodes[node].name
+            "smallest transmission angle along the motion: {t:.3} deg, at joint {} with the input at {at:.2}{}",
+            sol.nodes[node].name,
+            if f.input_is_stroke {
+                " (stroke)"
+            } else {
+                " deg"
+            }
         ),
         _ => println!("no transmission angle watched"),
     }

@@ -106,6 +106,7 @@ fn solution(rank: usize, with_trajectories: bool) -> Solution {
         Trajectories {
             input_deg: samples.iter().map(|d| d - 30.0).collect(),
             further_inputs_deg: Vec::new(),
+            input_strokes: Vec::new(),
             positions: (0..NODES.len())
                 .map(|k| series.iter().map(|p| p[k]).collect())
                 .collect(),

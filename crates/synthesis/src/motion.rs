@@ -21,6 +21,12 @@
 //! in the same interpretation. The order defect concerns the first input; a further input
 //! may reverse (it is a motor of its own). The chosen angles are the file's
 //! `further_inputs`.
+//!
+//! A linear actuator (the linkage's input a slider, `Linkage::input_slider`): the input
+//! values are strokes, the pin's travel along the guide in length units, known exactly at
+//! each position (no turn to unwrap), so there is one interpretation, the strokes from
+//! position 0. The sample step is then a length, [`stroke_step`]. The actuator body does not
+//! turn: the trajectories' `input_deg` are zero and the strokes are `input_strokes`.
 
 use std::borrow::Cow;
 
@@ -37,8 +43,11 @@ use crate::results::{Defect, Trajectories};
 #[derive(Clone, Debug, PartialEq)]
 pub struct MotionFindings {
     /// Input angles at the precision positions, radians from position 0, unwrapped along
-    /// the motion.
+    /// the motion; for a stroke input ([`MotionFindings::input_is_stroke`]) the strokes
+    /// from position 0, length units.
     pub input_angles: Vec<f64>,
+    /// The input is a slider's stroke (a linear actuator), not a joint's angle.
+    pub input_is_stroke: bool,
     /// The same for each further input (several inputs; empty for one).
     pub coupled_angles: Vec<Vec<f64>>,
     /// Defects (empty when none).
@@ -48,7 +57,8 @@ pub struct MotionFindings {
     /// min(|ψ|, 180° − |ψ|). `None` when no angle is watched.
     pub min_transmission_deg: Option<f64>,
     /// Where the smallest transmission angle occurs: the input angle (degrees from
-    /// position 0) and the joint's node name index.
+    /// position 0; for a stroke input the stroke, length units) and the joint's node name
+    /// index.
     pub min_transmission_at: Option<(f64, usize)>,
     /// q_T along the motion (radians): per counted watched angle, the largest distance
     /// outside its admissible interval over the samples and the precision positions,
@@ -70,6 +80,26 @@ pub const SAMPLE_STEP_DEG: f64 = 2.0;
 /// step, and its defects, if any, are the ones reported. Only the findings of the written
 /// solutions and the search's finalists pay for it.
 pub const CONFIRM_STEP_DEG: f64 = 0.5;
+
+/// The largest stroke between samples of a linear actuator's motion, for a sample step of
+/// `step_deg` at a crank: the distance a crank as long as the mechanism (the largest
+/// distance between two of its nodes at position 0) travels when it turns `step_deg`, so a
+/// stroke input is sampled about as finely as a crank of the same mechanism would be.
+pub fn stroke_step(reference: &[Complex], step_deg: f64) -> f64 {
+    let span = reference
+        .iter()
+        .flat_map(|a| reference.iter().map(move |b| (a - b).norm()))
+        .fold(0.0, f64::max);
+    step_deg.to_radians() * span
+}
+
+/// The input values at the precision positions from position 0 for a stroke input: the
+/// strokes themselves (both interpretations are the same).
+fn from_position_0(strokes: &[f64]) -> [Vec<f64>; 2] {
+    let s0 = strokes.first().copied().unwrap_or(0.0);
+    let rel: Vec<f64> = strokes.iter().map(|s| s - s0).collect();
+    [rel.clone(), rel]
+}
 
 /// The linkage with each further input's schedule: at the first input's angle
 /// `primary[j]` the `k`-th further input is at `coupled[k][j]`, linear in between.
@@ -163,10 +193,11 @@ pub(crate) fn turning_on(rel: &[f64]) -> Vec<f64> {
 }
 
 /// The smallest folded angle of the counted watched angles over the samples, degrees,
-/// with where it occurs (input angle in degrees, joint node).
+/// with where it occurs (input angle in degrees, or the stroke when `stroke`, joint node).
 fn min_transmission(
     report: &MotionReport,
     watched: &[TransmissionJoint],
+    stroke: bool,
 ) -> Option<(f64, f64, usize)> {
     watched
         .iter()
@@ -179,7 +210,10 @@ fn min_transmission(
         })
         .filter(|x| x.0.is_finite())
         .min_by(|x, y| x.0.total_cmp(&y.0))
-        .map(|(m, at, node)| (m.to_degrees(), at.to_degrees(), node))
+        .map(|(m, at, node)| {
+            let at = if stroke { at } else { at.to_degrees() };
+            (m.to_degrees(), at, node)
+        })
 }
 
 /// q_T along the motion: per counted watched angle, the largest distance outside its
@@ -215,7 +249,9 @@ pub struct MotionInput {
     pub linkage: Linkage,
     /// `positions[node][j]` at every precision position.
     pub positions: Vec<Vec<Complex>>,
-    /// Input rotation (second body relative to the first) at each position, any turn.
+    /// Input rotation (second body relative to the first) at each position, any turn; for
+    /// a linear actuator (the linkage's input a slider) the stroke at each position, from
+    /// any origin along the guide's direction, length units.
     pub input_rotation: Vec<f64>,
     /// The same for each further input of the linkage (`linkage.coupled`, in its order).
     pub coupled_rotation: Vec<Vec<f64>>,
@@ -234,8 +270,16 @@ pub fn analyse_input(input: &MotionInput) -> Option<MotionFindings> {
     let nodes = input.positions.len();
     let n = input.positions.first()?.len();
     let reference: Vec<Complex> = input.positions.iter().map(|p| p[0]).collect();
+    let stroke = input.linkage.input_slider().is_some();
+    let step = |deg: f64| {
+        if stroke {
+            stroke_step(&reference, deg)
+        } else {
+            deg.to_radians()
+        }
+    };
     let options = SimOptions {
-        step: SAMPLE_STEP_DEG.to_radians(),
+        step: step(SAMPLE_STEP_DEG),
         trace: (0..nodes).collect(),
         ..SimOptions::default()
     };
@@ -252,7 +296,11 @@ pub fn analyse_input(input: &MotionInput) -> Option<MotionFindings> {
         simulate(&linkage, &reference, &targets, options).ok()
     };
     let run = |angles: &Angles| run_at(angles, &options);
-    let [monotone, smallest] = unwrappings(&input.input_rotation);
+    let [monotone, smallest] = if stroke {
+        from_position_0(&input.input_rotation)
+    } else {
+        unwrappings(&input.input_rotation)
+    };
     let further: Vec<[Vec<f64>; 2]> = input
         .coupled_rotation
         .iter()
@@ -274,7 +322,7 @@ pub fn analyse_input(input: &MotionInput) -> Option<MotionFindings> {
     let ((angles, coupled_angles), mut report) = best;
     if report.defect_free() {
         let finer = SimOptions {
-            step: CONFIRM_STEP_DEG.to_radians(),
+            step: step(CONFIRM_STEP_DEG),
             trace: Vec::new(),
             ..SimOptions::default()
         };
@@ -295,8 +343,13 @@ pub fn analyse_input(input: &MotionInput) -> Option<MotionFindings> {
         input_deg: report
             .samples
             .iter()
-            .map(|s| s.input.to_degrees())
+            .map(|s| if stroke { 0.0 } else { s.input.to_degrees() })
             .collect(),
+        input_strokes: if stroke {
+            report.samples.iter().map(|s| s.input).collect()
+        } else {
+            Vec::new()
+        },
         further_inputs_deg: driven
             .coupled
             .iter()
@@ -318,10 +371,11 @@ pub fn analyse_input(input: &MotionInput) -> Option<MotionFindings> {
             })
             .collect(),
     };
-    let worst = min_transmission(&report, &input.watched);
+    let worst = min_transmission(&report, &input.watched, stroke);
     let transmission = transmission_outside(&report, &input.watched, &input.positions, input.delta);
     Some(MotionFindings {
         input_angles: angles,
+        input_is_stroke: stroke,
         coupled_angles,
         defects: report.defects.iter().map(describe).collect(),
         min_transmission_deg: worst.map(|w| w.0),

@@ -165,6 +165,12 @@ pub fn motion_input(
             })
             .collect::<Result<Vec<_>, ReadbackError>>()?
     };
+    // A linear actuator's input values are its strokes (the motion's parameter).
+    let input_rotation = if linkage.input_slider().is_some() {
+        sol.input.strokes.clone()
+    } else {
+        radians(&sol.input)
+    };
     Ok(MotionInput {
         linkage,
         positions: sol
@@ -177,7 +183,7 @@ pub fn motion_input(
                     .collect()
             })
             .collect(),
-        input_rotation: radians(&sol.input),
+        input_rotation,
         coupled_rotation: sol.further_inputs.iter().map(radians).collect(),
         watched,
         delta,

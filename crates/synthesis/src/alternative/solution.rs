@@ -172,6 +172,7 @@ impl Alternative<'_> {
             return InputOut {
                 joint: String::new(),
                 angles_deg: Vec::new(),
+                strokes: Vec::new(),
             };
         };
         self.joint_angles_out(joint, s)
@@ -198,6 +199,7 @@ impl Alternative<'_> {
         InputOut {
             joint: self.model.nodes[joint.node].name.clone(),
             angles_deg: angles.iter().map(|a| a.to_degrees()).collect(),
+            strokes: Vec::new(),
         }
     }
 }
@@ -206,18 +208,22 @@ impl Alternative<'_> {
 fn apply_motion(s: &mut Solution, findings: Option<MotionFindings>) {
     match findings {
         Some(f) => {
-            s.input.angles_deg = f.input_angles.iter().map(|a| a.to_degrees()).collect();
+            if f.input_is_stroke {
+                s.input.angles_deg = vec![0.0; f.input_angles.len()];
+                s.input.strokes.clone_from(&f.input_angles);
+            } else {
+                s.input.angles_deg = f.input_angles.iter().map(|a| a.to_degrees()).collect();
+            }
             for (out, angles) in s.further_inputs.iter_mut().zip(&f.coupled_angles) {
                 out.angles_deg = angles.iter().map(|a| a.to_degrees()).collect();
             }
             s.defects = f.defects;
             s.min_transmission_deg = f.min_transmission_deg;
-            s.min_transmission_at = f
-                .min_transmission_at
-                .map(|(input_deg, node)| TransmissionAt {
-                    joint: s.nodes[node].name.clone(),
-                    input_deg,
-                });
+            s.min_transmission_at = f.min_transmission_at.map(|(at, node)| TransmissionAt {
+                joint: s.nodes[node].name.clone(),
+                input_deg: if f.input_is_stroke { 0.0 } else { at },
+                input_stroke: f.input_is_stroke.then_some(at),
+            });
             s.space_violation_continuous = Some(f.space_violation_continuous);
             s.trajectories = Some(f.trajectories);
         }

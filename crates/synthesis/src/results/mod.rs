@@ -399,8 +399,13 @@ pub struct InputOut {
     /// Node name of the input joint.
     pub joint: String,
     /// Rotation of the second body relative to the first, degrees, from position 0,
-    /// unwrapped along the motion.
+    /// unwrapped along the motion (zero for a linear actuator: its body does not turn).
     pub angles_deg: Vec<f64>,
+    /// *Extension* (linear actuator, the input a prismatic joint): the stroke at each
+    /// precision position, the actuator pin's travel along its guide from position 0,
+    /// problem units.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub strokes: Vec<f64>,
 }
 
 /// *Extension*: a watched transmission angle (see [`Solution::transmission_joints`]).
@@ -424,15 +429,23 @@ pub struct WatchedOut {
 pub struct TransmissionAt {
     /// The joint's node name.
     pub joint: String,
-    /// Input angle, degrees from position 0.
+    /// Input angle, degrees from position 0 (zero for a linear actuator).
     pub input_deg: f64,
+    /// *Extension* (linear actuator): the stroke there, problem units from position 0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub input_stroke: Option<f64>,
 }
 
 /// *Extension*: the motion sampled between the precision positions.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Trajectories {
-    /// Input angle of each sample, degrees relative to position 0.
+    /// Input angle of each sample, degrees relative to position 0 (zero at every sample
+    /// for a linear actuator: its body does not turn).
     pub input_deg: Vec<f64>,
+    /// *Extension* (linear actuator, the input a prismatic joint): the stroke of each
+    /// sample, the actuator pin's travel along its guide from position 0, problem units.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub input_strokes: Vec<f64>,
     /// *Extension* (several inputs): each further input's angle at each sample (in the
     /// order of [`Solution::further_inputs`]), degrees relative to position 0: between
     /// consecutive precision positions every input turns linearly, in step with the first.

@@ -1,0 +1,140 @@
+//! Issue 16, the linear actuator's motion stage: `motion::analyse_input` drives a mechanism
+//! whose input is a slider by its stroke. An offset slider-crank driven at its block (the
+//! block the actuator body on a ground guide) is checked against its closed form: the input
+//! values are the strokes (not unwrapped, not converted to degrees), every sample lies on the
+//! crank's circle and the coupler's length with the block's pin on the guide, the samples'
+//! strokes are the pin's travel, the actuator's rotation is zero; a stroke the mechanism
+//! cannot reach is reported as a defect, not passed over.
+
+use linksyn_kinematics::position::{BodyDef, InputJoint, Linkage, SliderJoint};
+use linksyn_kinematics::{Complex, cis};
+use linksyn_synthesis::motion::{
+    CONFIRM_STEP_DEG, MotionInput, SAMPLE_STEP_DEG, analyse_input, stroke_step, watched_of,
+};
+
+const R: f64 = 1.0;
+const L: f64 = 3.2;
+const E: f64 = 0.4;
+
+/// The offset slider-crank at crank angle `deg` (closed form, the block on the right):
+/// O2, A, B (the coupler's pin on the block, also the slider's node S), P.
+fn pose(deg: f64) -> [Complex; 4] {
+    let a = cis(deg.to_radians()) * R;
+    let b = Complex::new(a.re + (L * L - (E - a.im).powi(2)).sqrt(), E);
+    let p = a + Complex::new(0.4, 0.7) * (b - a);
+    [Complex::new(0.0, 0.0), a, b, p]
+}
+
+/// Nodes O2 = 0, A = 1, B = 2 (coupler–block pin), S = 3 (the actuator's node, at B),
+/// P = 4; bodies ground [O2], crank [O2, A], coupler [A, B, P], block [B, S]; the input is
+/// the block's stroke along the ground guide y = E.
+fn actuated(crank_deg: &[f64]) -> MotionInput {
+    let linkage = Linkage {
+        bodies: vec![
+            BodyDef::new(&[0]),
+            BodyDef::new(&[0, 1]),
+            BodyDef::new(&[1, 2, 4]),
+            BodyDef::new(&[2, 3]),
+        ],
+        nodes: 5,
+        ground: 0,
+        input: InputJoint {
+            node: 3,
+            body_a: 0,
+            body_b: 3,
+        },
+        coupled: Vec::new(),
+        sliders: vec![SliderJoint {
+            node: 3,
+            block: 3,
+            guide: 0,
+            direction: Complex::new(1.0, 0.0),
+        }],
+    };
+    let poses: Vec<[Complex; 4]> = crank_deg.iter().map(|&d| pose(d)).collect();
+    let positions = [0, 1, 2, 2, 3]
+        .iter()
+        .map(|&k| poses.iter().map(|p| p[k]).collect())
+        .collect();
+    // Strokes from an arbitrary origin along the guide: the motion takes them from position 0.
+    let strokes = poses.iter().map(|p| p[2].re + 7.0).collect();
+    MotionInput {
+        watched: watched_of(&linkage),
+        linkage,
+        positions,
+        input_rotation: strokes,
+        coupled_rotation: Vec::new(),
+        delta: 15f64.to_radians(),
+        joints: vec![0, 1, 2, 3],
+        polygon: None,
+    }
+}
+
+#[test]
+fn a_slider_crank_driven_by_its_stroke_follows_its_closed_form() {
+    let crank = [20.0, 55.0, 90.0];
+    let input = actuated(&crank);
+    let f = analyse_input(&input).expect("analysed");
+    assert!(f.defects.is_empty(), "{:?}", f.defects);
+    assert!(f.input_is_stroke);
+    let b0 = pose(crank[0])[2].re;
+    for (j, &d) in crank.iter().enumerate() {
+        assert!((f.input_angles[j] - (pose(d)[2].re - b0)).abs() < 1e-12);
+    }
+    let t = &f.trajectories;
+    assert!(t.input_deg.iter().all(|&d| d == 0.0));
+    assert_eq!(t.input_strokes.len(), t.positions[0].len());
+    // Driven from B far left (90°) to right is a stroke of about 0.9: at the sample step a
+    // length, the motion has many samples, and the precision positions are samples.
+    let step = stroke_step(
+        &input.positions.iter().map(|p| p[0]).collect::<Vec<_>>(),
+        SAMPLE_STEP_DEG,
+    );
+    let travel = f.input_angles.iter().fold(0.0f64, |m, s| m.max(s.abs()));
+    assert!(t.input_strokes.len() as f64 >= travel / step);
+    for (j, &s) in f.input_angles.iter().enumerate() {
+        assert!(
+            t.input_strokes.iter().any(|&x| (x - s).abs() < 1e-12),
+            "position {j}"
+        );
+    }
+    let at = |k: usize, s: usize| Complex::new(t.positions[k][s][0], t.positions[k][s][1]);
+    for s in 0..t.input_strokes.len() {
+        let (o, a, b, sl, p) = (at(0, s), at(1, s), at(2, s), at(3, s), at(4, s));
+        assert!(o.norm() < 1e-9);
+        assert!(((a - o).norm() - R).abs() < 1e-9, "sample {s}");
+        assert!(((b - a).norm() - L).abs() < 1e-9, "sample {s}");
+        assert!(
+            (b.im - E).abs() < 1e-9 && (sl - b).norm() < 1e-9,
+            "sample {s}"
+        );
+        assert!((b.re - b0 - t.input_strokes[s]).abs() < 1e-9, "sample {s}");
+        // P rigid with the coupler: its place in the coupler's frame is the reference one.
+        let frame = (p - a) / (b - a);
+        assert!((frame - Complex::new(0.4, 0.7)).norm() < 1e-9, "sample {s}");
+    }
+    // The smallest angle is reported at a stroke within the travel, not at an angle.
+    let (at_stroke, _) = f.min_transmission_at.expect("watched");
+    let (lo, hi) = t
+        .input_strokes
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(l, h), &x| (l.min(x), h.max(x)));
+    assert!((lo..=hi).contains(&at_stroke));
+    assert!(CONFIRM_STEP_DEG < SAMPLE_STEP_DEG);
+}
+
+/// A precision position past the block's reach (the crank and coupler in line at
+/// x = sqrt((R + L)² − E²)) cannot be reached by driving the stroke: a defect.
+#[test]
+fn a_stroke_beyond_the_reach_is_a_defect() {
+    let mut input = actuated(&[20.0, 55.0, 90.0]);
+    let reach = ((R + L).powi(2) - E * E).sqrt();
+    input.input_rotation[1] = reach + 0.05 + 7.0;
+    input.input_rotation[2] = reach + 0.1 + 7.0;
+    let f = analyse_input(&input).expect("analysed");
+    assert!(!f.defects.is_empty());
+    // No sample is past the reach: the motion stops rather than passing through.
+    for b in &f.trajectories.positions[2] {
+        assert!(b[0] <= reach + 1e-9, "{b:?}");
+    }
+}
