@@ -9,7 +9,7 @@
 use linksyn_kinematics::position::{BodyDef, InputJoint, Linkage, SliderJoint};
 use linksyn_kinematics::{Complex, cis};
 use linksyn_synthesis::motion::{
-    CONFIRM_STEP_DEG, MotionInput, SAMPLE_STEP_DEG, analyse_input, stroke_step, watched_of,
+    MotionInput, SAMPLE_STEP_DEG, analyse_input, stroke_step, watched_of,
 };
 
 const R: f64 = 1.0;
@@ -120,7 +120,6 @@ fn a_slider_crank_driven_by_its_stroke_follows_its_closed_form() {
         .iter()
         .fold((f64::MAX, f64::MIN), |(l, h), &x| (l.min(x), h.max(x)));
     assert!((lo..=hi).contains(&at_stroke));
-    assert!(CONFIRM_STEP_DEG < SAMPLE_STEP_DEG);
 }
 
 /// A precision position past the block's reach (the crank and coupler in line at
