@@ -93,6 +93,26 @@ pub fn stroke_step(reference: &[Complex], step_deg: f64) -> f64 {
     step_deg.to_radians() * span
 }
 
+/// The input's values at every position, from the nodes' `positions[node][j]` and the
+/// bodies' `rotations[body][j]`: the input joint's rotation ([`joint_rotation`]), or for a
+/// linear actuator (the input a slider on the ground, `Linkage::input_slider`) its strokes,
+/// the node's travel from position 0 along the guide's direction at the reference (the
+/// position solver's stroke).
+pub(crate) fn input_values(
+    linkage: &Linkage,
+    positions: &[Vec<Complex>],
+    rotations: &[Vec<f64>],
+) -> Vec<f64> {
+    match linkage.input_slider() {
+        Some(s) => {
+            let u = s.direction / s.direction.norm();
+            let at = &positions[s.node];
+            at.iter().map(|p| ((p - at[0]) * u.conj()).re).collect()
+        }
+        None => joint_rotation(linkage.input, rotations),
+    }
+}
+
 /// The input values at the precision positions from position 0 for a stroke input: the
 /// strokes themselves (both interpretations are the same).
 fn from_position_0(strokes: &[f64]) -> [Vec<f64>; 2] {

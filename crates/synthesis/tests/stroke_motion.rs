@@ -8,9 +8,11 @@
 
 use linksyn_kinematics::position::{BodyDef, InputJoint, Linkage, SliderJoint};
 use linksyn_kinematics::{Complex, cis};
+use linksyn_synthesis::chain_solver::SizedMechanism;
 use linksyn_synthesis::motion::{
     MotionInput, SAMPLE_STEP_DEG, analyse_input, stroke_step, watched_of,
 };
+use linksyn_synthesis::sizing::motion_search::MotionCheck;
 
 const R: f64 = 1.0;
 const L: f64 = 3.2;
@@ -136,4 +138,46 @@ fn a_stroke_beyond_the_reach_is_a_defect() {
     for b in &f.trajectories.positions[2] {
         assert!(b[0] <= reach + 1e-9, "{b:?}");
     }
+}
+
+/// The sized mechanism of `input` for the search's sweep: its nodes' positions and its
+/// bodies' rotations (ground, crank, coupler, block).
+fn sized(input: &MotionInput, crank_deg: &[f64]) -> SizedMechanism {
+    let turn = |k0: usize, k1: usize| -> Vec<f64> {
+        let d = |j: usize| input.positions[k1][j] - input.positions[k0][j];
+        (0..crank_deg.len()).map(|j| (d(j) / d(0)).arg()).collect()
+    };
+    SizedMechanism {
+        positions: input.positions.clone(),
+        rotations: vec![
+            vec![0.0; crank_deg.len()],
+            turn(0, 1),
+            turn(1, 2),
+            vec![0.0; crank_deg.len()],
+        ],
+    }
+}
+
+/// The search's sweep drives a linear actuator by its strokes too: the slider-crank through
+/// its positions on one branch is defect-free; a last position on the other assembly branch
+/// (the block left of the crank) is not reached by any stroke on this one.
+#[test]
+fn the_search_sweeps_a_linear_actuator_by_its_stroke() {
+    let crank = [20.0, 55.0, 90.0];
+    let input = actuated(&crank);
+    let check = MotionCheck::new(input.linkage.clone(), input.delta);
+    let verdict = check.check(&sized(&input, &crank));
+    assert!(verdict.defect_free, "{verdict:?}");
+    assert!((verdict.progress - 1.0).abs() < 1e-12);
+
+    let mut other = input.clone();
+    let a = pose(90.0)[1];
+    let left = Complex::new(a.re - (L * L - (E - a.im).powi(2)).sqrt(), E);
+    let p = a + Complex::new(0.4, 0.7) * (left - a);
+    other.positions[2][2] = left;
+    other.positions[3][2] = left;
+    other.positions[4][2] = p;
+    let verdict = check.check(&sized(&other, &crank));
+    assert!(!verdict.defect_free);
+    assert!(verdict.progress < 1.0);
 }

@@ -152,7 +152,7 @@ impl<'a> Alternative<'a> {
         let linkage = linkage::with_guides(self.linkage.clone()?, &m.positions);
         let rotation = |joint| crate::motion::joint_rotation(joint, &m.rotations);
         Some(MotionInput {
-            input_rotation: rotation(linkage.input),
+            input_rotation: crate::motion::input_values(&linkage, &m.positions, &m.rotations),
             coupled_rotation: linkage.coupled.iter().map(|c| rotation(c.joint)).collect(),
             linkage,
             positions: m.positions.clone(),

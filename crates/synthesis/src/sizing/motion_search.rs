@@ -104,7 +104,27 @@ impl MotionCheck {
                 .fold(0.0, |q, (_, &p)| q + p),
         };
         let rotation = |joint| crate::motion::joint_rotation(joint, &m.rotations);
-        let angles = crate::motion::turning_on(&rotation(self.linkage.input));
+        // A slider's guide lies along its node's positions, per mechanism.
+        let guided = if self.linkage.sliders.is_empty() {
+            std::borrow::Cow::Borrowed(&self.linkage)
+        } else {
+            std::borrow::Cow::Owned(with_guides(self.linkage.clone(), positions))
+        };
+        let reference: Vec<Complex> = positions.iter().map(|p| p[0]).collect();
+        // A linear actuator is swept by its strokes, at a length step (see `crate::motion`).
+        let stroke = guided.input_slider().is_some();
+        let (angles, options) = if stroke {
+            let strokes = crate::motion::input_values(&guided, positions, &m.rotations);
+            let step = self.options.step.to_degrees();
+            let options = SweepOptions {
+                step: crate::motion::stroke_step(&reference, step),
+                ..self.options.clone()
+            };
+            (strokes, std::borrow::Cow::Owned(options))
+        } else {
+            let angles = crate::motion::turning_on(&rotation(self.linkage.input));
+            (angles, std::borrow::Cow::Borrowed(&self.options))
+        };
         let coupled: Vec<Vec<f64>> = self
             .linkage
             .coupled
@@ -112,23 +132,16 @@ impl MotionCheck {
             .map(|c| crate::motion::turning_on(&rotation(c.joint)))
             .collect();
         // Several inputs: each further one on its schedule (see `crate::motion`).
-        let Some(linkage) = crate::motion::scheduled(&self.linkage, &angles, &coupled) else {
+        let Some(linkage) = crate::motion::scheduled(&guided, &angles, &coupled) else {
             return refused;
         };
-        let reference: Vec<Complex> = positions.iter().map(|p| p[0]).collect();
         let targets: Vec<Target> = (1..n)
             .map(|j| Target {
                 input: angles[j],
                 expected: (0..positions.len()).map(|k| (k, positions[k][j])).collect(),
             })
             .collect();
-        // A slider's guide lies along its node's positions, per mechanism.
-        let linkage = if linkage.sliders.is_empty() {
-            linkage
-        } else {
-            std::borrow::Cow::Owned(with_guides(linkage.into_owned(), positions))
-        };
-        let Ok(report) = sweep(&linkage, &reference, &targets, &self.options) else {
+        let Ok(report) = sweep(&linkage, &reference, &targets, &options) else {
             return refused;
         };
         let transmission = report
