@@ -330,3 +330,118 @@ proptest! {
         drive_all(&text);
     }
 }
+
+/// The slider-crank seed turned into a linear actuator's file: the input is the slider P4,
+/// its strokes the node's travel along the guide at each position and sample (problem
+/// units), its angles zero.
+fn actuated_seed() -> Value {
+    let mut v: Value = serde_json::from_str(SLIDER_SEED).unwrap();
+    let s = &mut v["alternatives"][0]["solutions"][0];
+    let k = s["nodes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .position(|n| n["name"] == "P4")
+        .unwrap();
+    let u = s["joints"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|j| j["node"] == "P4")
+        .unwrap()["direction"]
+        .clone();
+    let u = [u[0].as_f64().unwrap(), u[1].as_f64().unwrap()];
+    let travel = |points: &Value| -> Vec<f64> {
+        let p: Vec<[f64; 2]> = serde_json::from_value(points.clone()).unwrap();
+        p.iter()
+            .map(|q| u[0] * (q[0] - p[0][0]) + u[1] * (q[1] - p[0][1]))
+            .collect()
+    };
+    let strokes = travel(&s["nodes"][k]["positions"]);
+    let samples = travel(&s["trajectories"]["positions"][k]);
+    s["input"] = serde_json::json!({
+        "joint": "P4",
+        "angles_deg": vec![0.0; strokes.len()],
+        "strokes": strokes,
+    });
+    s["trajectories"]["input_deg"] = serde_json::json!(vec![0.0; samples.len()]);
+    s["trajectories"]["input_strokes"] = serde_json::json!(samples);
+    v
+}
+
+/// A linear actuator's file (issue 16) is read back and driven by its strokes: the motion
+/// input holds the strokes, the analysis reaches every position by the stroke without a
+/// defect and gives the strokes back, the slider node stays on its guide.
+#[test]
+fn a_linear_actuator_is_read_and_driven_by_its_strokes() {
+    let r = read(&serde_json::to_string(&actuated_seed()).unwrap()).unwrap();
+    let alt = &r.alternatives[0];
+    let sol = &alt.solutions[0];
+    let input = motion_input(alt, sol, None, 15f64.to_radians()).unwrap();
+    assert!(input.linkage.input_slider().is_some());
+    assert_eq!(input.input_rotation, sol.input.strokes);
+    let findings = analyse_input(&input).unwrap();
+    assert!(findings.defects.is_empty(), "{:?}", findings.defects);
+    assert!(findings.input_is_stroke);
+    for (a, b) in findings.input_angles.iter().zip(&sol.input.strokes) {
+        assert!((a - b).abs() < 1e-12);
+    }
+    let slider = &input.linkage.input_slider().unwrap().clone();
+    let track = &findings.trajectories.positions[slider.node];
+    let u = slider.direction;
+    for (p, s) in track.iter().zip(&findings.trajectories.input_strokes) {
+        let d = [p[0] - track[0][0], p[1] - track[0][1]];
+        assert!((u.re * d[1] - u.im * d[0]).abs() < 1e-9);
+        assert!((u.re * d[0] + u.im * d[1] - s).abs() < 1e-9);
+    }
+}
+
+#[test]
+fn damaged_linear_actuators_are_refused_with_a_reason() {
+    type Edit = Box<dyn Fn(&mut Value)>;
+    fn sol(v: &mut Value) -> &mut Value {
+        &mut v["alternatives"][0]["solutions"][0]
+    }
+    let cases: Vec<(&str, Value, Edit)> = vec![
+        (
+            "has 0 strokes, expected 3",
+            actuated_seed(),
+            Box::new(|v| {
+                sol(v)["input"].as_object_mut().unwrap().remove("strokes");
+            }),
+        ),
+        (
+            "at position 2 is not its node's travel",
+            actuated_seed(),
+            Box::new(|v| {
+                let s = sol(v)["input"]["strokes"][2].as_f64().unwrap();
+                sol(v)["input"]["strokes"][2] = serde_json::json!(s + 1e-3);
+            }),
+        ),
+        (
+            "has nonzero angles",
+            actuated_seed(),
+            Box::new(|v| sol(v)["input"]["angles_deg"][1] = serde_json::json!(3.0)),
+        ),
+        (
+            "input_strokes are not one per sample",
+            actuated_seed(),
+            Box::new(|v| {
+                sol(v)["trajectories"]["input_strokes"]
+                    .as_array_mut()
+                    .unwrap()
+                    .pop();
+            }),
+        ),
+        (
+            "is not prismatic but has strokes",
+            serde_json::from_str(SLIDER_SEED).unwrap(),
+            Box::new(|v| sol(v)["input"]["strokes"] = serde_json::json!([0.0, 0.1, 0.2])),
+        ),
+    ];
+    for (why, mut v, edit) in cases {
+        edit(&mut v);
+        let e = read(&serde_json::to_string(&v).unwrap()).expect_err(why);
+        assert!(e.to_string().contains(why), "{why}: {e}");
+    }
+}

@@ -9,7 +9,9 @@
 //! per node and one sample per input angle; the alternative's SOCs name its nodes and links,
 //! one link fewer than nodes; a prismatic joint names its block and guide (its two bodies)
 //! and a finite unit direction, and its node lies on the guide's line at every position
-//! (for a ground guide; docs/prismatic.md). Across the file: alternative ids unique, and the
+//! (for a ground guide; docs/prismatic.md); a linear actuator (a prismatic input joint) has
+//! one stroke per position, its node's travel along the guide, zero angles, and one stroke
+//! per trajectory sample; no other input has strokes. Across the file: alternative ids unique, and the
 //! number of precision positions in 2..=5.
 
 use std::collections::HashSet;
@@ -176,8 +178,15 @@ fn solution(sol: &Solution, n: usize) -> Result<(), String> {
             ));
         }
     }
+    strokes(sol, n)?;
     if let Some(t) = &sol.trajectories {
         let samples = t.input_deg.len();
+        let stroked = !sol.input.strokes.is_empty();
+        if stroked != !t.input_strokes.is_empty() || (stroked && t.input_strokes.len() != samples) {
+            return Err(format!(
+                "the trajectories' input_strokes are not one per sample of a linear actuator's {samples}"
+            ));
+        }
         if t.positions.len() != sol.nodes.len()
             || t.positions.iter().any(|row| row.len() != samples)
         {
@@ -189,6 +198,64 @@ fn solution(sol: &Solution, n: usize) -> Result<(), String> {
         if further.len() != sol.further_inputs.len() || further.iter().any(|r| r.len() != samples) {
             return Err(format!(
                 "the trajectories do not have one row of {samples} samples per further input"
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// A linear actuator (the input joint prismatic): `input.strokes` has one finite stroke per
+/// position, the input node's travel from position 0 along the guide's direction, and the
+/// input's angles are zero (its body does not turn); any other input has no strokes.
+fn strokes(sol: &Solution, n: usize) -> Result<(), String> {
+    let input = &sol.input;
+    let actuator = sol
+        .joints
+        .iter()
+        .find(|j| j.node == input.joint && j.kind == super::JointKind::Prismatic);
+    let Some(j) = actuator else {
+        return if input.strokes.is_empty() {
+            Ok(())
+        } else {
+            Err(format!(
+                "the input joint {} is not prismatic but has strokes",
+                input.joint
+            ))
+        };
+    };
+    if input.strokes.len() != n || !input.strokes.iter().all(|s| s.is_finite()) {
+        return Err(format!(
+            "the linear actuator {} has {} strokes, expected {n} finite ones",
+            j.node,
+            input.strokes.len()
+        ));
+    }
+    if input.angles_deg.iter().any(|a| a.abs() > 1e-9) {
+        return Err(format!(
+            "the linear actuator {} has nonzero angles: its body does not turn",
+            j.node
+        ));
+    }
+    let on_ground = sol.ground().is_some_and(|g| Some(g.id) == j.guide);
+    let (true, Some(u), Some(node)) = (
+        on_ground,
+        j.direction,
+        sol.nodes.iter().find(|m| m.name == j.node),
+    ) else {
+        return Ok(());
+    };
+    let p0 = node.positions[0];
+    let scale = node
+        .positions
+        .iter()
+        .map(|p| (p[0] - p0[0]).hypot(p[1] - p0[1]))
+        .fold(1.0, f64::max);
+    for (k, (p, s)) in node.positions.iter().zip(&input.strokes).enumerate() {
+        let travel = u[0] * (p[0] - p0[0]) + u[1] * (p[1] - p0[1]);
+        if (travel - s).abs() > ON_GUIDE * scale {
+            return Err(format!(
+                "the linear actuator {}'s stroke {s} at position {k} is not its node's travel {travel}",
+                j.node
             ));
         }
     }
