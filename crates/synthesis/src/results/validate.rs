@@ -182,7 +182,7 @@ fn solution(sol: &Solution, n: usize) -> Result<(), String> {
     if let Some(t) = &sol.trajectories {
         let samples = t.input_deg.len();
         let stroked = !sol.input.strokes.is_empty();
-        if stroked != !t.input_strokes.is_empty() || (stroked && t.input_strokes.len() != samples) {
+        if stroked == t.input_strokes.is_empty() || (stroked && t.input_strokes.len() != samples) {
             return Err(format!(
                 "the trajectories' input_strokes are not one per sample of a linear actuator's {samples}"
             ));
