@@ -281,12 +281,7 @@ fn damaged_sliders_are_refused_with_a_reason() {
             "off its guide line at position 2",
             Box::new(|v: &mut Value| {
                 let s = &mut v["alternatives"][0]["solutions"][0];
-                let k = s["nodes"]
-                    .as_array()
-                    .unwrap()
-                    .iter()
-                    .position(|n| n["name"] == "P4")
-                    .unwrap();
+                let k = node_index(s, "P4");
                 let y = s["nodes"][k]["positions"][2][1].as_f64().unwrap();
                 s["nodes"][k]["positions"][2][1] = serde_json::json!(y + 1e-3);
             }),
@@ -331,18 +326,23 @@ proptest! {
     }
 }
 
+/// The index of the node named `name` in a solution's `nodes`.
+fn node_index(solution: &Value, name: &str) -> usize {
+    solution["nodes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .position(|n| n["name"] == name)
+        .unwrap()
+}
+
 /// The slider-crank seed turned into a linear actuator's file: the input is the slider P4,
 /// its strokes the node's travel along the guide at each position and sample (problem
 /// units), its angles zero.
 fn actuated_seed() -> Value {
     let mut v: Value = serde_json::from_str(SLIDER_SEED).unwrap();
     let s = &mut v["alternatives"][0]["solutions"][0];
-    let k = s["nodes"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .position(|n| n["name"] == "P4")
-        .unwrap();
+    let k = node_index(s, "P4");
     let u = s["joints"]
         .as_array()
         .unwrap()
