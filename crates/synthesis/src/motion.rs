@@ -30,8 +30,9 @@ use linksyn_kinematics::position::{
     TransmissionJoint, loops, outside_interval, simulate, transmission_joints,
 };
 
-use crate::problem::outer_distance;
+use crate::problem::{FloatDisc, outer_distance};
 use crate::results::{Defect, Trajectories};
+use crate::sizing::fitness::float_excess;
 
 /// What the motion analysis found for one solution.
 #[derive(Clone, Debug, PartialEq)]
@@ -227,6 +228,8 @@ pub struct MotionInput {
     pub joints: Vec<usize>,
     /// The allowed space, if any.
     pub polygon: Option<Vec<[f64; 2]>>,
+    /// The floating joints' nodes and discs (their share of the space violation).
+    pub floats: Vec<(usize, FloatDisc)>,
 }
 
 /// Drives a mechanism from position 0 through its precision positions in order.
@@ -291,6 +294,9 @@ pub fn analyse_input(input: &MotionInput) -> Option<MotionFindings> {
             .map(|c| outer_distance(poly, [c.re, c.im]))
             .fold(0.0, f64::max)
     });
+    let space = space.max(float_excess(&input.floats, |k| {
+        report.samples.iter().map(move |s| s.nodes[k])
+    }));
     let trajectories = Trajectories {
         input_deg: report
             .samples

@@ -5,11 +5,15 @@
 //! links a < b is `J<a>_<b>`. Every guided body adds its guided point ("N1") as a node of
 //! its own, even where it would coincide with a joint. A body's nodes are its joints and,
 //! for a guided body, its guided point.
+//!
+//! A floating prescribed joint (`float_radius`) keeps its name but has no reference
+//! position: the decomposition and the sizing treat it as a new ground pivot, and its disc
+//! ([`Node::float`]) bounds where it may end.
 
 use linksyn_topology::JointType;
 
 use crate::number_synthesis::Occurrence;
-use crate::problem::{Point, Problem};
+use crate::problem::{FloatDisc, Point, Problem};
 
 /// What a node is.
 #[derive(Clone, Debug, PartialEq)]
@@ -37,8 +41,11 @@ pub struct Node {
     pub name: String,
     /// Joint or guided point.
     pub kind: NodeKind,
-    /// Coordinates in the reference position, where the problem gives them.
+    /// Coordinates in the reference position, where the problem gives them (not for a
+    /// floating joint: its location is sized).
     pub reference: Option<Point>,
+    /// A floating prescribed joint's disc (its prescribed location and radius).
+    pub float: Option<FloatDisc>,
 }
 
 impl Node {
@@ -72,6 +79,7 @@ impl NodeModel {
                 p == [a, b]
             });
             let (name, reference) = match prescribed {
+                Some(j) if j.float_radius.is_some() => (j.name.clone(), None),
                 Some(j) => (j.name.clone(), Some(j.location)),
                 None if a == ground => (format!("P{b}"), None),
                 None if b == ground => (format!("P{a}"), None),
@@ -85,6 +93,7 @@ impl NodeModel {
                     prescribed: prescribed.is_some(),
                 },
                 reference,
+                float: prescribed.and_then(|j| j.float_disc()),
             });
         }
         for body in problem.guided_bodies() {
@@ -93,6 +102,7 @@ impl NodeModel {
                 name: task.node.clone(),
                 kind: NodeKind::GuidedPoint { body: body.id },
                 reference: Some(task.reference),
+                float: None,
             });
         }
         let bodies = occurrence

@@ -11,6 +11,7 @@ use linksyn_kinematics::position::{
 };
 
 use crate::motion::MotionInput;
+use crate::problem::FloatDisc;
 use crate::results::{Alternative, InputOut, JointKind, Solution};
 
 /// Why a solution of a results file cannot be driven.
@@ -183,6 +184,18 @@ pub fn motion_input(
         delta,
         joints,
         polygon,
+        floats: sol
+            .joints
+            .iter()
+            .filter_map(|j| {
+                let f = j.float?;
+                let disc = FloatDisc {
+                    centre: f.location,
+                    radius: f.radius,
+                };
+                Some(node(&j.node).map(|n| (n, disc)))
+            })
+            .collect::<Result<Vec<_>, _>>()?,
     })
 }
 

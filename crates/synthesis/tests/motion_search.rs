@@ -302,6 +302,7 @@ fn positions_on_both_sides_of_a_dead_point_are_never_defect_free() {
         delta: 15f64.to_radians(),
         joints: vec![0, 1, 2, 3],
         polygon: None,
+        floats: Vec::new(),
     };
     let fine = analyse_input(&input).unwrap();
     assert!(!fine.defects.is_empty());

@@ -166,6 +166,7 @@ impl<'a> Alternative<'a> {
                 .filter(|&k| matches!(self.model.nodes[k].kind, NodeKind::Joint { .. }))
                 .collect(),
             polygon: self.problem.allowed_space.clone(),
+            floats: crate::sizing::fitness::floats_of(&self.model),
         })
     }
 

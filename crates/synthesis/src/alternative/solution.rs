@@ -8,7 +8,7 @@ use crate::motion::MotionFindings;
 use crate::nodes::NodeKind;
 use crate::problem::BodyRole;
 use crate::results::{
-    BodyOut, BodyTask, Defect, InputOut, JointKind, JointOut, NodeOut, Role, Solution,
+    BodyOut, BodyTask, Defect, FloatOut, InputOut, JointKind, JointOut, NodeOut, Role, Solution,
     TransmissionAt, WatchedOut,
 };
 use crate::sizing::fitness::{Evaluation, block_length};
@@ -115,6 +115,10 @@ impl Alternative<'_> {
                         joint.direction = Some([u.re, u.im]);
                         joint.block_length = Some(block_length(self.problem.l_min()));
                     }
+                    joint.float = n.float.map(|d| FloatOut {
+                        location: d.centre,
+                        radius: d.radius,
+                    });
                     Some(joint)
                 }
                 NodeKind::GuidedPoint { .. } => None,

@@ -5,7 +5,9 @@
 //! … to define the bounds of the coordinates for the location of new pivots"):
 //! * a new pivot's coordinates: the bounding box of the allowed space when there is one
 //!   (pivots outside it would violate the space constraint anyway), else the bounding box
-//!   of the problem's nodes grown by C_H/2 on every side;
+//!   of the problem's nodes grown by C_H/2 on every side; for a floating prescribed joint
+//!   (`float_radius = r`), the square of half-width r about its location, the smallest box
+//!   holding its disc (the disc itself is enforced by q_A);
 //! * a chosen rotation at a precision position: [−180°, 180°] relative to the reference
 //!   position, the whole circle once;
 //! * a slider's guide direction (`gamma<block>`, three positions): [−90°, 90°], every line
@@ -77,6 +79,17 @@ pub fn pivot_box(problem: &Problem) -> (f64, f64, f64, f64) {
     (x0, y0, x1, y1)
 }
 
+/// The box of a floating prescribed joint named `node`: its disc's bounding square.
+fn floating_box(problem: &Problem, node: &str) -> Option<(f64, f64, f64, f64)> {
+    let d = problem
+        .joints
+        .iter()
+        .find(|j| j.name == node)?
+        .float_disc()?;
+    let ([x, y], r) = (d.centre, d.radius);
+    Some((x - r, y - r, x + r, y + r))
+}
+
 /// The variables of a decomposition, SOC by SOC, in solving order.
 pub fn variables_of(problem: &Problem, d: &Decomposition) -> Vec<Variable> {
     let (x0, y0, x1, y1) = pivot_box(problem);
@@ -85,6 +98,7 @@ pub fn variables_of(problem: &Problem, d: &Decomposition) -> Vec<Variable> {
     for (si, s) in d.socs.iter().enumerate() {
         if s.choice.chosen_pivot {
             let p = s.node_names.last().expect("a SOC has nodes").clone();
+            let (x0, y0, x1, y1) = floating_box(problem, &p).unwrap_or((x0, y0, x1, y1));
             out.push(Variable {
                 name: format!("{p}.x"),
                 kind: VariableKind::PivotX(p.clone()),

@@ -127,8 +127,8 @@ pub use geometry::{
     Point, PolygonDefect, bounding_box_diagonal, check_simple_polygon, contains, outer_distance,
 };
 pub use model::{
-    AtlasSettings, Body, BodyRole, BranchBudget, Constraints, FunctionTask, GuidedTask, Joint,
-    NAMED_ATLASES, Optimizer, OutputTask, Problem, SizingSettings,
+    AtlasSettings, Body, BodyRole, BranchBudget, Constraints, FloatDisc, FunctionTask, GuidedTask,
+    Joint, NAMED_ATLASES, Optimizer, OutputTask, Problem, SizingSettings,
 };
 pub use semantics::{MAX_EVALUATIONS_PER_VARIABLE, MAX_INDIVIDUALS_PER_VARIABLE, MAX_ROTATION_DEG};
 pub use support::{check_sizable, unsized_joint};

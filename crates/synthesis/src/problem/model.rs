@@ -212,6 +212,40 @@ pub struct Joint {
     pub location: Point,
     /// Whether the joint is an input (motorised).
     pub is_input: bool,
+    /// A grounded revolute joint whose `location` may float: the radius of the disc about
+    /// `location` within which it must end (problem units, positive). Such a joint is sized
+    /// as a new ground pivot (its location is unknown to the decomposition), and its
+    /// distance outside the disc counts in q_A (`crate::sizing::fitness`). `None`: the
+    /// location is fixed. Checked: only on a revolute joint of the ground with a body of
+    /// no prescribed motion (an actuator or a part).
+    pub float_radius: Option<f64>,
+}
+
+impl Joint {
+    /// The disc a floating joint must end in (`None`: the location is fixed).
+    pub fn float_disc(&self) -> Option<FloatDisc> {
+        self.float_radius.map(|radius| FloatDisc {
+            centre: self.location,
+            radius,
+        })
+    }
+}
+
+/// The allowed region of a floating joint (`Joint::float_radius`): the disc of `radius`
+/// about its prescribed location `centre`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FloatDisc {
+    /// The prescribed location.
+    pub centre: Point,
+    /// The radius, problem units (> 0).
+    pub radius: f64,
+}
+
+impl FloatDisc {
+    /// How far `p` lies outside the disc (0 inside it).
+    pub fn excess(&self, p: Point) -> f64 {
+        ((p[0] - self.centre[0]).hypot(p[1] - self.centre[1]) - self.radius).max(0.0)
+    }
 }
 
 /// The atlas of mechanisms to search (step T2).

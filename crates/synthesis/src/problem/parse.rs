@@ -41,7 +41,15 @@ const BODY_FIELDS: &[&str] = &[
 ];
 const GUIDED_ONLY: &[&str] = &["node", "reference", "displacements", "d_min", "d_max"];
 const ROLES: &[&str] = &["ground", "guided", "actuator", "part", "output"];
-const JOINT_FIELDS: &[&str] = &["id", "name", "kind", "bodies", "location", "input"];
+const JOINT_FIELDS: &[&str] = &[
+    "id",
+    "name",
+    "kind",
+    "bodies",
+    "location",
+    "input",
+    "float_radius",
+];
 const JOINT_KINDS: &[&str] = &["revolute", "prismatic", "flexible_hinge", "clamped"];
 const SPACE_FIELDS: &[&str] = &["polygon"];
 const ATLAS_FIELDS: &[&str] = &["name", "dof", "joint_types", "max_links"];
@@ -368,6 +376,22 @@ fn read_joint(t: &TableView<'_, '_>) -> Result<Joint, ProblemError> {
         Some(f) => f.bool()?,
         None => false,
     };
+    let float_radius = t
+        .get("float_radius")
+        .map(|f| {
+            let r = f.number()?;
+            if r <= 0.0 {
+                return Err(f.error(
+                    ErrorKind::OutOfRange,
+                    format!(
+                        "expected a positive radius (problem units) within which the joint \
+                         may float, found {r}"
+                    ),
+                ));
+            }
+            Ok(r)
+        })
+        .transpose()?;
     Ok(Joint {
         id,
         name,
@@ -375,6 +399,7 @@ fn read_joint(t: &TableView<'_, '_>) -> Result<Joint, ProblemError> {
         bodies,
         location,
         is_input,
+        float_radius,
     })
 }
 

@@ -5,7 +5,7 @@ use std::collections::{HashMap, VecDeque};
 
 use super::error::{ErrorKind, ProblemError, Warning, WithHelp};
 use super::geometry::{self, PolygonDefect};
-use super::model::{Body, BodyRole, Problem};
+use super::model::{Body, BodyRole, Joint, Problem};
 use super::reader::Ctx;
 
 /// Checks `p` as read from the document of `ctx`; returns the warnings.
@@ -189,6 +189,9 @@ fn joints(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
             ));
         }
     }
+    for (i, j) in p.joints.iter().enumerate() {
+        floating(ctx, p, i, j)?;
+    }
     let inputs: Vec<usize> = (0..p.joints.len())
         .filter(|&i| p.joints[i].is_input)
         .collect();
@@ -201,6 +204,56 @@ fn joints(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
                  inputs as degrees of freedom",
                 inputs.len(),
                 p.atlas.dof
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// A floating joint (`float_radius`) becomes a new ground pivot: it must be a revolute joint
+/// of the ground, and its other body must have no prescribed motion (a guided body's or an
+/// output's motion is given about the joint's fixed location).
+fn floating(ctx: &Ctx<'_>, p: &Problem, i: usize, j: &Joint) -> Result<(), ProblemError> {
+    if j.float_radius.is_none() {
+        return Ok(());
+    }
+    let at = format!("joints[{i}].float_radius");
+    let ground = p.ground().id;
+    let Some(&other) = j
+        .bodies
+        .iter()
+        .find(|&&b| b != ground)
+        .filter(|_| j.bodies.contains(&ground))
+    else {
+        return Err(ctx.err_at(
+            &at,
+            ErrorKind::Contradiction,
+            format!(
+                "joint {:?} does not join the ground: only a ground pivot can float",
+                j.name
+            ),
+        ));
+    };
+    if j.kind != linksyn_topology::JointType::Revolute {
+        return Err(ctx.err_at(
+            &at,
+            ErrorKind::Contradiction,
+            format!(
+                "joint {:?} is {}: only a revolute ground pivot can float",
+                j.name,
+                j.kind.name()
+            ),
+        ));
+    }
+    let body = p.body(other).expect("checked above");
+    if matches!(body.role, BodyRole::Guided(_) | BodyRole::Output(_)) {
+        return Err(ctx.err_at(
+            &at,
+            ErrorKind::Contradiction,
+            format!(
+                "joint {:?} carries {:?}, whose prescribed motion is given about the joint's \
+                 location: only the pivot of an actuator or a part can float",
+                j.name, body.name
             ),
         ));
     }

@@ -92,7 +92,8 @@ pub struct Violations {
     pub min_length: f64,
     /// Accumulated rotation outside the admissible interval (Fig. 8), radians.
     pub transmission: f64,
-    /// Largest outer distance of a joint to the allowed polygon over the positions.
+    /// Largest outer distance of a joint to the allowed polygon over the positions (for a
+    /// floating joint, the larger of that and its distance outside its float disc).
     pub space: f64,
 }
 
@@ -376,6 +377,20 @@ pub struct JointOut {
     /// guide's counted length is the stroke range plus this), problem units.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub block_length: Option<f64>,
+    /// *Extension* (a floating prescribed joint, `float_radius`): the prescribed location
+    /// and the radius it may float within; its sized location is its node's. Its distance
+    /// outside this disc counts in `violations.space`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub float: Option<FloatOut>,
+}
+
+/// Where a floating prescribed joint was asked to be.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FloatOut {
+    /// The prescribed location (the problem file's `location`).
+    pub location: [f64; 2],
+    /// The radius within which it may float, problem units.
+    pub radius: f64,
 }
 
 impl JointOut {
@@ -389,6 +404,7 @@ impl JointOut {
             guide: None,
             direction: None,
             block_length: None,
+            float: None,
         }
     }
 }

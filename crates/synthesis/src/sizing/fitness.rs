@@ -12,8 +12,13 @@
 //!   a link to be built and does not count.
 //! * **q_L**: the sum, over every pair of nodes of one body (the ground included), of the
 //!   shortfall below L_min (the results contract's definition).
-//! * **q_A**: the largest outer distance of any joint to the allowed polygon over the
+//! * **q_A**: the largest outer distance of any joint to its allowed region over the
 //!   precision positions (guided points are the task, not the mechanism, and are left out).
+//!   A joint's region is the allowed polygon; a floating prescribed joint's
+//!   (`float_radius = r`) is also within its disc, radius r about the prescribed location,
+//!   so its distance is the larger of the two outer distances. The disc applies with or
+//!   without a polygon, and the forced bounds (`sizing::forced_violations`) take it where the
+//!   positions force the pivot (a Burmester point at five positions).
 //! * **q_T** (Fig. 8): the watched transmission angles are those of
 //!   `linksyn_kinematics::position::transmission` (at every joint between two moving links,
 //!   once per loop, between the lines to the joints that carry the loop's force on each
@@ -41,7 +46,7 @@ use linksyn_topology::JointType;
 
 use crate::chain_solver::SizedMechanism;
 use crate::nodes::{NodeKind, NodeModel};
-use crate::problem::{Problem, outer_distance};
+use crate::problem::{FloatDisc, Problem, outer_distance};
 use crate::results::Violations;
 
 /// The fitness terms of one mechanism.
@@ -68,6 +73,8 @@ pub struct FitnessModel {
     pub transmission: Vec<TransmissionJoint>,
     /// The allowed-space polygon.
     pub polygon: Option<Vec<[f64; 2]>>,
+    /// The floating joints' nodes and discs.
+    pub floats: Vec<(usize, FloatDisc)>,
     /// L_min.
     pub l_min: f64,
     /// λ_L, λ_T, λ_A.
@@ -98,6 +105,25 @@ pub fn stroke_range(positions: &[Complex]) -> f64 {
     hi - lo
 }
 
+/// The floating joints of a node model: their nodes and discs.
+pub fn floats_of(model: &NodeModel) -> Vec<(usize, FloatDisc)> {
+    (0..model.nodes.len())
+        .filter_map(|i| Some((i, model.nodes[i].float?)))
+        .collect()
+}
+
+/// The largest distance of a floating joint outside its disc, over the positions that
+/// `positions(node)` gives (0 without floating joints): their share of q_A.
+pub fn float_excess<I: Iterator<Item = Complex>>(
+    floats: &[(usize, FloatDisc)],
+    positions: impl Fn(usize) -> I,
+) -> f64 {
+    floats
+        .iter()
+        .flat_map(|(i, d)| positions(*i).map(|c| d.excess([c.re, c.im])))
+        .fold(0.0, f64::max)
+}
+
 impl FitnessModel {
     /// The model for an occurrence of a problem, with its watched transmission angles.
     pub fn new(problem: &Problem, model: &NodeModel, watched: &[TransmissionJoint]) -> Self {
@@ -112,6 +138,7 @@ impl FitnessModel {
             bodies,
             transmission: watched.to_vec(),
             polygon: problem.allowed_space.clone(),
+            floats: floats_of(model),
             l_min: c_h / 10.0,
             lambdas: [lambda_max / (2.0 * c_h), lambda_max / 2.0, lambda_max / c_h],
             delta: problem.sizing.delta,
@@ -181,18 +208,24 @@ impl FitnessModel {
 
     /// q_A over the joints for which `keep(node)` holds.
     pub fn space_term(&self, m: &SizedMechanism, keep: impl Fn(usize) -> bool) -> f64 {
-        let Some(poly) = &self.polygon else {
-            return 0.0;
-        };
-        self.joints
+        let polygon = self.polygon.as_ref().map_or(0.0, |poly| {
+            self.joints
+                .iter()
+                .filter(|&&i| keep(i))
+                .flat_map(|&i| {
+                    m.positions[i]
+                        .iter()
+                        .map(|c| outer_distance(poly, [c.re, c.im]))
+                })
+                .fold(0.0, f64::max)
+        });
+        let kept: Vec<(usize, FloatDisc)> = self
+            .floats
             .iter()
-            .filter(|&&i| keep(i))
-            .flat_map(|&i| {
-                m.positions[i]
-                    .iter()
-                    .map(|c| outer_distance(poly, [c.re, c.im]))
-            })
-            .fold(0.0, f64::max)
+            .filter(|(i, _)| keep(*i))
+            .copied()
+            .collect();
+        polygon.max(float_excess(&kept, |i| m.positions[i].iter().copied()))
     }
 
     /// q_T at the precision positions over the counted watched angles whose three nodes
