@@ -153,8 +153,16 @@ fn print_pivot_reports(problem: &Problem) {
                 r.joint, r.body
             ),
             Some(c) => eprintln!(
-                "pivot {} ({}, {}) is {:.6} {} off the {curve} of {:?}: the nearest centre point is ({:.6}, {:.6}); a dyad from the pivot to the body needs the pivot there",
-                r.joint, r.pivot[0], r.pivot[1], r.distance, problem.units, r.body, c[0], c[1]
+                "pivot {} ({}, {}) is {:.6} {} off the {curve} of {:?}: the nearest centre point is ({:.6}, {:.6}); a dyad from the pivot to the body needs the pivot there (or let it float: float_radius above {:.6} on the joint)",
+                r.joint,
+                r.pivot[0],
+                r.pivot[1],
+                r.distance,
+                problem.units,
+                r.body,
+                c[0],
+                c[1],
+                r.distance
             ),
             None => eprintln!("{:?} has no real {curve}", r.body),
         }
