@@ -438,9 +438,17 @@ fn check_solution(task: &Task, alt: &Value, s: &Value, l_min: f64) -> Result<(),
         .unwrap()
         .iter()
         .flat_map(|j| {
-            nodes[j["node"].as_str().unwrap()]
-                .iter()
-                .map(|p| outer(&task.polygon, *p))
+            // A floating joint's region is also its disc (the TOML's location and radius,
+            // which the floating-pivot test checks `float` against).
+            let disc = j.get("float").map(|f| {
+                let c = &f["location"];
+                let c = (c[0].as_f64().unwrap(), c[1].as_f64().unwrap());
+                (c, f["radius"].as_f64().unwrap())
+            });
+            nodes[j["node"].as_str().unwrap()].iter().map(move |p| {
+                let excess = disc.map_or(0.0, |(c, r)| (norm(sub(*p, c)) - r).max(0.0));
+                outer(&task.polygon, *p).max(excess)
+            })
         })
         .fold(0.0, f64::max);
     // q_T along the motion: per counted watched angle (at `joint`, between the lines to
@@ -1856,4 +1864,87 @@ fn rp_atlases_over_the_v1_task_keep_every_slider_on_its_guide() {
             );
         }
     }
+}
+
+/// Issue 17's floating pivot on its shipped example: the prescribed crank pivot is 0.05 off
+/// the centre-point curve of four V1 poses, so with it fixed no four-bar decomposes; with
+/// `float_radius = 0.1` the four-bar is sized with every violation zero, and from the files
+/// alone: the pivot ends within 0.1 of its location, each solution's space term is at least
+/// its pivot's excess (the checker recomputes it), and `float` repeats the TOML's data.
+#[test]
+fn a_floating_pivot_is_sized_within_its_radius() {
+    let path = example("float-pivot-4.toml");
+    let out = scratch("float-pivot-4");
+    synth(&path, &out, &[]);
+    let (r, _) = check_run(&path, &out);
+    let t: toml::Value = std::fs::read_to_string(&path).unwrap().parse().unwrap();
+    let joint = &t["joints"][0];
+    let at = |v: &toml::Value| (v[0].as_float().unwrap(), v[1].as_float().unwrap());
+    let (location, radius) = (
+        at(&joint["location"]),
+        joint["float_radius"].as_float().unwrap(),
+    );
+    let mut clean = 0;
+    for a in r["alternatives"].as_array().unwrap() {
+        for s in a["solutions"].as_array().unwrap() {
+            let j = s["joints"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .find(|j| j["node"] == "O2")
+                .unwrap();
+            let f = &j["float"];
+            assert_eq!(
+                (
+                    f["location"][0].as_f64().unwrap(),
+                    f["location"][1].as_f64().unwrap()
+                ),
+                location
+            );
+            assert_eq!(f["radius"].as_f64().unwrap(), radius);
+            let o2 = &s["nodes"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .find(|n| n["name"] == "O2")
+                .unwrap()["positions"][0];
+            let excess = (norm(sub(
+                (o2[0].as_f64().unwrap(), o2[1].as_f64().unwrap()),
+                location,
+            )) - radius)
+                .max(0.0);
+            let v = &s["violations"];
+            assert!(v["space"].as_f64().unwrap() >= excess - 1e-12);
+            if ["min_length", "transmission", "space"]
+                .iter()
+                .all(|k| v[*k] == 0.0)
+                && s["defects"].as_array().unwrap().is_empty()
+            {
+                assert_eq!(excess, 0.0);
+                clean += 1;
+            }
+        }
+    }
+    assert!(clean >= 1, "a four-bar meets every constraint");
+    // Fixed, the same pivot is not decomposable.
+    let dir = scratch("float-pivot-4-fixed");
+    std::fs::create_dir_all(&dir).unwrap();
+    let fixed = dir.join("fixed.toml");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let text: String = text
+        .lines()
+        .filter(|l| !l.starts_with("float_radius"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    std::fs::write(&fixed, text).unwrap();
+    let out = dir.join("out");
+    synth(&fixed, &out, &[]);
+    let r: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
+    let alts = r["alternatives"].as_array().unwrap();
+    assert!(!alts.is_empty());
+    assert!(
+        alts.iter().all(|a| a["status"] == "not-decomposable"),
+        "{alts:?}"
+    );
 }
