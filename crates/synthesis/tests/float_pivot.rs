@@ -20,74 +20,12 @@ use linksyn_synthesis::pipeline::{occurrences, process};
 use linksyn_synthesis::problem::{ErrorKind, Problem};
 use linksyn_synthesis::results::{Alternative, Solution, Status};
 
-/// V1's coupler poses at crank angles 30, 60, 100, 140, 180°: P and the coupler angle.
-const POSES: [([f64; 2], f64); 5] = [
-    ([0.17480159501426373, 3.728731894442345], 44.08915720897984),
-    ([0.2686747124351033, 4.1598056956881075], 36.0227233301183),
-    ([-0.09245930462598895, 4.285702838726739], 30.59641929525538),
-    ([-0.6925769819082355, 3.9438635755109024], 30.73044112133776),
-    ([-1.240497277674709, 3.2931232985466936], 36.182287221152606),
-];
+mod common;
 
-/// The problem text: V1's first `n` poses, the crank pivot O2 at `pivot` (floating within
-/// `float`, when given), four-bars only.
-fn text(n: usize, pivot: [f64; 2], float: Option<f64>) -> String {
-    let d: Vec<String> = POSES[..n]
-        .iter()
-        .map(|(p, _)| format!("[{}, {}]", p[0] - POSES[0].0[0], p[1] - POSES[0].0[1]))
-        .collect();
-    let r: Vec<String> = POSES[..n]
-        .iter()
-        .map(|(_, a)| format!("{}", a - POSES[0].1))
-        .collect();
-    let float = float.map_or(String::new(), |r| format!("float_radius = {r}"));
-    format!(
-        r#"
-[problem]
-name = "float"
-precision_positions = {n}
-[[bodies]]
-id = 0
-name = "ground"
-role = "ground"
-[[bodies]]
-id = 1
-name = "coupler"
-role = "guided"
-node = "P"
-reference = [{}, {}]
-displacements = [{}]
-rotations_deg = [{}]
-[[bodies]]
-id = 2
-name = "crank"
-role = "actuator"
-[[joints]]
-id = 3
-name = "O2"
-kind = "revolute"
-bodies = [0, 2]
-location = [{}, {}]
-input = true
-{float}
-[atlas]
-name = "RigidOneDofR"
-max_links = 4
-[sizing]
-individuals_per_variable = 10
-generations = 40
-"#,
-        POSES[0].0[0],
-        POSES[0].0[1],
-        d.join(", "),
-        r.join(", "),
-        pivot[0],
-        pivot[1],
-    )
-}
+use common::v1_poses::{centre_point_conditions, problem_text};
 
 fn problem(n: usize, pivot: [f64; 2], float: Option<f64>) -> Problem {
-    linksyn_synthesis::parse(&text(n, pivot, float), "float.toml")
+    linksyn_synthesis::parse(&problem_text(n, pivot, float, 4), "float.toml")
         .unwrap()
         .0
 }
@@ -101,10 +39,8 @@ fn alternatives(p: &Problem) -> Vec<Alternative> {
         .collect()
 }
 
-/// The independent centre-point test at four poses, signed: a ground point g is a centre
-/// point iff some coupler point c keeps one distance to g at every pose, i.e. the linear
-/// conditions |R_j c + P_j − g|² = |c + P_0 − g|² (in the coupler's frame) are consistent.
-/// The first two fix c; this is the third's residual, zero exactly on the curve.
+/// The independent centre-point test at four poses (`common::v1_poses`), signed: zero
+/// exactly on the centre-point curve.
 fn curve_function(g: [f64; 2]) -> f64 {
     curve_function_of([0, 1, 2, 3], g)
 }
@@ -112,33 +48,7 @@ fn curve_function(g: [f64; 2]) -> f64 {
 /// [`curve_function`] for the four poses `poses` (a point is a Burmester point of the five
 /// poses iff it is a centre point of poses 0–3 and of 0, 1, 2, 4).
 fn curve_function_of(poses: [usize; 4], g: [f64; 2]) -> f64 {
-    let rows: Vec<([f64; 2], f64)> = poses
-        .iter()
-        .map(|&j| {
-            let (p, a) = POSES[j];
-            let (s, co) = a.to_radians().sin_cos();
-            let q = [p[0] - g[0], p[1] - g[1]];
-            (
-                [co * q[0] + s * q[1], -s * q[0] + co * q[1]],
-                q[0] * q[0] + q[1] * q[1],
-            )
-        })
-        .collect();
-    let eq: Vec<([f64; 2], f64)> = (1..4)
-        .map(|j| {
-            let u = [
-                2.0 * (rows[j].0[0] - rows[0].0[0]),
-                2.0 * (rows[j].0[1] - rows[0].0[1]),
-            ];
-            (u, rows[0].1 - rows[j].1)
-        })
-        .collect();
-    let det = eq[0].0[0] * eq[1].0[1] - eq[0].0[1] * eq[1].0[0];
-    let c = [
-        (eq[0].1 * eq[1].0[1] - eq[0].0[1] * eq[1].1) / det,
-        (eq[0].0[0] * eq[1].1 - eq[0].1 * eq[1].0[0]) / det,
-    ];
-    eq[2].0[0] * c[0] + eq[2].0[1] * c[1] - eq[2].1
+    centre_point_conditions(&poses, g)[0].0
 }
 
 /// The unit normal of the centre-point curve at O2 = (0, 0), by central differences.
@@ -344,7 +254,7 @@ fn at_three_poses_a_floated_pivot_stays_within_its_radius() {
 #[test]
 fn bad_float_radii_are_located_errors() {
     let bad = |from: &str, to: &str, field: &str, kind: ErrorKind, says: &str| {
-        let src = text(4, [0.0, 0.0], Some(1.0)).replace(from, to);
+        let src = problem_text(4, [0.0, 0.0], Some(1.0), 4).replace(from, to);
         let e = linksyn_synthesis::parse(&src, "float.toml").unwrap_err();
         // Every error points at the float_radius field, value first (column 16).
         let line = 1 + src

@@ -1,0 +1,3 @@
+//! Helpers shared by test binaries of this crate.
+
+pub mod v1_poses;
