@@ -152,21 +152,48 @@ fn print_pivot_reports(problem: &Problem) {
                 "pivot {} is on the {curve} of {:?}: a dyad from it to the body exists",
                 r.joint, r.body
             ),
-            Some(c) => eprintln!(
-                "pivot {} ({}, {}) is {:.6} {} off the {curve} of {:?}: the nearest centre point is ({:.6}, {:.6}); a dyad from the pivot to the body needs the pivot there (or let it float: float_radius above {:.6} on the joint)",
-                r.joint,
-                r.pivot[0],
-                r.pivot[1],
-                r.distance,
-                problem.units,
-                r.body,
-                c[0],
-                c[1],
-                r.distance
-            ),
+            Some(c) => match floating_radius(problem, &r.joint) {
+                Some(radius) => eprintln!(
+                    "pivot {} ({}, {}) floats within {radius} {u}; it is {:.6} {u} off the {curve} of {:?}, whose nearest centre point is ({:.6}, {:.6}) ({})",
+                    r.joint,
+                    r.pivot[0],
+                    r.pivot[1],
+                    r.distance,
+                    r.body,
+                    c[0],
+                    c[1],
+                    if r.distance <= radius {
+                        "within the radius"
+                    } else {
+                        "beyond the radius"
+                    },
+                    u = problem.units
+                ),
+                None => eprintln!(
+                    "pivot {} ({}, {}) is {:.6} {} off the {curve} of {:?}: the nearest centre point is ({:.6}, {:.6}); a dyad from the pivot to the body needs the pivot there (or let it float: float_radius above {:.6} on the joint)",
+                    r.joint,
+                    r.pivot[0],
+                    r.pivot[1],
+                    r.distance,
+                    problem.units,
+                    r.body,
+                    c[0],
+                    c[1],
+                    r.distance
+                ),
+            },
             None => eprintln!("{:?} has no real {curve}", r.body),
         }
     }
+}
+
+/// The float radius of the prescribed joint named `joint`, when it floats.
+fn floating_radius(problem: &Problem, joint: &str) -> Option<f64> {
+    problem
+        .joints
+        .iter()
+        .find(|j| j.name == joint)?
+        .float_radius
 }
 
 /// The JSON object of one occurrence.

@@ -1947,4 +1947,23 @@ fn a_floating_pivot_is_sized_within_its_radius() {
         alts.iter().all(|a| a["status"] == "not-decomposable"),
         "{alts:?}"
     );
+    // `linksyn decompose` measures the distance to the curve: the 0.05 the example was
+    // built with, and says which way past it there is.
+    let decompose = |p: &Path| {
+        let o = Command::new(env!("CARGO_BIN_EXE_linksyn"))
+            .arg("decompose")
+            .arg(p)
+            .output()
+            .unwrap();
+        String::from_utf8_lossy(&o.stderr).into_owned()
+    };
+    let said = decompose(&fixed);
+    assert!(
+        said.contains("is 0.050000 m off the centre-point curve"),
+        "{said}"
+    );
+    assert!(said.contains("float_radius above 0.050000"), "{said}");
+    let said = decompose(&path);
+    assert!(said.contains("floats within 0.1 m"), "{said}");
+    assert!(said.contains("(within the radius)"), "{said}");
 }
