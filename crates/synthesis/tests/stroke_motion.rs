@@ -69,6 +69,7 @@ fn actuated(crank_deg: &[f64]) -> MotionInput {
         delta: 15f64.to_radians(),
         joints: vec![0, 1, 2, 3],
         polygon: None,
+        floats: Vec::new(),
     }
 }
 
