@@ -137,6 +137,11 @@ fn size_watching_signals(
                 }
             });
         }
+        // A signal that came after the last wake-up (the sizing ended within those 100 ms)
+        // is the caller's Ctrl-C during the call too: seen here, not after the return.
+        if interrupt.is_none() {
+            interrupt = Python::attach(|py| py.check_signals().err());
+        }
         if progress && shown != usize::MAX {
             Python::attach(|py| show(py, "\n"));
         }

@@ -76,8 +76,9 @@ def test_jobs_do_not_change_the_results(flap_tab: linksyn.Problem) -> None:
 def test_ctrl_c_raises_keyboard_interrupt_with_partial_results(
     flap_tab: linksyn.Problem, flap_tab_results: linksyn.Results
 ) -> None:
-    # Simulates Ctrl-C (SIGINT's flag, as the terminal would set it) while sizing.
-    timer = threading.Timer(1.0, _thread.interrupt_main)
+    # Simulates Ctrl-C (SIGINT's flag, as the terminal would set it) while sizing, early
+    # (the run takes seconds): the alternative in progress finishes, the rest are not begun.
+    timer = threading.Timer(0.3, _thread.interrupt_main)
     timer.start()
     try:
         with pytest.raises(KeyboardInterrupt) as caught:
