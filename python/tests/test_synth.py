@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import _thread
 import json
+import signal
 import threading
 from pathlib import Path
 
@@ -78,6 +79,9 @@ def test_ctrl_c_raises_keyboard_interrupt_with_partial_results(
 ) -> None:
     # Simulates Ctrl-C (SIGINT's flag, as the terminal would set it) while sizing, early
     # (the run takes seconds): the alternative in progress finishes, the rest are not begun.
+    # Python's own SIGINT handler is installed for the test: a process started in the
+    # background by a shell inherits SIGINT ignored, and interrupt_main then does nothing.
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     timer = threading.Timer(0.3, _thread.interrupt_main)
     timer.start()
     try:
@@ -85,6 +89,7 @@ def test_ctrl_c_raises_keyboard_interrupt_with_partial_results(
             flap_tab.synth(seed=SEED, jobs=1, limit=LIMIT, progress=False)
     finally:
         timer.cancel()
+        signal.signal(signal.SIGINT, previous)
     assert isinstance(caught.value, linksyn.Interrupted)
     partial = caught.value.results
     assert not partial.complete
