@@ -237,7 +237,11 @@ fn crank_rocker_turns_without_dead_points() {
         assert!(rep.defect_free(), "{:?}", rep.defects);
         assert_eq!(rep.samples.len(), 361);
         assert!(rep.positions.iter().all(|p| p.reached));
-        assert!(rep.samples.iter().all(|s| s.conditioning > 1e-2));
+        assert!(
+            rep.samples
+                .iter()
+                .all(|s| s.conditioning.is_some_and(|c| c > 1e-2))
+        );
         // Trajectory of B: on the rocker's circle, closed after a turn.
         for s in &rep.samples {
             assert!(((s.nodes[0] - r[3]).norm() - 3.0).abs() < 1e-12);
@@ -290,7 +294,11 @@ fn check_dead_points(
                 reason: BranchReason::DeadPoint { at_input: at },
             }));
             assert!(!rep.positions[1].reached);
-            assert!(rep.samples.iter().all(|s| s.conditioning.is_finite()));
+            assert!(
+                rep.samples
+                    .iter()
+                    .all(|s| s.conditioning.is_some_and(f64::is_finite))
+            );
             // At the dead point the two links are collinear.
             let s = PositionSolver::new(l, r, opts(method)).unwrap();
             let cfg = s
@@ -376,8 +384,12 @@ fn reference_at_a_dead_point_is_reported() {
             .filter(|d| matches!(d, Defect::DeadPoint { at_input, .. } if *at_input == 0.0))
             .count();
         assert_eq!(dead, 1, "{:?}", rep.defects);
-        assert!(rep.samples.iter().all(|s| s.conditioning.is_finite()
-            && s.transmission.iter().all(|t| t.is_finite())));
+        assert!(
+            rep.samples
+                .iter()
+                .all(|s| s.conditioning.is_some_and(f64::is_finite)
+                    && s.transmission.iter().all(|t| t.is_finite()))
+        );
     }
 }
 

@@ -304,6 +304,8 @@ pub fn analyse_input(input: &MotionInput) -> Option<MotionFindings> {
     let options = SimOptions {
         step: step(SAMPLE_STEP_DEG),
         trace: (0..nodes).collect(),
+        // Nothing downstream reads a sample's conditioning (stops are classified by their own).
+        sample_conditioning: false,
         ..SimOptions::default()
     };
     // An interpretation of the input angles: the first input's, and each further one's.
@@ -347,6 +349,7 @@ pub fn analyse_input(input: &MotionInput) -> Option<MotionFindings> {
         let finer = SimOptions {
             step: step(CONFIRM_STEP_DEG),
             trace: Vec::new(),
+            sample_conditioning: false,
             ..SimOptions::default()
         };
         if let Some(confirmation) = run_at(&(angles.clone(), coupled_angles.clone()), &finer) {

@@ -86,6 +86,11 @@ pub struct SimOptions {
     /// [`super::transmission::transmission_joints`]); `None`: the minimum cycle basis of
     /// [`super::transmission::loops`].
     pub loops: Option<Vec<Vec<usize>>>,
+    /// Record `σ_min/σ_max` of the scaled Jacobian at every sample (default `true`). The
+    /// reference's is always computed (it decides a dead point there) and every stop is
+    /// classified by its own; a caller that reads neither per sample, as the synthesis's
+    /// motion analysis, turns this off: the singular values cost a dozen Newton steps each.
+    pub sample_conditioning: bool,
 }
 
 impl Default for SimOptions {
@@ -96,6 +101,7 @@ impl Default for SimOptions {
             match_tol: 1e-6,
             solver: SolverOptions::default(),
             loops: None,
+            sample_conditioning: true,
         }
     }
 }
@@ -167,8 +173,9 @@ pub struct Sample {
     pub nodes: Vec<Complex>,
     /// Signed transmission angles, one per [`MotionReport::transmission`] entry (radians).
     pub transmission: Vec<f64>,
-    /// `σ_min/σ_max` of the scaled Jacobian.
-    pub conditioning: f64,
+    /// `σ_min/σ_max` of the scaled Jacobian (`None` at a sample other than the reference
+    /// when [`SimOptions::sample_conditioning`] is off).
+    pub conditioning: Option<f64>,
 }
 
 /// Range of one transmission angle over the samples (unsigned values `μ ∈ [0, π]`).
@@ -287,7 +294,8 @@ pub fn simulate(
             position,
             nodes: options.trace.iter().map(|&n| p[n]).collect(),
             transmission: joints.iter().map(|j| j.signed_angle(&p)).collect(),
-            conditioning: solver.conditioning(cfg),
+            conditioning: (options.sample_conditioning || samples.is_empty())
+                .then(|| solver.conditioning(cfg)),
         });
         p
     };
@@ -301,7 +309,9 @@ pub fn simulate(
         false,
         &mut |cfg, position| record(cfg, position),
     );
-    let c0 = samples[0].conditioning;
+    let c0 = samples[0]
+        .conditioning
+        .expect("the reference's conditioning is always recorded");
     if c0 < options.solver.dead_point {
         defects.push(Defect::DeadPoint {
             at_input: 0.0,

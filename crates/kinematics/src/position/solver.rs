@@ -30,10 +30,13 @@
 //! measures about `1e-5`, well below the threshold, while regular configurations of
 //! reasonable linkages measure `1e-3 … 1`.
 
+mod tree;
+
 use super::dense::{Matrix, lu, singular_values};
-use super::model::{Configuration, Linkage, Pose, SliderJoint};
+use super::model::{Configuration, InputJoint, Linkage, Pose, SliderJoint};
 use crate::complex::{Complex, cis, cross, wrap};
 use crate::error::ModuleError;
+use tree::TreeForm;
 
 /// Below this residual (relative to `L`), when the last Newton step contracted the residual
 /// at least [`CHORD_CONTRACTION`]-fold, Newton reuses the last factorisation (a chord
@@ -179,6 +182,9 @@ pub struct PositionSolver {
     /// (node, b0, bi): node on b0 and on bi coincide.
     eqs: Vec<(usize, usize, usize)>,
     plan: Option<Vec<PlanStep>>,
+    /// The loop-closure form Newton and the fold guard use (revolute linkages; `None`: the
+    /// full system).
+    tree: Option<TreeForm>,
     method: Method,
     options: SolverOptions,
 }
@@ -235,9 +241,11 @@ impl PositionSolver {
             scale,
             eqs,
             plan: None,
+            tree: None,
             method: Method::Newton,
             options,
         };
+        s.tree = TreeForm::build(&s);
         // The closed forms are for 1-DOF revolute linkages; with sliders or several inputs,
         // Newton.
         s.plan = if linkage.sliders.is_empty() && linkage.coupled.is_empty() {
@@ -502,7 +510,14 @@ impl PositionSolver {
     }
 
     fn det_sign(&self, cfg: &Configuration) -> f64 {
-        lu(self.jac(&self.to_q(cfg))).det_sign
+        let q = self.to_q(cfg);
+        match &self.tree {
+            Some(tree) => {
+                let placed = self.tree_unknowns(tree, &self.tree_rotations(&q));
+                lu(self.tree_jacobian(tree, &placed)).det_sign
+            }
+            None => lu(self.jac(&q)).det_sign,
+        }
     }
 
     // ----- internal state -----
@@ -570,22 +585,26 @@ impl PositionSolver {
     }
 
     fn f(&self, q: &[f64], input: f64) -> Vec<f64> {
+        self.f_turned(q, &self.rotations(q), input)
+    }
+
+    /// [`Self::f`] with the bodies' `e^{iφ}` already computed (`rot`, of `q`).
+    fn f_turned(&self, q: &[f64], rot: &[Complex], input: f64) -> Vec<f64> {
         let mut out = Vec::with_capacity(self.nvar());
-        let rot = self.rotations(q);
         for &(n, b0, bi) in &self.eqs {
-            let d = self.point(q, &rot, b0, n) - self.point(q, &rot, bi, n);
+            let d = self.point(q, rot, b0, n) - self.point(q, rot, bi, n);
             out.push(d.re);
             out.push(d.im);
         }
         for s in &self.linkage.sliders {
-            let (w, d) = self.slide(q, &rot, s);
+            let (w, d) = self.slide(q, rot, s);
             out.push(cross(w, d));
             out.push(self.scale * (self.phi(q, s.block) - self.phi(q, s.guide)));
         }
         let inp = self.linkage.input;
         out.push(match self.linkage.input_slider() {
             Some(s) => {
-                let (w, d) = self.slide(q, &rot, s);
+                let (w, d) = self.slide(q, rot, s);
                 (w.conj() * d).re - input
             }
             None => self.scale * (self.phi(q, inp.body_b) - self.phi(q, inp.body_a) - input),
@@ -681,6 +700,19 @@ impl PositionSolver {
         }
     }
 
+    /// The revolute input joints with their rows counted from [`Self::input_row`]: the
+    /// first input unless it is a linear actuator (row 0), then the further inputs.
+    fn revolute_input_rows(&self) -> impl Iterator<Item = (usize, InputJoint)> + '_ {
+        let first = self.linkage.input_slider().is_none();
+        first.then_some((0, self.linkage.input)).into_iter().chain(
+            self.linkage
+                .coupled
+                .iter()
+                .enumerate()
+                .map(|(k, c)| (1 + k, c.joint)),
+        )
+    }
+
     /// Jacobian with respect to `(c_x, c_y, L φ)` of every moving body.
     fn jac(&self, q: &[f64]) -> Matrix {
         let nv = self.nvar();
@@ -699,22 +731,9 @@ impl PositionSolver {
                 }
             }
         }
-        let inp = self.linkage.input;
         let last = self.input_row();
-        let revolute_inputs = self
-            .linkage
-            .input_slider()
-            .is_none()
-            .then_some((last, inp))
-            .into_iter()
-            .chain(
-                self.linkage
-                    .coupled
-                    .iter()
-                    .enumerate()
-                    .map(|(k, c)| (last + 1 + k, c.joint)),
-            );
-        for (row, joint) in revolute_inputs {
+        for (offset, joint) in self.revolute_input_rows() {
+            let row = last + offset;
             if let Some(j) = self.var[joint.body_b] {
                 *m.at(row, 3 * j + 2) += 1.0;
             }
@@ -734,32 +753,79 @@ impl PositionSolver {
     /// factorisation (taken at an iterate a residual of at most about [`CHORD_RESIDUAL`]` · L`
     /// from the solution when chord steps finished it, of the tolerance's order otherwise,
     /// so its sign is the solution's unless the Jacobian there is singular to that order),
-    /// 0 when none was needed. See [`SolverOptions::quick_newton`].
-    fn newton_from(
+    /// 0 when none was needed. See [`SolverOptions::quick_newton`]. A revolute linkage is
+    /// solved in its loop-closure form (`tree`), in the rotations alone.
+    fn newton_from(&self, q: Vec<f64>, input: f64) -> Result<(Configuration, f64), StepFailure> {
+        match &self.tree {
+            Some(tree) => {
+                let mut phi = self.tree_rotations(&q);
+                let sign = self.newton_iterate(
+                    &mut phi,
+                    |phi| {
+                        let placed = self.tree_unknowns(tree, phi);
+                        (self.tree_residual(tree, &placed, input), placed)
+                    },
+                    |_, placed| self.tree_jacobian(tree, placed),
+                    |phi, dx| {
+                        phi.iter_mut()
+                            .zip(dx)
+                            .for_each(|(p, d)| *p += d / self.scale)
+                    },
+                )?;
+                Ok((
+                    self.config_of(&self.tree_unknowns(tree, &phi).q, input),
+                    sign,
+                ))
+            }
+            None => {
+                let mut q = q;
+                let sign = self.newton_iterate(
+                    &mut q,
+                    |q| (self.f(q, input), ()),
+                    |q, _| self.jac(q),
+                    |q, dx| {
+                        for (j, chunk) in q.chunks_mut(3).enumerate() {
+                            chunk[0] += dx[3 * j];
+                            chunk[1] += dx[3 * j + 1];
+                            chunk[2] += dx[3 * j + 2] / self.scale;
+                        }
+                    },
+                )?;
+                Ok((self.config_of(&q, input), sign))
+            }
+        }
+    }
+
+    /// The Newton iteration on `x` for the equations `residual(x) = 0` (scaled so that a
+    /// residual of `L` is a length `L`), with their Jacobian `jacobian` and the update
+    /// `apply(x, dx)`; returns the sign of `det J` as [`Self::newton_from`] describes.
+    fn newton_iterate<S>(
         &self,
-        mut q: Vec<f64>,
-        input: f64,
-    ) -> Result<(Configuration, f64), StepFailure> {
+        x: &mut [f64],
+        residual: impl Fn(&[f64]) -> (Vec<f64>, S),
+        jacobian: impl Fn(&[f64], &S) -> Matrix,
+        apply: impl Fn(&mut [f64], &[f64]),
+    ) -> Result<f64, StepFailure> {
         let tol = self.options.residual * self.scale;
         let mut sign = 0.0;
         let mut factor = None;
         let mut last_fmax = f64::INFINITY;
         for iteration in 0..=self.options.max_iterations {
-            let f = self.f(&q, input);
+            let (f, state) = residual(x);
             let fmax = f.iter().fold(0.0, |m: f64, x| m.max(x.abs()));
             let stagnates = self.options.quick_newton && iteration >= 2 && fmax >= last_fmax;
             if !fmax.is_finite() || stagnates {
                 return Err(StepFailure::NoConvergence);
             }
             if fmax <= tol {
-                return Ok((self.config_of(&q, input), sign));
+                return Ok(sign);
             }
             let reuse = self.options.quick_newton
                 && fmax <= CHORD_RESIDUAL * self.scale
                 && fmax <= CHORD_CONTRACTION * last_fmax;
             last_fmax = fmax;
             if !reuse || factor.is_none() {
-                let fresh = lu(self.jac(&q));
+                let fresh = lu(jacobian(x, &state));
                 sign = fresh.det_sign;
                 factor = Some(fresh);
             }
@@ -772,11 +838,7 @@ impl PositionSolver {
             if big > 1.0 {
                 dx.iter_mut().for_each(|x| *x /= big);
             }
-            for (j, chunk) in q.chunks_mut(3).enumerate() {
-                chunk[0] += dx[3 * j];
-                chunk[1] += dx[3 * j + 1];
-                chunk[2] += dx[3 * j + 2] / self.scale;
-            }
+            apply(x, &dx);
         }
         Err(StepFailure::NoConvergence)
     }
