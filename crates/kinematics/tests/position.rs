@@ -217,6 +217,31 @@ fn closed_form_and_newton_agree_on_a_four_bar() {
     }
 }
 
+/// Without per-sample conditioning the reference's is still recorded and the motion's
+/// findings are the same (a Grashof double-rocker's dead point included).
+#[test]
+fn per_sample_conditioning_off_changes_no_finding() {
+    for (l, r) in [
+        four_bar(1.0, 3.5, 3.0, 4.0, deg(30.0), 1.0),
+        four_bar(3.0, 1.0, 3.5, 2.0, deg(60.0), 1.0),
+    ] {
+        let targets: Vec<Target> = [90.0, 180.0]
+            .iter()
+            .map(|&t| Target::angle(deg(t)))
+            .collect();
+        let on = simulate(&l, &r, &targets, &SimOptions::default()).unwrap();
+        let off = SimOptions {
+            sample_conditioning: false,
+            ..SimOptions::default()
+        };
+        let off = simulate(&l, &r, &targets, &off).unwrap();
+        assert_eq!(on.defects, off.defects);
+        assert_eq!(off.samples[0].conditioning, on.samples[0].conditioning);
+        assert!(off.samples[1..].iter().all(|s| s.conditioning.is_none()));
+        assert_eq!(on.samples.len(), off.samples.len());
+    }
+}
+
 // ---------------------------------------------------------------------------------------
 // Grashof classes.
 

@@ -248,4 +248,40 @@ mod tests {
             "a six-bar has two independent loops"
         );
     }
+
+    /// Along a driven motion, `det J` of the loop-closure form and of the full system keep
+    /// one ratio's sign (the tree block's determinant is constant), so the fold guard sees
+    /// the same branches in either form; and Newton in the loop-closure form reaches the
+    /// configuration the full system's residual accepts.
+    #[test]
+    fn loop_closure_and_full_determinants_agree_along_a_motion() {
+        let (linkage, reference) = six_bar();
+        let options = SolverOptions {
+            method: crate::position::Method::Newton,
+            ..SolverOptions::default()
+        };
+        let s = PositionSolver::new(&linkage, &reference, options).unwrap();
+        let tree = s
+            .tree
+            .as_ref()
+            .expect("a revolute six-bar is solved in loop form");
+        let mut cfg = s.reference_configuration();
+        let mut ratio = None;
+        for k in 1..=12 {
+            cfg = s
+                .drive(&cfg, 0.05 * k as f64)
+                .expect("the crank turns 0.6 rad");
+            assert!(s.residual(&cfg) < 1e-10 * s.scale);
+            let q = s.to_q(&cfg);
+            let placed = s.tree_unknowns(tree, &s.tree_rotations(&q));
+            let reduced = crate::position::dense::lu(s.tree_jacobian(tree, &placed)).det_sign;
+            let full = crate::position::dense::lu(s.jac(&q)).det_sign;
+            assert!(reduced != 0.0 && full != 0.0);
+            assert_eq!(
+                *ratio.get_or_insert(reduced * full),
+                reduced * full,
+                "step {k}"
+            );
+        }
+    }
 }
