@@ -16,7 +16,7 @@
 //! radius of the reference) so that every column of the Jacobian is dimensionless and its
 //! singular values are comparable.
 //!
-//! Newton solves a linkage without sliders in its loop-closure form ([`tree`]): the joint
+//! Newton solves a linkage without sliders in its loop-closure form (module `solver/tree.rs`): the joint
 //! equations along a spanning tree of the body graph are linear in the positions and are
 //! eliminated exactly, leaving the loop closures in the rotations (7 unknowns instead of 21
 //! for an eight-bar), with the same solutions and the same sign changes of `det J`. The
