@@ -117,9 +117,12 @@ pub fn distance_to_boundary(p: Point, poly: &[Point]) -> f64 {
 
 /// Whether `p` is inside the polygon or within `tol` of its boundary (even-odd rule).
 pub fn contains(poly: &[Point], p: Point, tol: f64) -> bool {
-    if distance_to_boundary(p, poly) <= tol {
-        return true;
-    }
+    distance_to_boundary(p, poly) <= tol || inside_even_odd(poly, p)
+}
+
+/// Whether `p` is inside the polygon by the even-odd rule (a point on the boundary may fall
+/// either way).
+fn inside_even_odd(poly: &[Point], p: Point) -> bool {
     let n = poly.len();
     let mut inside = false;
     for i in 0..n {
@@ -136,9 +139,10 @@ pub fn contains(poly: &[Point], p: Point, tol: f64) -> bool {
 }
 
 /// The outer distance d(p, A) of section 4.2: 0 inside, the distance to the boundary
-/// outside.
+/// outside. (The even-odd test comes first: a point it calls outside that is on the
+/// boundary has distance 0, so no distance is computed for the points inside.)
 pub fn outer_distance(poly: &[Point], p: Point) -> f64 {
-    if contains(poly, p, 0.0) {
+    if inside_even_odd(poly, p) {
         0.0
     } else {
         distance_to_boundary(p, poly)
