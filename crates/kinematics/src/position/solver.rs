@@ -365,6 +365,7 @@ impl PositionSolver {
         to: f64,
     ) -> Result<(Configuration, f64), DriveStop> {
         let mut cur = from.clone();
+        let mut cur_nodes = self.node_positions(&cur);
         let mut prev = previous.cloned();
         let mut cur_sign = from_sign.unwrap_or_else(|| self.det_sign(&cur));
         let mut h = to - cur.input;
@@ -375,9 +376,10 @@ impl PositionSolver {
             }
             let trial = if h == remaining { to } else { cur.input + h };
             let guess = prev.as_ref().and_then(|p| self.secant(p, &cur, trial));
-            match self.guarded_step(&cur, cur_sign, trial, guess) {
-                Ok((next, sign)) => {
+            match self.guarded_step(&cur, &cur_nodes, cur_sign, trial, guess) {
+                Ok((next, next_nodes, sign)) => {
                     prev = Some(std::mem::replace(&mut cur, next));
+                    cur_nodes = next_nodes;
                     if sign != 0.0 {
                         cur_sign = sign;
                     }
@@ -425,13 +427,16 @@ impl PositionSolver {
         Some(b.iter().zip(&a).map(|(y, x)| y + t * (y - x)).collect())
     }
 
+    /// One step of the continuation from `cur` (its node positions `cur_nodes`, its sign
+    /// of `det J`) to `input`; the configuration reached with its node positions and sign.
     fn guarded_step(
         &self,
         cur: &Configuration,
+        cur_nodes: &[Complex],
         cur_sign: f64,
         input: f64,
         guess: Option<Vec<f64>>,
-    ) -> Result<(Configuration, f64), StepFailure> {
+    ) -> Result<(Configuration, Vec<Complex>, f64), StepFailure> {
         let (next, newton_sign) = match self.method {
             Method::ClosedForm => (self.closed_form(cur, input)?, 0.0),
             _ => self.newton_from(guess.unwrap_or_else(|| self.to_q(cur)), input)?,
@@ -444,9 +449,8 @@ impl PositionSolver {
         {
             return Err(StepFailure::Jump);
         }
-        let pa = self.node_positions(cur);
         let pb = self.node_positions(&next);
-        let moved = pa
+        let moved = cur_nodes
             .iter()
             .zip(&pb)
             .fold(0.0, |m: f64, (a, b)| m.max((a - b).norm()));
@@ -461,7 +465,7 @@ impl PositionSolver {
         if sign != 0.0 && cur_sign != 0.0 && sign != cur_sign {
             return Err(StepFailure::FoldCrossed);
         }
-        Ok((next, sign))
+        Ok((next, pb, sign))
     }
 
     /// The configuration that places every node at `positions` (one per node; each moving
@@ -835,7 +839,8 @@ impl PositionSolver {
                 sign = fresh.det_sign;
                 factor = Some(fresh);
             }
-            let rhs: Vec<f64> = f.iter().map(|x| -x).collect();
+            let mut rhs = f;
+            rhs.iter_mut().for_each(|x| *x = -*x);
             let Some(mut dx) = factor.as_ref().and_then(|lu| lu.solve(&rhs, 1e-14)) else {
                 return Err(StepFailure::Singular);
             };
