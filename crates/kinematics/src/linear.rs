@@ -66,30 +66,29 @@ pub(crate) fn system<R: AsRef<[f64]>>(
 /// being resolved from coefficients of the size of rounding (`e^{i2π} − 1 ≈ 2.4e-16`) or
 /// of `1e-12` rad. The solution itself is computed from the exact coefficients.
 pub(crate) fn still_pattern<R: AsRef<[f64]>>(
+    a: &[Vec<Complex>],
     rotations: &[R],
-    equations: usize,
-    closure: bool,
     tol: &Tolerance,
 ) -> Vec<Vec<Complex>> {
-    let mut a: Vec<Vec<Complex>> = (0..equations)
-        .map(|j| {
-            rotations
-                .iter()
-                .map(|r| {
-                    let t = r.as_ref()[j];
-                    if angle_dist(t, 0.0) <= tol.angle {
-                        Complex::new(0.0, 0.0)
-                    } else {
-                        cis_m1(t)
-                    }
-                })
-                .collect()
-        })
-        .collect();
-    if closure {
-        a.push(vec![Complex::new(1.0, 0.0); rotations.len()]);
+    let mut still = a.to_vec();
+    for (j, row) in still
+        .iter_mut()
+        .enumerate()
+        .take(a.len().min(rotation_rows(rotations)))
+    {
+        for (c, r) in row.iter_mut().zip(rotations) {
+            if angle_dist(r.as_ref()[j], 0.0) <= tol.angle {
+                *c = Complex::new(0.0, 0.0);
+            }
+        }
     }
-    a
+    still
+}
+
+/// The number of rotation rows of [`system`] (one per displacement; the closure row, if
+/// any, follows them).
+fn rotation_rows<R: AsRef<[f64]>>(rotations: &[R]) -> usize {
+    rotations.first().map_or(0, |r| r.as_ref().len())
 }
 
 /// [`system`] solved for the links: the rank decided on [`still_pattern`], the solution of
@@ -101,13 +100,25 @@ pub(crate) fn solve_checked<R: AsRef<[f64]>>(
     tol: &Tolerance,
 ) -> Result<Vec<Complex>, ModuleError> {
     let (a, b) = system(rotations, rhs, closure)?;
-    linalg::check_rank(
-        &still_pattern(rotations, rhs.len(), closure.is_some(), tol),
-        tol,
-    )?;
-    let z = linalg::solve(&a, &b, tol)?;
-    check_residual(&z, rotations, rhs, closure, tol)?;
-    Ok(z)
+    solve_system(&a, &b, rotations, tol)
+}
+
+/// [`solve_checked`] of the system `(a, b)` that [`system`] built from `rotations`.
+fn solve_system<R: AsRef<[f64]>>(
+    a: &[Vec<Complex>],
+    b: &[Complex],
+    rotations: &[R],
+    tol: &Tolerance,
+) -> Result<Vec<Complex>, ModuleError> {
+    linalg::check_rank(&still_pattern(a, rotations, tol), tol)?;
+    let z = linalg::solve(a, b, tol)?;
+    if residual_of(a, b, &z) <= tol.residual {
+        Ok(z)
+    } else {
+        Err(ModuleError::Singular(
+            "ill-conditioned: solution fails the loop equations",
+        ))
+    }
 }
 
 /// Solves the linear SOC standard form for the link vectors.
@@ -151,7 +162,7 @@ pub fn solve_soc<R: AsRef<[f64]>>(
     closure: Option<Complex>,
     tol: &Tolerance,
 ) -> Result<Vec<Complex>, ModuleError> {
-    let (a, _) = system(rotations, rhs, closure)?;
+    let (a, b) = system(rotations, rhs, closure)?;
     if a.len() != rotations.len() {
         return Err(ModuleError::InvalidInput(format!(
             "system is not square: {} complex equations for {} links",
@@ -159,7 +170,7 @@ pub fn solve_soc<R: AsRef<[f64]>>(
             rotations.len()
         )));
     }
-    solve_checked(rotations, rhs, closure, tol)
+    solve_system(&a, &b, rotations, tol)
 }
 
 /// Largest relative residual of the loop (and closure) equations for the links `z`.
@@ -178,8 +189,13 @@ pub fn soc_residual<R: AsRef<[f64]>>(
     if z.len() != rotations.len() {
         return f64::INFINITY;
     }
+    residual_of(&a, &b, z)
+}
+
+/// [`soc_residual`] of the system `(a, b)` for the links `z`.
+fn residual_of(a: &[Vec<Complex>], b: &[Complex], z: &[Complex]) -> f64 {
     a.iter()
-        .zip(&b)
+        .zip(b)
         .map(|(row, d)| {
             let s: Complex = row.iter().zip(z).map(|(c, x)| c * x).sum();
             let scale: f64 = row
@@ -191,23 +207,6 @@ pub fn soc_residual<R: AsRef<[f64]>>(
             (s - d).norm() / if scale > 0.0 { scale } else { 1.0 }
         })
         .fold(0.0, f64::max)
-}
-
-pub(crate) fn check_residual<R: AsRef<[f64]>>(
-    z: &[Complex],
-    rotations: &[R],
-    rhs: &[Complex],
-    closure: Option<Complex>,
-    tol: &Tolerance,
-) -> Result<(), ModuleError> {
-    let r = soc_residual(z, rotations, rhs, closure);
-    if r <= tol.residual {
-        Ok(())
-    } else {
-        Err(ModuleError::Singular(
-            "ill-conditioned: solution fails the loop equations",
-        ))
-    }
 }
 
 #[cfg(test)]
