@@ -127,9 +127,16 @@ pub fn mechanism_view(problem: &Problem, solution: &Solution) -> View {
     View::fit(&pts, WIDTH, HEIGHT)
 }
 
-/// Every point the problem defines, plus the tips of the pose markers.
+/// Every point the problem defines, plus the tips of the pose markers and the box of every
+/// floating joint's disc.
 fn problem_points(problem: &Problem) -> Vec<[f64; 2]> {
     let mut pts = problem.defined_nodes();
+    for j in &problem.joints {
+        if let Some(r) = j.float_radius {
+            let [x, y] = j.location;
+            pts.extend([[x - r, y - r], [x + r, y + r]]);
+        }
+    }
     let size = marker_length(problem);
     for b in problem.guided_bodies() {
         let task = b.task().expect("guided bodies have a task");
@@ -331,6 +338,22 @@ pub(crate) fn draw_allowed_space(svg: &mut Svg, problem: &Problem, view: &View) 
             &pts,
             r##"class="allowed-space" fill="#eef6ee" stroke="#4a8a4a" stroke-width="1" stroke-dasharray="5 3""##,
         );
+    }
+    // A floating prescribed joint's own allowed region (`float_radius`): the disc about its
+    // prescribed location, in the allowed space's colours with a finer dash.
+    for j in &problem.joints {
+        if let Some(r) = j.float_radius {
+            let (x, y) = view.map(j.location);
+            svg.circle(
+                x,
+                y,
+                r * view.scale,
+                &format!(
+                    r##"class="float-disc" data-joint="{}" fill="#eef6ee" fill-opacity="0.6" stroke="#4a8a4a" stroke-width="1" stroke-dasharray="2 2""##,
+                    escape(&j.name)
+                ),
+            );
+        }
     }
 }
 
@@ -865,8 +888,8 @@ pub(crate) fn sampled_positions(solution: &Solution) -> Option<&Vec<Vec<[f64; 2]
     .then_some(&t.positions)
 }
 
-/// The problem at a glance: the allowed space, the prescribed poses, the prescribed joints
-/// (ground pivots hatched).
+/// The problem at a glance: the allowed space (with the disc of every floating joint), the
+/// prescribed poses, the prescribed joints (ground pivots hatched).
 pub fn problem_svg(problem: &Problem) -> String {
     problem_svg_ids(problem, "")
 }

@@ -322,6 +322,44 @@ fn every_joint_is_drawn_where_the_results_put_it() {
     }
 }
 
+/// A floating prescribed joint's disc (issue 17, `float_radius`) is drawn about its
+/// prescribed location with its radius, in the problem's picture and in every mechanism
+/// drawing, and the view holds the whole disc; a problem without one draws none.
+#[test]
+fn a_floating_joint_is_drawn_with_its_disc() {
+    let radius = 0.4;
+    let text = PROBLEM.replace(
+        "location = [0.0, 0.0]\ninput = true",
+        &format!("location = [0.0, 0.0]\ninput = true\nfloat_radius = {radius}"),
+    );
+    assert_ne!(text, PROBLEM, "the fixture has the crank pivot to float");
+    let floating = linksyn_synthesis::parse(&text, "float.toml").unwrap().0;
+    let s = solution(1, true);
+    let view = mechanism_view(&floating, &s);
+    for doc in [
+        mechanism_svg(&floating, 0, &s, 0),
+        mechanism_svg(&floating, 0, &s, 2),
+    ] {
+        let discs = elements(&doc, "circle", "float-disc");
+        assert_eq!(discs.len(), 1, "one disc, for O2");
+        let d = discs[0];
+        assert_eq!(attr(d, "data-joint").as_deref(), Some("O2"));
+        let at = |k| attr(d, k).unwrap().parse::<f64>().unwrap();
+        let (x, y) = view.map([0.0, 0.0]);
+        assert!((at("cx") - x).abs() <= 0.006 && (at("cy") - y).abs() <= 0.006);
+        assert!((at("r") - radius * view.scale).abs() <= 0.006);
+        // Inside the picture.
+        assert!(at("cx") - at("r") >= 0.0 && at("cy") - at("r") >= 0.0);
+        assert!(at("cx") + at("r") <= view.width && at("cy") + at("r") <= view.height);
+    }
+    assert_eq!(
+        elements(&problem_svg(&floating), "circle", "float-disc").len(),
+        1
+    );
+    let fixed = mechanism_svg(&problem(), 0, &s, 0);
+    assert!(elements(&fixed, "circle", "float-disc").is_empty());
+}
+
 #[test]
 fn overlay_and_trajectories_show_every_position() {
     let (pr, s) = (problem(), solution(1, true));
