@@ -226,6 +226,20 @@ fn at_five_poses_the_burmester_pivot_is_taken_within_the_radius_or_its_excess_fo
             a.bounds
         );
         assert!(!a.forced.is_empty(), "the forced sentence is written");
+        // The limits name the pivot and its excess outside the disc, recomputed here from
+        // the Burmester point the solutions share.
+        let outside = &a
+            .limits
+            .as_ref()
+            .expect("a forced bound has limits")
+            .outside;
+        let o2 = outside
+            .iter()
+            .find(|o| o.joint == "O2")
+            .expect("O2 is listed outside its region");
+        let excess = dist(o2.at, location) - r;
+        assert!((o2.by - excess).abs() < 1e-9, "{} vs {excess}", o2.by);
+        assert!((o2.by - a.bounds.space).abs() < 1e-9, "{:?}", a.bounds);
     }
 }
 

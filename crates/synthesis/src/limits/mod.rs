@@ -70,38 +70,46 @@ fn is_joint(alt: &Alternative<'_>, i: usize) -> bool {
     matches!(alt.model.nodes[i].kind, NodeKind::Joint { .. })
 }
 
-/// The largest outer distance of a forced joint to the allowed polygon (0 without one).
+/// How far joint node `i` at `c` lies outside its region: the allowed polygon and, for a
+/// floating joint, its disc (the larger of the two, as in q_A; 0 inside both).
+fn excess(alt: &Alternative<'_>, i: usize, c: Complex) -> f64 {
+    let p = [c.re, c.im];
+    let polygon = alt
+        .problem
+        .allowed_space
+        .as_ref()
+        .map_or(0.0, |poly| outer_distance(poly, p));
+    let disc = alt.model.nodes[i].float.map_or(0.0, |d| d.excess(p));
+    polygon.max(disc)
+}
+
+/// The largest distance of a forced joint outside its region (the allowed polygon, a
+/// floating joint's disc; 0 without either).
 pub fn forced_space(alt: &Alternative<'_>, pos: &ForcedPositions) -> f64 {
-    let Some(poly) = &alt.problem.allowed_space else {
-        return 0.0;
-    };
     pos.iter()
         .enumerate()
         .filter(|(i, _)| is_joint(alt, *i))
-        .filter_map(|(_, p)| p.as_ref())
-        .flatten()
-        .map(|c| outer_distance(poly, [c.re, c.im]))
+        .filter_map(|(i, p)| Some((i, p.as_ref()?)))
+        .flat_map(|(i, p)| p.iter().map(move |&c| excess(alt, i, c)))
         .fold(0.0, f64::max)
 }
 
-/// Every forced joint outside the polygon, at its worst position, worst first.
+/// Every forced joint outside its region (the polygon, a floating joint's disc), at its
+/// worst position, worst first.
 fn outside_joints(alt: &Alternative<'_>, pos: &ForcedPositions) -> Vec<ForcedOutside> {
-    let Some(poly) = &alt.problem.allowed_space else {
-        return Vec::new();
-    };
     let mut out: Vec<ForcedOutside> = Vec::new();
     for (i, p) in pos.iter().enumerate() {
         let Some(p) = p.as_ref().filter(|_| is_joint(alt, i)) else {
             continue;
         };
-        let (j, by) = p
-            .iter()
-            .map(|c| outer_distance(poly, [c.re, c.im]))
-            .enumerate()
-            .fold(
-                (0, 0.0),
-                |best, (j, d)| if d > best.1 { (j, d) } else { best },
-            );
+        let (j, by) =
+            p.iter()
+                .map(|&c| excess(alt, i, c))
+                .enumerate()
+                .fold(
+                    (0, 0.0),
+                    |best, (j, d)| if d > best.1 { (j, d) } else { best },
+                );
         if by > 0.0 {
             let (nodes, rotations) = dependencies(alt, i);
             out.push(ForcedOutside {

@@ -2,7 +2,7 @@
 //! edge moved outward by the same distance, the vertices where the moved edges meet (mitred
 //! corners), so that the result is again a polygon a problem file can hold.
 
-use super::{ForcedPositions, forced_space};
+use super::ForcedPositions;
 use crate::alternative::Alternative;
 use crate::problem::{Point, check_simple_polygon, outer_distance};
 use crate::results::PolygonOffset;
@@ -47,10 +47,6 @@ fn round_up(x: f64, scale: f64) -> f64 {
 /// contains them.
 pub fn enlarged_polygon(alt: &Alternative<'_>, pos: &ForcedPositions) -> Option<PolygonOffset> {
     let poly = alt.problem.allowed_space.as_ref()?;
-    let worst = forced_space(alt, pos);
-    if worst <= 0.0 {
-        return None;
-    }
     let joints: Vec<Point> = pos
         .iter()
         .enumerate()
@@ -59,6 +55,14 @@ pub fn enlarged_polygon(alt: &Alternative<'_>, pos: &ForcedPositions) -> Option<
         .flatten()
         .map(|c| [c.re, c.im])
         .collect();
+    // The polygon's own excess (a floating joint's disc is not the polygon's to fix).
+    let worst = joints
+        .iter()
+        .map(|&p| outer_distance(poly, p))
+        .fold(0.0, f64::max);
+    if worst <= 0.0 {
+        return None;
+    }
     let mut d = round_up(worst, alt.problem.characteristic_length());
     for _ in 0..40 {
         let polygon = mitred_offset(poly, d);

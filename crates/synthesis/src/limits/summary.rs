@@ -94,8 +94,17 @@ fn space(sized: &[&Alternative], u: &str) -> Vec<String> {
             sized.len()
         )
     };
+    let floating = blocked
+        .iter()
+        .flat_map(|a| a.solutions.iter().flat_map(|s| &s.joints))
+        .any(|j| j.float.is_some());
+    let region = if floating {
+        "the allowed space or a floating joint's disc"
+    } else {
+        "the allowed space"
+    };
     let mut out = vec![format!(
-        "{who}: joints fixed by the precision positions (through the prescribed data, not the design variables) lie outside the allowed space, by {} to {} {u}.",
+        "{who}: joints fixed by the precision positions (through the prescribed data, not the design variables) lie outside {region}, by {} to {} {u}.",
         num(least),
         num(worst)
     )];

@@ -9,7 +9,8 @@ use serde::{Deserialize, Serialize};
 /// above zero.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Limits {
-    /// Forced joints outside the allowed space (the space bound), worst first.
+    /// Forced joints outside the allowed space or, for a floating joint, its disc (the
+    /// space bound), worst first.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub outside: Vec<ForcedOutside>,
     /// Per prescribed ground pivot the outside joints depend on: where it could be instead
