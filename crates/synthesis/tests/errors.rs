@@ -880,3 +880,89 @@ fn fewer_inputs_than_dof_is_a_warning() {
         w[0]
     );
 }
+
+/// BASE with its input joint made a linear actuator (prismatic, on the RP atlas), plus
+/// `extra` lines after `input = true` (line 29).
+fn actuator(extra: &str) -> String {
+    let src = edit(26, "kind = \"prismatic\"");
+    let src = src.replace("name = \"RigidOneDofR\"", "name = \"RigidOneDofRP\"");
+    src.replace("input = true\n", &format!("input = true\n{extra}"))
+}
+
+// Guards the linear actuator's fields (issue 16): the guide direction only on a prismatic
+// joint of the ground, within a turn; no rotations for the block; stroke bounds by name.
+#[test]
+fn linear_actuator_fields() {
+    let (p, w) = parse(&actuator("direction_deg = 30.0\n"), "t.toml").unwrap();
+    assert!(w.is_empty(), "{w:?}");
+    let j = p.linear_actuator().expect("a linear actuator");
+    assert!((j.direction.unwrap() - 30f64.to_radians()).abs() < 1e-15);
+    assert!(
+        parse(&actuator(""), "t.toml").unwrap().0.joints[0]
+            .direction
+            .is_none()
+    );
+
+    let e = check(
+        &actuator("direction_deg = 400.0\n"),
+        ErrorKind::OutOfRange,
+        "joints[0].direction_deg",
+        30,
+        17,
+    );
+    assert!(e.message.contains("[-360, 360]"), "{e}");
+    let e = err(&edit(29, "input = true\ndirection_deg = 30.0"));
+    assert_eq!(
+        (e.kind, e.field.as_str(), e.line()),
+        (ErrorKind::Contradiction, "joints[0].direction_deg", 30),
+        "{e}"
+    );
+    assert!(e.message.contains("only a prismatic joint"), "{e}");
+    let off_ground =
+        actuator("direction_deg = 30.0\n").replace("bodies = [0, 2]", "bodies = [1, 2]");
+    let e = err(&off_ground);
+    assert_eq!(
+        (e.kind, e.field.as_str()),
+        (ErrorKind::Contradiction, "joints[0].direction_deg"),
+        "{e}"
+    );
+    assert!(e.message.contains("does not join the ground"), "{e}");
+    let turning = actuator("").replace(
+        "role = \"actuator\"\n",
+        "role = \"actuator\"\nrotations_deg = [0.0, 10.0, 20.0]\n",
+    );
+    let e = err(&turning);
+    assert_eq!(
+        (e.kind, e.field.as_str(), e.line()),
+        (ErrorKind::Contradiction, "bodies[2].rotations_deg", 23),
+        "{e}"
+    );
+    assert!(e.message.contains("slides without turning"), "{e}");
+
+    for good in [
+        "\"stroke2@1\" = [-1.0, 1.0]",
+        "\"stroke2@2\" = [0.0, 1.0]",
+        "\"gamma2\" = [0.0, 1.0]",
+    ] {
+        parse(
+            &format!("{}\n[sizing.bounds]\n{good}\n", actuator("")),
+            "t.toml",
+        )
+        .unwrap_or_else(|e| panic!("{good}: {e}"));
+    }
+    for bad in [
+        "\"stroke2@0\" = [0.0, 1.0]",
+        "\"stroke2@3\" = [0.0, 1.0]",
+        "\"stroke1@1\" = [0.0, 1.0]",
+        "\"stroke2\" = [0.0, 1.0]",
+    ] {
+        let e = err(&format!("{}\n[sizing.bounds]\n{bad}\n", actuator("")));
+        assert_eq!(e.kind, ErrorKind::InvalidValue, "{bad}: {e}");
+        assert!(e.field.starts_with("sizing.bounds"), "{bad}: {e}");
+    }
+    // Without a linear actuator no stroke variable exists.
+    let e = err(&format!(
+        "{BASE}\n[sizing.bounds]\n\"stroke2@1\" = [0.0, 1.0]\n"
+    ));
+    assert_eq!(e.kind, ErrorKind::InvalidValue, "{e}");
+}

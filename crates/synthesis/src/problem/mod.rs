@@ -65,6 +65,9 @@
 //! bodies = [0, 3]            # required: the two (different, existing) bodies it joins
 //! location = [19.9000, 2.4700]           # required: the joint in the reference position
 //! input = true               # optional, default false: the joint is motorised
+//! # direction_deg = 30.0     # optional, a prismatic joint of the ground only: its guide's
+//!                            #   direction (absent: sized); a prismatic input of the ground
+//!                            #   on an actuator body is a linear actuator (stroke input)
 //!
 //! [allowed_space]            # optional; absent: no space constraint
 //! polygon = [[19.8, 2.47], [20.0481, 2.5553], [20.6410, 2.6221],

@@ -219,6 +219,12 @@ pub struct Joint {
     /// location is fixed. Checked: only on a revolute joint of the ground with a body of
     /// no prescribed motion (an actuator or a part).
     pub float_radius: Option<f64>,
+    /// The guide's direction at the reference position, radians, of a prismatic joint on
+    /// the ground (`direction_deg` in the file): the line the block slides along, a stroke
+    /// counting positive along it. `None`: the direction is free (a linear actuator's is
+    /// then the design variable `gamma<block>`). Checked: only on a prismatic joint of the
+    /// ground.
+    pub direction: Option<f64>,
 }
 
 impl Joint {
@@ -486,5 +492,23 @@ impl Problem {
     /// The input joints.
     pub fn input_joints(&self) -> Vec<&Joint> {
         self.joints.iter().filter(|j| j.is_input).collect()
+    }
+
+    /// The linear actuator, when the problem has one: its input joint is prismatic and
+    /// joins the ground to an actuator body (a grounded cylinder, the input its stroke).
+    pub fn linear_actuator(&self) -> Option<&Joint> {
+        let ground = self.ground().id;
+        self.joints.iter().find(|j| {
+            j.is_input
+                && j.kind == JointType::Prismatic
+                && j.bodies.contains(&ground)
+                && j.bodies.iter().any(|&b| {
+                    b != ground
+                        && matches!(
+                            self.body(b).map(|b| &b.role),
+                            Some(BodyRole::Actuator { .. })
+                        )
+                })
+        })
     }
 }

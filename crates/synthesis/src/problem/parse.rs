@@ -49,6 +49,7 @@ const JOINT_FIELDS: &[&str] = &[
     "location",
     "input",
     "float_radius",
+    "direction_deg",
 ];
 const JOINT_KINDS: &[&str] = &["revolute", "prismatic", "flexible_hinge", "clamped"];
 const SPACE_FIELDS: &[&str] = &["polygon"];
@@ -392,6 +393,21 @@ fn read_joint(t: &TableView<'_, '_>) -> Result<Joint, ProblemError> {
             Ok(r)
         })
         .transpose()?;
+    let direction = t
+        .get("direction_deg")
+        .map(|f| {
+            let d = f.number()?;
+            if d.abs() > 360.0 {
+                return Err(f.error(
+                    ErrorKind::OutOfRange,
+                    format!(
+                        "expected the guide's direction in degrees within [-360, 360], found {d}"
+                    ),
+                ));
+            }
+            Ok(d.to_radians())
+        })
+        .transpose()?;
     Ok(Joint {
         id,
         name,
@@ -400,6 +416,7 @@ fn read_joint(t: &TableView<'_, '_>) -> Result<Joint, ProblemError> {
         location,
         is_input,
         float_radius,
+        direction,
     })
 }
 

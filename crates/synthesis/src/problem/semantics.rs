@@ -173,6 +173,16 @@ fn bound_names(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
             return p.atlas.joint_types.contains(&JointType::Prismatic)
                 && parse_id(id).is_some_and(is_link);
         }
+        if let Some(rest) = name.strip_prefix("stroke") {
+            let Some((id, j)) = rest.split_once('@') else {
+                return false;
+            };
+            let block = p
+                .linear_actuator()
+                .and_then(|a| a.bodies.iter().copied().find(|&b| b != p.ground().id));
+            return block.is_some_and(|b| parse_id(id) == Some(b as u64))
+                && parse_id(j).is_some_and(|j| j >= 1 && j < p.precision_positions as u64);
+        }
         if let Some(rest) = name.strip_prefix("theta") {
             let Some((id, j)) = rest.split_once('@') else {
                 return false;
@@ -190,8 +200,8 @@ fn bound_names(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
                     ErrorKind::InvalidValue,
                     format!(
                         "no design variable can be named {name:?}: variables are P<link>.x, \
-                         P<link>.y, theta<link>@<position> and (with sliders) gamma<link>, with <link> a \
-                         non-ground body or a synthesised link ({first_new} to {}) and <position> from 1 to {}",
+                         P<link>.y, theta<link>@<position>, (with sliders) gamma<link> and (with a linear \
+                         actuator) stroke<block>@<position>, with <link> a non-ground body or a synthesised link ({first_new} to {}) and <position> from 1 to {}",
                         last_new.saturating_sub(1).max(first_new),
                         p.precision_positions - 1
                     ),

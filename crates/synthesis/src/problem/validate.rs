@@ -191,7 +191,9 @@ fn joints(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
     }
     for (i, j) in p.joints.iter().enumerate() {
         floating(ctx, p, i, j)?;
+        guide_direction(ctx, p, i, j)?;
     }
+    actuator_body(ctx, p)?;
     let inputs: Vec<usize> = (0..p.joints.len())
         .filter(|&i| p.joints[i].is_input)
         .collect();
@@ -256,6 +258,72 @@ fn floating(ctx: &Ctx<'_>, p: &Problem, i: usize, j: &Joint) -> Result<(), Probl
                 j.name, body.name
             ),
         ));
+    }
+    Ok(())
+}
+
+/// A guide direction (`direction_deg`) belongs to a prismatic joint of the ground: the line
+/// its block slides along (a guide on a moving body turns with it, and no module sizes
+/// one with a prescribed line).
+fn guide_direction(ctx: &Ctx<'_>, p: &Problem, i: usize, j: &Joint) -> Result<(), ProblemError> {
+    if j.direction.is_none() {
+        return Ok(());
+    }
+    let at = format!("joints[{i}].direction_deg");
+    if j.kind != linksyn_topology::JointType::Prismatic {
+        return Err(ctx.err_at(
+            &at,
+            ErrorKind::Contradiction,
+            format!(
+                "joint {:?} is {}: only a prismatic joint has a guide direction",
+                j.name,
+                j.kind.name()
+            ),
+        ));
+    }
+    if !j.bodies.contains(&p.ground().id) {
+        return Err(ctx.err_at(
+            &at,
+            ErrorKind::Contradiction,
+            format!(
+                "joint {:?} does not join the ground: only a guide on the ground has a fixed \
+                 direction",
+                j.name
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// The body of a linear actuator (a prismatic input joint of the ground) slides on the
+/// ground and does not turn: prescribed rotations (`rotations_deg`, or a function's
+/// `x_range`) contradict it.
+fn actuator_body(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
+    let Some(joint) = p.linear_actuator() else {
+        return Ok(());
+    };
+    let ground = p.ground().id;
+    for (i, b) in p.bodies.iter().enumerate() {
+        if b.id == ground || !joint.bodies.contains(&b.id) {
+            continue;
+        }
+        if let BodyRole::Actuator { rotations: Some(_) } = &b.role {
+            let field = if ctx.spans.contains(&format!("bodies[{i}].x_range")) {
+                "x_range"
+            } else {
+                "rotations_deg"
+            };
+            return Err(ctx.err_at(
+                &format!("bodies[{i}].{field}"),
+                ErrorKind::Contradiction,
+                format!(
+                    "body {:?} is the block of the linear actuator {:?} (a prismatic input \
+                     joint of the ground): it slides without turning, so it has no rotations; \
+                     its strokes are sized",
+                    b.name, joint.name
+                ),
+            ));
+        }
     }
     Ok(())
 }
