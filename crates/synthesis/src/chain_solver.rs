@@ -10,6 +10,7 @@
 use linksyn_kinematics::{Complex, Tolerance, cis};
 use linksyn_topology::JointType;
 
+use crate::actuator::Actuator;
 pub use crate::catalogue::SolveError;
 use crate::catalogue::rigid::anchor_motion;
 use crate::catalogue::{PrecisionModule, RigidInput, SocInput, SocSolution};
@@ -40,6 +41,31 @@ struct Slots {
     rotations: Vec<Option<Vec<usize>>>,
 }
 
+/// Where a linear actuator finds its guide direction and strokes in the variable vector.
+#[derive(Clone, Debug)]
+struct ActuatorSlots {
+    actuator: Actuator,
+    /// Index of the guide direction, when it is a variable.
+    gamma: Option<usize>,
+    /// Indices of the strokes at positions 1 … n − 1.
+    strokes: Vec<usize>,
+}
+
+impl ActuatorSlots {
+    /// The actuator's node and pin placed for the variable `values`.
+    fn place(&self, values: &[f64], pos: &mut [Option<Vec<Complex>>]) {
+        let a = &self.actuator;
+        let gamma = self.gamma.map_or_else(
+            || a.direction.expect("a prescribed direction"),
+            |i| values[i],
+        );
+        let strokes: Vec<f64> = self.strokes.iter().map(|&i| values[i]).collect();
+        let p = a.positions(gamma, &strokes);
+        pos[a.slider] = Some(p.clone());
+        pos[a.pin] = Some(p);
+    }
+}
+
 /// A decomposition ready to be solved many times.
 #[derive(Clone, Debug)]
 pub struct ChainSolver {
@@ -57,6 +83,8 @@ pub struct ChainSolver {
     tol: Tolerance,
     /// Joint nodes with their names, for the coincidence check.
     joints: Vec<(usize, String)>,
+    /// The linear actuator's variables, when there is one.
+    actuator: Option<ActuatorSlots>,
 }
 
 impl ChainSolver {
@@ -81,11 +109,28 @@ impl ChainSolver {
                 rotations: vec![None; s.links.len()],
             })
             .collect();
+        let mut actuator = initial.actuator.clone().map(|actuator| ActuatorSlots {
+            actuator,
+            gamma: None,
+            strokes: Vec::new(),
+        });
         for (idx, var) in vars.iter().enumerate() {
             let s = &decomposition.socs[var.soc];
             match &var.kind {
                 VariableKind::PivotX(_) => slots[var.soc].pivot = Some((idx, idx + 1)),
                 VariableKind::PivotY(_) => {}
+                VariableKind::Stroke { .. } => actuator
+                    .as_mut()
+                    .expect("strokes belong to a linear actuator")
+                    .strokes
+                    .push(idx),
+                VariableKind::Guide(block)
+                    if actuator
+                        .as_ref()
+                        .is_some_and(|a| a.actuator.block == *block) =>
+                {
+                    actuator.as_mut().expect("checked").gamma = Some(idx);
+                }
                 VariableKind::Rotation { link, .. } | VariableKind::Guide(link) => {
                     let k = s
                         .links
@@ -127,6 +172,7 @@ impl ChainSolver {
                 })
                 .map(|(i, nd)| (i, nd.name.clone()))
                 .collect(),
+            actuator,
         }
     }
 
@@ -221,6 +267,9 @@ impl ChainSolver {
     pub fn solve(&self, values: &[f64], branches: &[usize]) -> Result<SizedMechanism, SolveError> {
         let mut pos: Vec<Option<Vec<Complex>>> = self.initial_positions.clone();
         let mut rot: Vec<Option<Vec<f64>>> = self.initial_rotations.clone();
+        if let Some(a) = &self.actuator {
+            a.place(values, &mut pos);
+        }
         for (si, soc) in self.decomposition.socs.iter().enumerate() {
             let m = soc.links.len();
             let (a, b) = (soc.nodes[0], soc.nodes[m]);

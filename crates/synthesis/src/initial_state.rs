@@ -5,6 +5,7 @@
 use linksyn_kinematics::{Complex, cis};
 use linksyn_topology::JointType;
 
+use crate::actuator::Actuator;
 use crate::nodes::{NodeKind, NodeModel};
 use crate::number_synthesis::Occurrence;
 use crate::problem::{BodyRole, Problem};
@@ -23,13 +24,17 @@ pub struct InitialState {
     /// position (0 at position 0), when the problem fixes it (the ground, guided bodies and
     /// actuators with prescribed rotations).
     pub rotations: Vec<Option<Vec<f64>>>,
+    /// The linear actuator, when the problem has one in the supported shape: its node S
+    /// and pin C have no positions here (they follow the chosen strokes, set by the chain
+    /// solver).
+    pub actuator: Option<Actuator>,
 }
 
 impl InitialState {
     /// The prescribed motion of `occurrence` for `problem`, on its node model.
     pub fn new(problem: &Problem, occurrence: &Occurrence, model: &NodeModel) -> Self {
         let n = problem.precision_positions;
-        let rotations = occurrence
+        let mut rotations: Vec<Option<Vec<f64>>> = occurrence
             .link_ids
             .iter()
             .map(|&id| match problem.body(id).map(|b| &b.role) {
@@ -72,10 +77,20 @@ impl InitialState {
                 },
             }
         }
+        // A linear actuator's node and pin move with the strokes, which are chosen.
+        let actuator = Actuator::of(problem, model).ok().flatten();
+        if let Some(a) = &actuator {
+            positions[a.slider] = None;
+            positions[a.pin] = None;
+            // The block slides on the ground: it does not turn.
+            rotations[occurrence.vertex(a.block).expect("the block is a link")] =
+                Some(vec![0.0; n]);
+        }
         InitialState {
             positions,
             fixed_unplaced,
             rotations,
+            actuator,
         }
     }
 }

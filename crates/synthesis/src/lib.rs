@@ -8,6 +8,7 @@
 //! Pipeline position: atlas → **problem → initial graph** → number synthesis → decomposition
 //! → sizing → motion → report.
 
+pub mod actuator;
 pub mod advice;
 pub mod alternative;
 pub mod build_data;

@@ -442,7 +442,9 @@ fn every_decomposable_flap_tab_topology_round_trips_through_forward_kinematics()
                 VariableKind::Rotation { link, position } => {
                     configs[*position].poses[o.vertex(*link).unwrap()].phi
                 }
-                VariableKind::Guide(_) => unreachable!("revolute atlas: no slider"),
+                VariableKind::Guide(_) | VariableKind::Stroke { .. } => {
+                    unreachable!("revolute atlas: no slider")
+                }
             })
             .collect();
         let s = Alternative::new(&q, &o, NodeModel::new(&q, &o), d.clone());

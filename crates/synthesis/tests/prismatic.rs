@@ -218,6 +218,7 @@ fn recovers(crank_deg: &[f64], slider_module: Module) {
             VariableKind::PivotY(_) => o2.im,
             VariableKind::Rotation { .. } => (crank_deg[1] - crank_deg[0]).to_radians(),
             VariableKind::Guide(_) => FRAME_DEG.to_radians(),
+            VariableKind::Stroke { .. } => unreachable!("no linear actuator"),
         })
         .collect();
     let initial = InitialState::new(&problem, &occurrence, &model);

@@ -57,8 +57,8 @@ pub fn linkage(problem: &Problem, occurrence: &Occurrence, model: &NodeModel) ->
 
 /// The prismatic joints as the position solver's sliders: the guide is the ground when the
 /// joint is on it, else its first body; the node is a point of the other body, the block.
-/// The guide's direction depends on the mechanism: here `1`, set per mechanism by
-/// [`with_guides`].
+/// The guide's direction depends on the mechanism: here `1`, or a linear actuator's
+/// [`guide_reference`], set per mechanism by [`with_guides`].
 pub fn sliders_of(
     problem: &Problem,
     occurrence: &Occurrence,
@@ -74,7 +74,8 @@ pub fn sliders_of(
                 node,
                 block: occurrence.vertex(block)?,
                 guide: occurrence.vertex(guide)?,
-                direction: Complex::new(1.0, 0.0),
+                direction: guide_reference(problem, &model.nodes[node])
+                    .unwrap_or(Complex::new(1.0, 0.0)),
             })
         })
         .collect()
@@ -98,13 +99,39 @@ pub fn guide_and_block(problem: &Problem, node: &crate::nodes::Node) -> Option<[
 /// positions (the largest displacement from position 0; the slider modules put every
 /// position on that line). Only a guide on the ground (the slider modules' shape) is
 /// oriented so.
+///
+/// A linear actuator's guide (the input slider) keeps the orientation of its direction
+/// before, its [`guide_reference`], so that its strokes count along the prescribed
+/// direction, or along `e^{iγ}` of the sized one (γ in [−90°, 90°]).
 pub fn with_guides(mut linkage: Linkage, positions: &[Vec<Complex>]) -> Linkage {
+    let input = linkage.input_slider().map(|s| s.node);
     for s in &mut linkage.sliders {
         if let Some(u) = guide_direction(&positions[s.node]) {
-            s.direction = u;
+            s.direction = if input == Some(s.node) {
+                oriented(u, s.direction)
+            } else {
+                u
+            };
         }
     }
     linkage
+}
+
+/// The orientation of a linear actuator's guide direction, by which its strokes count: the
+/// prescribed direction (`direction_deg`), else +x (the sized γ lies in [−90°, 90°]).
+/// `None` for a node that is no linear actuator (any orientation of its line will do).
+pub fn guide_reference(problem: &Problem, node: &crate::nodes::Node) -> Option<Complex> {
+    let joint = problem.linear_actuator().filter(|j| j.name == node.name)?;
+    Some(linksyn_kinematics::cis(joint.direction.unwrap_or(0.0)))
+}
+
+/// `u` or `−u`, whichever points along `reference` (`u` when `reference` is normal to it).
+pub fn oriented(u: Complex, reference: Complex) -> Complex {
+    if (reference.conj() * u).re < 0.0 {
+        -u
+    } else {
+        u
+    }
 }
 
 /// The driven joint: the problem's (first) input joint, the rotation of its second body
@@ -128,7 +155,12 @@ pub fn input_joint(
 /// see [`input_joint`].
 pub fn input_node(problem: &Problem, model: &NodeModel) -> Option<(usize, u32, u32)> {
     if let Some(j) = problem.input_joints().first() {
-        return Some((model.index(&j.name)?, j.bodies[0], j.bodies[1]));
+        let node = model.index(&j.name)?;
+        // A linear actuator drives its block along its guide (the stroke).
+        if let Some([guide, block]) = guide_and_block(problem, &model.nodes[node]) {
+            return Some((node, guide, block));
+        }
+        return Some((node, j.bodies[0], j.bodies[1]));
     }
     let ground_id = problem.ground().id;
     model

@@ -111,6 +111,10 @@ impl Alternative<'_> {
                     if let Some([guide, block]) = super::linkage::guide_and_block(self.problem, n) {
                         let u = guide_direction(&m.positions[i]).unwrap_or(Complex::new(1.0, 0.0));
                         let u = u / u.norm();
+                        let u = match super::linkage::guide_reference(self.problem, n) {
+                            Some(r) => super::linkage::oriented(u, r),
+                            None => u,
+                        };
                         (joint.guide, joint.block) = (Some(guide), Some(block));
                         joint.direction = Some([u.re, u.im]);
                         joint.block_length = Some(block_length(self.problem.l_min()));

@@ -13,6 +13,7 @@
 use linksyn_topology::{JointType, LinkType};
 
 use super::soc::{ModuleChoice, RigidPart, Soc, SocShape, choose_module};
+use crate::actuator::Actuator;
 use crate::initial_state::InitialState;
 use crate::nodes::{NodeKind, NodeModel};
 use crate::number_synthesis::Occurrence;
@@ -214,6 +215,19 @@ impl<'a> Topology<'a> {
                 })
                 .collect();
             k.component.push(comps);
+        }
+        // A linear actuator's node S and pin C are known once its strokes are chosen
+        // (design variables), and they coincide on the block.
+        if let Ok(Some(a)) = Actuator::of(self.problem, self.model) {
+            for x in [a.slider, a.pin] {
+                k.motion[x] = true;
+                k.position[x] = true;
+            }
+            let block = self
+                .occurrence
+                .vertex(a.block)
+                .expect("the block is a link");
+            k.join(block, a.slider, a.pin);
         }
         k
     }

@@ -49,6 +49,7 @@ pub mod soc;
 pub mod successive;
 pub mod variables;
 
+use crate::actuator::Actuator;
 use crate::nodes::NodeModel;
 use crate::number_synthesis::Occurrence;
 use crate::problem::Problem;
@@ -72,6 +73,9 @@ pub struct Decomposition {
     pub combinations: usize,
     /// The same count with trivial roots included (product of tabulated multiplicities).
     pub tabulated_combinations: usize,
+    /// With a linear actuator: the first SOC that takes its pin (whose positions its
+    /// stroke variables set; `crate::actuator`).
+    pub actuator_soc: Option<usize>,
 }
 
 /// The outcome of decomposing one occurrence.
@@ -121,6 +125,17 @@ pub fn decompose_with(
     model: &NodeModel,
     numeric: bool,
 ) -> DecompositionOutcome {
+    let actuator = match Actuator::of(problem, model) {
+        Ok(a) => a,
+        Err(reason) => {
+            return DecompositionOutcome {
+                best: None,
+                reason: Some(reason),
+                states: 0,
+                orders: 0,
+            };
+        }
+    };
     let mut topo = Topology::new(problem, occurrence, model);
     if numeric {
         topo = topo.with_numeric();
@@ -133,7 +148,7 @@ pub fn decompose_with(
         let reason = match &search.furthest {
             // The equation counts of a stuck state take every joint for a pin: not told.
             _ if !sliders.is_empty() => format!(
-                "no order of chains determines it with its prismatic joint(s) {}: the slider modules take only a block on a ground guide pinned to a link of known motion",
+                "no order of chains determines it with its prismatic joint(s) {}: the slider modules take only a block on a ground guide pinned to a link of known motion (and a linear actuator's block pinned to a link a dyad reaches, three positions)",
                 sliders.join(", ")
             ),
             Some(stuck) => stuck.reason(topo.model.nodes.len(), topo.positions),
@@ -147,8 +162,10 @@ pub fn decompose_with(
         };
     };
     let socs = plan.socs;
+    let actuator_soc = actuator.and_then(|a| socs.iter().position(|s| s.nodes.contains(&a.pin)));
     DecompositionOutcome {
         best: Some(Decomposition {
+            actuator_soc,
             motion_constraints: socs.iter().map(|s| s.motion_constraints).sum(),
             combinations: socs.iter().map(|s| s.choice.usable).product(),
             tabulated_combinations: socs.iter().map(|s| s.choice.multiplicity).product(),

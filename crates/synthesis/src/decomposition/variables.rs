@@ -36,8 +36,17 @@ pub enum VariableKind {
         position: usize,
     },
     /// Direction of a slider's ground guide at position 0 (block link id), radians in
-    /// [−90°, 90°] (a line's direction is defined modulo 180°).
+    /// [−90°, 90°] (a line's direction is defined modulo 180°): of a slider the synthesis
+    /// adds, or of a linear actuator whose `direction_deg` is not given.
     Guide(u32),
+    /// A linear actuator's stroke: its block's travel along the guide from position 0 to a
+    /// precision position (problem units).
+    Stroke {
+        /// The block's body id.
+        block: u32,
+        /// Precision position (1 … n − 1).
+        position: usize,
+    },
 }
 
 /// A design variable with its bounds.
@@ -90,12 +99,49 @@ fn floating_box(problem: &Problem, node: &str) -> Option<(f64, f64, f64, f64)> {
     Some((x - r, y - r, x + r, y + r))
 }
 
+/// A linear actuator's variables, for the SOC `soc` that takes its pin: its guide's
+/// direction unless prescribed, then its strokes at positions 1 … n − 1.
+fn actuator_variables(problem: &Problem, soc: usize) -> Vec<Variable> {
+    let Some(joint) = problem.linear_actuator() else {
+        return Vec::new();
+    };
+    let ground = problem.ground().id;
+    let block = *joint
+        .bodies
+        .iter()
+        .find(|&&b| b != ground)
+        .expect("a block");
+    let mut out = Vec::new();
+    if joint.direction.is_none() {
+        out.push(Variable {
+            name: format!("gamma{block}"),
+            kind: VariableKind::Guide(block),
+            soc,
+            lower: -FRAC_PI_2,
+            upper: FRAC_PI_2,
+        });
+    }
+    let (x0, y0, x1, y1) = pivot_box(problem);
+    let reach = (x1 - x0).hypot(y1 - y0);
+    out.extend((1..problem.precision_positions).map(|position| Variable {
+        name: format!("stroke{block}@{position}"),
+        kind: VariableKind::Stroke { block, position },
+        soc,
+        lower: -reach,
+        upper: reach,
+    }));
+    out
+}
+
 /// The variables of a decomposition, SOC by SOC, in solving order.
 pub fn variables_of(problem: &Problem, d: &Decomposition) -> Vec<Variable> {
     let (x0, y0, x1, y1) = pivot_box(problem);
     let [r0, r1] = problem.sizing.rotation_bounds;
     let mut out = Vec::new();
     for (si, s) in d.socs.iter().enumerate() {
+        if d.actuator_soc == Some(si) {
+            out.extend(actuator_variables(problem, si));
+        }
         if s.choice.chosen_pivot {
             let p = s.node_names.last().expect("a SOC has nodes").clone();
             let (x0, y0, x1, y1) = floating_box(problem, &p).unwrap_or((x0, y0, x1, y1));

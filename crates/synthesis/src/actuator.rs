@@ -1,0 +1,101 @@
+//! The linear actuator of a problem in one occurrence: which nodes it moves and how.
+//!
+//! A linear actuator (`Problem::linear_actuator`) is a grounded cylinder: its block slides
+//! on a ground guide through the prescribed location S_0 (the block's pin at the reference
+//! position) along the direction u = e^{iγ}, γ prescribed (`direction_deg`) or a design
+//! variable. The block does not turn, so its node S is at S_j = S_0 + s_j u, the strokes s_j
+//! (s_0 = 0) being design variables: S is the analogue of a crank's pivot whose motion is
+//! chosen rather than fixed. The block is pinned at S to one link (its rod end, the pin C
+//! placed at S as every slider's block is drawn centred on its pin, docs/prismatic.md), so
+//! once the strokes are chosen C's positions are known and the chain from a node of known
+//! motion through an unknown pin to C is a dyad with a moving end, `DyadKnownEnds`:
+//! `Z1 (e^{iα_j} − 1) + Z2 (e^{iβ_j} − 1) = δ_C^j − δ_P^j`, `Z1 + Z2 = C_0 − P_0`.
+//!
+//! The supported shape: the block carries exactly one joint besides S, a revolute pin to a
+//! body other than the ground. Any other block (a pin to the ground, a second slider, a
+//! ternary block) makes the occurrence not decomposable, with the reason.
+
+use linksyn_kinematics::{Complex, cis};
+use linksyn_topology::JointType;
+
+use crate::nodes::{NodeKind, NodeModel};
+use crate::problem::Problem;
+
+/// The linear actuator's nodes in one occurrence.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Actuator {
+    /// The prismatic joint's node S (index into the node model).
+    pub slider: usize,
+    /// The block's pin C, its rod end to the link it drives: at S at every position.
+    pub pin: usize,
+    /// The block's body id.
+    pub block: u32,
+    /// S_0, the prescribed location.
+    pub origin: Complex,
+    /// The guide's direction at the reference position, radians, when prescribed.
+    pub direction: Option<f64>,
+}
+
+impl Actuator {
+    /// The actuator of `problem` in the occurrence of `model`: `Ok(None)` without a linear
+    /// actuator, `Err(reason)` when its block is not the supported shape.
+    pub fn of(problem: &Problem, model: &NodeModel) -> Result<Option<Actuator>, String> {
+        let Some(joint) = problem.linear_actuator() else {
+            return Ok(None);
+        };
+        let ground = problem.ground().id;
+        let block = *joint
+            .bodies
+            .iter()
+            .find(|&&b| b != ground)
+            .expect("a linear actuator joins the ground to its block");
+        let slider = model.index(&joint.name).ok_or_else(|| {
+            format!(
+                "the linear actuator {} is not a joint of the occurrence",
+                joint.name
+            )
+        })?;
+        let others: Vec<usize> = model
+            .nodes_of(block)
+            .iter()
+            .copied()
+            .filter(|&x| x != slider)
+            .collect();
+        let unsupported = |what: String| {
+            Err(format!(
+                "the block {block} of the linear actuator {} {what}: a stroke input is sized only for a block pinned at its rod end to one moving link",
+                joint.name
+            ))
+        };
+        let &[pin] = others.as_slice() else {
+            return unsupported(format!("carries {} joints besides it", others.len()));
+        };
+        let node = &model.nodes[pin];
+        match node.kind {
+            NodeKind::Joint { kind, .. } if kind != JointType::Revolute => unsupported(format!(
+                "is joined by the {} joint {}",
+                kind.name(),
+                node.name
+            )),
+            _ if node.is_on(ground) => {
+                unsupported(format!("is pinned to the ground at {}", node.name))
+            }
+            _ => Ok(Some(Actuator {
+                slider,
+                pin,
+                block,
+                origin: Complex::new(joint.location[0], joint.location[1]),
+                direction: joint.direction,
+            })),
+        }
+    }
+
+    /// S's (and C's) positions for the guide direction `gamma` and the strokes at
+    /// positions 1 … n − 1.
+    pub fn positions(&self, gamma: f64, strokes: &[f64]) -> Vec<Complex> {
+        let u = cis(gamma);
+        std::iter::once(self.origin)
+            .chain(strokes.iter().map(|&s| self.origin + u * s))
+            .collect()
+    }
+}

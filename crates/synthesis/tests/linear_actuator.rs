@@ -1,0 +1,266 @@
+//! Issue 16: the linear actuator (a prescribed prismatic input joint of the ground, the
+//! input a stroke). Mechanisms built by forward kinematics, their poses as the task, are
+//! recovered exactly by the decomposition and the chain solver with the variables set to
+//! the built strokes (and guide direction): every joint at every position, the block not
+//! turning, its node on the guide, the strokes the pin's travel; and driven by their
+//! strokes they keep every link rigid and the block on its guide at every sample.
+
+use linksyn_kinematics::{Complex, cis};
+use linksyn_synthesis::alternative::Alternative;
+use linksyn_synthesis::chain_solver::SizedMechanism;
+use linksyn_synthesis::decomposition::{Module, VariableKind, decompose};
+use linksyn_synthesis::nodes::NodeModel;
+use linksyn_synthesis::number_synthesis::{Occurrence, SearchSettings, search};
+use linksyn_synthesis::{InitialGraph, Problem, parse};
+use linksyn_topology::JointType;
+
+/// A mechanism built by forward kinematics: per precision position, every named node's
+/// position; per body id, its rotation; the strokes; the guide.
+struct Built {
+    nodes: Vec<(&'static str, Vec<Complex>)>,
+    rotations: Vec<(u32, Vec<f64>)>,
+    strokes: Vec<f64>,
+    origin: Complex,
+    guide_deg: f64,
+}
+
+impl Built {
+    fn node(&self, name: &str) -> &[Complex] {
+        &self.nodes.iter().find(|(n, _)| *n == name).unwrap().1
+    }
+}
+
+/// The stroke s along `u` from `origin` at which the pin is `l` from `a`, on the branch of
+/// the root 0 at the reference (`sign`).
+fn stroke(origin: Complex, u: Complex, a: Complex, l: f64, sign: f64) -> f64 {
+    let b = (u.conj() * (origin - a)).re;
+    let c = (origin - a).norm_sqr() - l * l;
+    -b + sign * (b * b - c).sqrt()
+}
+
+/// A plain flap on its hinge H, driven by a carriage on a fixed straight track (a ball-screw
+/// actuator) through a push rod from the carriage's pin C to the flap's pin A: the flap
+/// turns 0, −20°, −45°; the track runs at `GUIDE_DEG` through S_0.
+const GUIDE_DEG: f64 = 8.0;
+fn hinged_flap() -> Built {
+    let h = Complex::new(2.0, 0.5);
+    let n1 = h + Complex::new(0.9, -0.15);
+    let a0 = h + Complex::new(-0.05, -0.6);
+    let origin = h + Complex::new(-0.9, -0.75);
+    let u = cis(GUIDE_DEG.to_radians());
+    let l = (a0 - origin).norm();
+    let sign = (u.conj() * (origin - a0)).re.signum();
+    let turns = [0.0f64, -20.0, -45.0].map(f64::to_radians);
+    let at = |p: Complex| {
+        turns
+            .iter()
+            .map(|&t| h + (p - h) * cis(t))
+            .collect::<Vec<_>>()
+    };
+    let a = at(a0);
+    let strokes: Vec<f64> = a.iter().map(|&aj| stroke(origin, u, aj, l, sign)).collect();
+    let c: Vec<Complex> = strokes.iter().map(|&s| origin + u * s).collect();
+    Built {
+        nodes: vec![
+            ("N1", at(n1)),
+            ("E4", vec![h; 3]),
+            ("J1_5", a),
+            ("J2_5", c.clone()),
+            ("E3", c),
+        ],
+        rotations: vec![(1, turns.to_vec())],
+        strokes,
+        origin,
+        guide_deg: GUIDE_DEG,
+    }
+}
+
+/// The flap's guidance task through the built poses with the actuator E3 (its direction
+/// given or not) and the hinge E4, over the RP atlas of four links.
+fn flap_problem(b: &Built, direction: bool) -> Problem {
+    let n1 = b.node("N1");
+    let turns = &b.rotations[0].1;
+    let list = |f: &dyn Fn(usize) -> String| (0..3).map(f).collect::<Vec<_>>().join(", ");
+    let h = b.node("E4")[0];
+    let text = format!(
+        "[problem]\nname = \"hinged-flap\"\nprecision_positions = 3\n\n\
+         [[bodies]]\nid = 0\nname = \"ground\"\nrole = \"ground\"\n\n\
+         [[bodies]]\nid = 1\nname = \"flap\"\nrole = \"guided\"\nnode = \"N1\"\n\
+         reference = [{:?}, {:?}]\ndisplacements = [{}]\nrotations_deg = [{}]\nd_min = 1\n\n\
+         [[bodies]]\nid = 2\nname = \"carriage\"\nrole = \"actuator\"\n\n\
+         [[joints]]\nid = 3\nkind = \"prismatic\"\nbodies = [0, 2]\nlocation = [{:?}, {:?}]\n\
+         input = true\n{}\n\
+         [[joints]]\nid = 4\nkind = \"revolute\"\nbodies = [0, 1]\nlocation = [{:?}, {:?}]\n\n\
+         [atlas]\nname = \"RigidOneDofRP\"\nmax_links = 4\n",
+        n1[0].re,
+        n1[0].im,
+        list(&|j| format!("[{:?}, {:?}]", n1[j].re - n1[0].re, n1[j].im - n1[0].im)),
+        list(&|j| format!("{:?}", turns[j].to_degrees())),
+        b.origin.re,
+        b.origin.im,
+        if direction {
+            format!("direction_deg = {:?}\n", b.guide_deg)
+        } else {
+            String::new()
+        },
+        h.re,
+        h.im,
+    );
+    parse(&text, "hinged-flap.toml").unwrap().0
+}
+
+/// The occurrence whose only prismatic joint is the prescribed actuator.
+fn all_revolute_but_the_actuator(problem: &Problem) -> Occurrence {
+    let occurrences = search(
+        &InitialGraph::new(problem),
+        &SearchSettings::from_problem(problem),
+    )
+    .unwrap()
+    .occurrences;
+    occurrences
+        .into_iter()
+        .find(|o| {
+            o.typed_edges()
+                .iter()
+                .filter(|e| e.2 == JointType::Prismatic)
+                .count()
+                == 1
+        })
+        .expect("the occurrence with revolute synthesised joints")
+}
+
+/// The built variables' values, by kind: pivots and rotations from the built nodes and
+/// bodies, the guide direction and the strokes.
+fn values_of(b: &Built, alternative: &Alternative<'_>) -> Vec<f64> {
+    alternative
+        .variables
+        .iter()
+        .map(|v| match &v.kind {
+            VariableKind::PivotX(n) => b.node(n)[0].re,
+            VariableKind::PivotY(n) => b.node(n)[0].im,
+            VariableKind::Rotation { link, position } => {
+                b.rotations.iter().find(|r| r.0 == *link).unwrap().1[*position]
+            }
+            VariableKind::Guide(_) => b.guide_deg.to_radians(),
+            VariableKind::Stroke { position, .. } => b.strokes[*position],
+        })
+        .collect()
+}
+
+/// Solves every branch combination with the built values; the one that reproduces every
+/// built node at every position, checked for the actuator's rules.
+fn recovered<'a>(b: &Built, alternative: &Alternative<'a>) -> SizedMechanism {
+    let values = values_of(b, alternative);
+    let mut combos: Vec<Vec<usize>> = vec![Vec::new()];
+    for &c in &alternative.branch_counts() {
+        combos = combos
+            .into_iter()
+            .flat_map(|p| (0..c).map(move |k| [p.clone(), vec![k]].concat()))
+            .collect();
+    }
+    let model = &alternative.model;
+    let same = |m: &SizedMechanism| {
+        b.nodes.iter().all(|(name, track)| {
+            let k = model.index(name).unwrap_or_else(|| panic!("node {name}"));
+            (0..3).all(|j| (m.positions[k][j] - track[j]).norm() < 1e-9)
+        })
+    };
+    let m = combos
+        .iter()
+        .filter_map(|c| alternative.solve(&values, c).ok())
+        .find(same)
+        .unwrap_or_else(|| {
+            panic!(
+                "no branch recovers the mechanism: {:?}",
+                combos
+                    .iter()
+                    .map(|c| alternative.solve(&values, c).map(|m| m.positions))
+                    .collect::<Vec<_>>()
+            )
+        });
+    // The block does not turn; its node lies on the guide, the strokes its travel.
+    let block = alternative.occurrence.vertex(2).unwrap();
+    assert!(m.rotations[block].iter().all(|r| r.abs() < 1e-12));
+    let u = cis(b.guide_deg.to_radians());
+    let s = &m.positions[model.index("E3").unwrap()];
+    for (j, (p, stroke)) in s.iter().zip(&b.strokes).enumerate() {
+        let travel = u.conj() * (p - b.origin);
+        assert!(travel.im.abs() < 1e-12, "off the guide at {j}");
+        assert!((travel.re - stroke).abs() < 1e-12);
+    }
+    m
+}
+
+/// Driven by its strokes, defect-free; at every sample every link keeps its lengths, the
+/// block's node stays on the guide with its pin, and the input is the node's travel.
+fn along_the_motion(
+    b: &Built,
+    alternative: &Alternative<'_>,
+    m: &SizedMechanism,
+    links: &[(&str, &str)],
+) {
+    let linkage = alternative.linkage.as_ref().expect("a linkage");
+    assert!(linkage.input_slider().is_some(), "driven at the actuator");
+    let findings = alternative.drive(m).expect("the motion is analysed");
+    assert!(findings.defects.is_empty(), "{:?}", findings.defects);
+    assert!(findings.input_is_stroke);
+    for j in 0..3 {
+        assert!((findings.input_angles[j] - b.strokes[j]).abs() < 1e-9);
+    }
+    let t = &findings.trajectories;
+    let samples = t.input_strokes.len();
+    // Sampled at `motion::stroke_step`: a few samples between positions at the least.
+    assert!(samples >= 5 && t.positions[0].len() == samples, "{samples}");
+    let model = &alternative.model;
+    let at = |name: &str, i: usize| {
+        let p = t.positions[model.index(name).unwrap()][i];
+        Complex::new(p[0], p[1])
+    };
+    let u = cis(b.guide_deg.to_radians());
+    for i in 0..samples {
+        let travel = u.conj() * (at("E3", i) - b.origin);
+        assert!(travel.im.abs() < 1e-8, "sample {i} off the guide");
+        assert!((travel.re - t.input_strokes[i]).abs() < 1e-8, "sample {i}");
+        assert!((at("E3", i) - at("J2_5", i)).norm() < 1e-8);
+        for (p, q) in links {
+            let built = (b.node(p)[0] - b.node(q)[0]).norm();
+            assert!(
+                ((at(p, i) - at(q, i)).norm() - built).abs() < 1e-8,
+                "{p}-{q} at {i}"
+            );
+        }
+    }
+}
+
+#[test]
+fn a_hinged_flap_driven_by_a_carriage_is_recovered_exactly() {
+    let b = hinged_flap();
+    for direction in [true, false] {
+        let problem = flap_problem(&b, direction);
+        let occurrence = all_revolute_but_the_actuator(&problem);
+        let model = NodeModel::new(&problem, &occurrence);
+        let d = decompose(&problem, &occurrence).best.expect("decomposable");
+        assert_eq!(d.socs.len(), 1);
+        assert_eq!(d.socs[0].choice.module, Module::DyadKnownEnds);
+        let alternative = Alternative::new(&problem, &occurrence, model, d);
+        let names = alternative.variable_names();
+        let expected: &[&str] = if direction {
+            &["stroke2@1", "stroke2@2"]
+        } else {
+            &["gamma2", "stroke2@1", "stroke2@2"]
+        };
+        assert_eq!(names, expected);
+        let m = recovered(&b, &alternative);
+        along_the_motion(
+            &b,
+            &alternative,
+            &m,
+            &[
+                ("J1_5", "J2_5"),
+                ("E4", "J1_5"),
+                ("E4", "N1"),
+                ("N1", "J1_5"),
+            ],
+        );
+    }
+}
