@@ -37,7 +37,7 @@ use linksyn_kinematics::position::{
 };
 
 use crate::problem::{FloatDisc, outer_distance};
-use crate::results::{Defect, Trajectories};
+use crate::results::{Defect, InputAt, Trajectories};
 use crate::sizing::fitness::float_excess;
 
 /// What the motion analysis found for one solution.
@@ -177,12 +177,20 @@ fn unwrappings(rel: &[f64]) -> [Vec<f64>; 2] {
     [monotone, smallest]
 }
 
-/// The contract's defect for one of the position solver's.
-fn describe(d: &KinematicDefect) -> Defect {
+/// The contract's defect for one of the position solver's; `stroke`: the input is a
+/// linear actuator's stroke, so the solver's input values are lengths, not radians.
+fn describe(d: &KinematicDefect, stroke: bool) -> Defect {
+    let at = |v: f64| {
+        if stroke {
+            InputAt::Stroke(v)
+        } else {
+            InputAt::Angle(v)
+        }
+    };
     match *d {
         KinematicDefect::Branch { between, reason } => match reason {
             BranchReason::DeadPoint { at_input } => {
-                Defect::branch_dead_point(between.0, between.1, at_input)
+                Defect::branch_dead_point(between.0, between.1, at(at_input))
             }
             BranchReason::ModeChange { error } => {
                 Defect::branch_mode_change(between.0, between.1, error)
@@ -190,13 +198,13 @@ fn describe(d: &KinematicDefect) -> Defect {
             // Only the coarse sweep of the search reports this (simulate drives instead).
             BranchReason::Fold => Defect::branch_mode_change(between.0, between.1, 0.0),
         },
-        KinematicDefect::DeadPoint { at_input, .. } => Defect::dead_point(at_input),
+        KinematicDefect::DeadPoint { at_input, .. } => Defect::dead_point(at(at_input)),
         KinematicDefect::Order { between } => Defect::Order {
             from: between.0,
             to: between.1,
         },
         KinematicDefect::NotAssembled { position, error } => Defect::not_assembled(position, error),
-        KinematicDefect::Stalled { at_input } => Defect::stalled(at_input),
+        KinematicDefect::Stalled { at_input } => Defect::stalled(at(at_input)),
     }
 }
 
@@ -403,7 +411,7 @@ pub fn analyse_input(input: &MotionInput) -> Option<MotionFindings> {
         input_angles: angles,
         input_is_stroke: stroke,
         coupled_angles,
-        defects: report.defects.iter().map(describe).collect(),
+        defects: report.defects.iter().map(|d| describe(d, stroke)).collect(),
         min_transmission_deg: worst.map(|w| w.0),
         min_transmission_at: worst.map(|w| (w.1, w.2)),
         transmission_outside: transmission,

@@ -4,7 +4,7 @@
 //! values are the strokes (not unwrapped, not converted to degrees), every sample lies on the
 //! crank's circle and the coupler's length with the block's pin on the guide, the samples'
 //! strokes are the pin's travel, the actuator's rotation is zero; a stroke the mechanism
-//! cannot reach is reported as a defect, not passed over.
+//! cannot reach is reported as a defect at its stroke, not passed over.
 
 use linksyn_kinematics::position::{BodyDef, InputJoint, Linkage, SliderJoint};
 use linksyn_kinematics::{Complex, cis};
@@ -12,6 +12,7 @@ use linksyn_synthesis::chain_solver::SizedMechanism;
 use linksyn_synthesis::motion::{
     MotionInput, SAMPLE_STEP_DEG, analyse_input, stroke_step, watched_of,
 };
+use linksyn_synthesis::results::Defect;
 use linksyn_synthesis::sizing::motion_search::MotionCheck;
 
 const R: f64 = 1.0;
@@ -135,6 +136,36 @@ fn a_stroke_beyond_the_reach_is_a_defect() {
     input.input_rotation[2] = reach + 0.1 + 7.0;
     let f = analyse_input(&input).expect("analysed");
     assert!(!f.defects.is_empty());
+    // The dead point is reported at its stroke from position 0 (the pin's travel to the
+    // reach), a length, never as an angle.
+    let dead = reach - pose(20.0)[2].re;
+    for d in &f.defects {
+        match *d {
+            Defect::DeadPoint {
+                at_input_deg,
+                at_input_stroke,
+            }
+            | Defect::BranchDeadPoint {
+                at_input_deg,
+                at_input_stroke,
+                ..
+            } => {
+                assert_eq!(at_input_deg, 0.0, "{d}");
+                let s = at_input_stroke.expect("a stroke");
+                assert!(
+                    (s - dead).abs() < 1e-5 * dead.max(1.0) + 1e-4 * dead,
+                    "{d}: {dead}"
+                );
+                assert!(d.to_string().contains("at stroke"), "{d}");
+            }
+            _ => {}
+        }
+    }
+    assert!(
+        f.defects
+            .iter()
+            .any(|d| matches!(d, Defect::DeadPoint { .. } | Defect::BranchDeadPoint { .. }))
+    );
     // No sample is past the reach: the motion stops rather than passing through.
     for b in &f.trajectories.positions[2] {
         assert!(b[0] <= reach + 1e-9, "{b:?}");

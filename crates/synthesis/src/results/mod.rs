@@ -15,7 +15,7 @@ mod validate;
 use serde::{Deserialize, Serialize};
 
 pub use crate::decomposition::{Module, SocKind};
-pub use defect::Defect;
+pub use defect::{Defect, InputAt};
 pub use forced::Forced;
 pub use limits::{
     ForcedAngle, ForcedOutside, ForcedShort, Limits, PivotRegion, PolygonOffset, RegionGrid,
