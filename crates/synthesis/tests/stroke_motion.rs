@@ -152,10 +152,8 @@ fn a_stroke_beyond_the_reach_is_a_defect() {
             } => {
                 assert_eq!(at_input_deg, 0.0, "{d}");
                 let s = at_input_stroke.expect("a stroke");
-                assert!(
-                    (s - dead).abs() < 1e-5 * dead.max(1.0) + 1e-4 * dead,
-                    "{d}: {dead}"
-                );
+                // Kept to the four significant digits the sentence prints.
+                assert!((s - dead).abs() < 1e-3 * dead, "{d}: {dead}");
                 assert!(d.to_string().contains("at stroke"), "{d}");
             }
             _ => {}
