@@ -349,10 +349,11 @@ fn named_atlases() {
 }
 
 /// Issue 16: an atlas that admits sliders is sized (the slider modules take a block on a
-/// ground guide; other sliders leave their occurrence not decomposable with the reason), but
-/// a prescribed prismatic joint (a linear actuator) is not yet: `decompose` and `synth`
-/// refuse it (exit 2, the file, the field and the reason; nothing written), and the
-/// enumerating commands still accept it.
+/// ground guide; other sliders leave their occurrence not decomposable with the reason), and
+/// so is a linear actuator (`slider-actuator.toml`), but any other prescribed prismatic joint
+/// (here a prescribed track, not an input) is not: `decompose` and `synth` refuse it (exit 2,
+/// the file, the field and the reason; nothing written), and the enumerating commands still
+/// accept it.
 #[test]
 fn prescribed_sliders_are_refused_and_rp_atlases_decompose() {
     let dir = scratch("prismatic-refused");
@@ -382,6 +383,7 @@ fn prescribed_sliders_are_refused_and_rp_atlases_decompose() {
     std::fs::write(
         &slider,
         text.replace("kind = \"revolute\"", "kind = \"prismatic\"")
+            .replace("input = true", "input = false")
             .replace(
                 "name = \"RigidOneDofR\"",
                 "dof = 1\njoint_types = [\"revolute\", \"prismatic\"]",
@@ -410,7 +412,8 @@ fn prescribed_sliders_are_refused_and_rp_atlases_decompose() {
         assert!(
             err.contains(slider.to_str().unwrap())
                 && err.contains("joints[0].kind")
-                && err.contains("prescribed prismatic"),
+                && err.contains("prescribed prismatic")
+                && err.contains("prescribed track"),
             "{cmd:?}: {err}"
         );
     }

@@ -17,7 +17,7 @@ use linksyn_topology::JointType;
 /// A mechanism built by forward kinematics: per precision position, every named node's
 /// position; per body id, its rotation; the strokes; the guide.
 struct Built {
-    nodes: Vec<(&'static str, Vec<Complex>)>,
+    nodes: Vec<(String, Vec<Complex>)>,
     rotations: Vec<(u32, Vec<f64>)>,
     strokes: Vec<f64>,
     origin: Complex,
@@ -62,11 +62,11 @@ fn hinged_flap() -> Built {
     let c: Vec<Complex> = strokes.iter().map(|&s| origin + u * s).collect();
     Built {
         nodes: vec![
-            ("N1", at(n1)),
-            ("E4", vec![h; 3]),
-            ("J1_5", a),
-            ("J2_5", c.clone()),
-            ("E3", c),
+            ("N1".into(), at(n1)),
+            ("E4".into(), vec![h; 3]),
+            ("J1_5".into(), a),
+            ("J2_5".into(), c.clone()),
+            ("E3".into(), c),
         ],
         rotations: vec![(1, turns.to_vec())],
         strokes,
@@ -75,23 +75,22 @@ fn hinged_flap() -> Built {
     }
 }
 
-/// The flap's guidance task through the built poses with the actuator E3 (its direction
-/// given or not) and the hinge E4, over the RP atlas of four links.
-fn flap_problem(b: &Built, direction: bool) -> Problem {
+/// The guidance task of body 1 (node N1, the built rotations of body 1) through the built
+/// poses, driven by the linear actuator E3 of block 2 (its direction given or not), with
+/// `more` (further joints, d_min) over the RP atlas of `max_links` links.
+fn task(b: &Built, direction: bool, more: &str, max_links: usize) -> Problem {
     let n1 = b.node("N1");
-    let turns = &b.rotations[0].1;
+    let turns = &b.rotations.iter().find(|r| r.0 == 1).unwrap().1;
     let list = |f: &dyn Fn(usize) -> String| (0..3).map(f).collect::<Vec<_>>().join(", ");
-    let h = b.node("E4")[0];
     let text = format!(
-        "[problem]\nname = \"hinged-flap\"\nprecision_positions = 3\n\n\
+        "[problem]\nname = \"actuated\"\nprecision_positions = 3\n\n\
          [[bodies]]\nid = 0\nname = \"ground\"\nrole = \"ground\"\n\n\
-         [[bodies]]\nid = 1\nname = \"flap\"\nrole = \"guided\"\nnode = \"N1\"\n\
-         reference = [{:?}, {:?}]\ndisplacements = [{}]\nrotations_deg = [{}]\nd_min = 1\n\n\
+         [[bodies]]\nid = 1\nname = \"guided\"\nrole = \"guided\"\nnode = \"N1\"\n\
+         reference = [{:?}, {:?}]\ndisplacements = [{}]\nrotations_deg = [{}]\n{more}\n\
          [[bodies]]\nid = 2\nname = \"carriage\"\nrole = \"actuator\"\n\n\
          [[joints]]\nid = 3\nkind = \"prismatic\"\nbodies = [0, 2]\nlocation = [{:?}, {:?}]\n\
          input = true\n{}\n\
-         [[joints]]\nid = 4\nkind = \"revolute\"\nbodies = [0, 1]\nlocation = [{:?}, {:?}]\n\n\
-         [atlas]\nname = \"RigidOneDofRP\"\nmax_links = 4\n",
+         [atlas]\nname = \"RigidOneDofRP\"\nmax_links = {max_links}\n",
         n1[0].re,
         n1[0].im,
         list(&|j| format!("[{:?}, {:?}]", n1[j].re - n1[0].re, n1[j].im - n1[0].im)),
@@ -103,14 +102,25 @@ fn flap_problem(b: &Built, direction: bool) -> Problem {
         } else {
             String::new()
         },
-        h.re,
-        h.im,
     );
-    parse(&text, "hinged-flap.toml").unwrap().0
+    parse(&text, "actuated.toml")
+        .unwrap_or_else(|e| panic!("{e}\n{text}"))
+        .0
 }
 
-/// The occurrence whose only prismatic joint is the prescribed actuator.
-fn all_revolute_but_the_actuator(problem: &Problem) -> Occurrence {
+/// The flap's task: on its hinge E4, over the RP four-links.
+fn flap_problem(b: &Built, direction: bool) -> Problem {
+    let h = b.node("E4")[0];
+    let hinge = format!(
+        "d_min = 1\n\n[[joints]]\nid = 4\nkind = \"revolute\"\nbodies = [0, 1]\n\
+         location = [{:?}, {:?}]\n",
+        h.re, h.im
+    );
+    task(b, direction, &hinge, 4)
+}
+
+/// The occurrences whose only prismatic joint is the prescribed actuator.
+fn all_revolute_but_the_actuator(problem: &Problem) -> Vec<Occurrence> {
     let occurrences = search(
         &InitialGraph::new(problem),
         &SearchSettings::from_problem(problem),
@@ -119,14 +129,14 @@ fn all_revolute_but_the_actuator(problem: &Problem) -> Occurrence {
     .occurrences;
     occurrences
         .into_iter()
-        .find(|o| {
+        .filter(|o| {
             o.typed_edges()
                 .iter()
                 .filter(|e| e.2 == JointType::Prismatic)
                 .count()
                 == 1
         })
-        .expect("the occurrence with revolute synthesised joints")
+        .collect()
 }
 
 /// The built variables' values, by kind: pivots and rotations from the built nodes and
@@ -192,7 +202,8 @@ fn recovered<'a>(b: &Built, alternative: &Alternative<'a>) -> SizedMechanism {
 }
 
 /// Driven by its strokes, defect-free; at every sample every link keeps its lengths, the
-/// block's node stays on the guide with its pin, and the input is the node's travel.
+/// block's node stays on the guide with its pin (the last node of `links`), and the input
+/// is the node's travel.
 fn along_the_motion(
     b: &Built,
     alternative: &Alternative<'_>,
@@ -213,7 +224,7 @@ fn along_the_motion(
     assert!(samples >= 5 && t.positions[0].len() == samples, "{samples}");
     let model = &alternative.model;
     let at = |name: &str, i: usize| {
-        let p = t.positions[model.index(name).unwrap()][i];
+        let p = t.positions[model.index(name).unwrap_or_else(|| panic!("{name}"))][i];
         Complex::new(p[0], p[1])
     };
     let u = cis(b.guide_deg.to_radians());
@@ -221,7 +232,7 @@ fn along_the_motion(
         let travel = u.conj() * (at("E3", i) - b.origin);
         assert!(travel.im.abs() < 1e-8, "sample {i} off the guide");
         assert!((travel.re - t.input_strokes[i]).abs() < 1e-8, "sample {i}");
-        assert!((at("E3", i) - at("J2_5", i)).norm() < 1e-8);
+        assert!((at("E3", i) - at(links[links.len() - 1].1, i)).norm() < 1e-8);
         for (p, q) in links {
             let built = (b.node(p)[0] - b.node(q)[0]).norm();
             assert!(
@@ -237,7 +248,7 @@ fn a_hinged_flap_driven_by_a_carriage_is_recovered_exactly() {
     let b = hinged_flap();
     for direction in [true, false] {
         let problem = flap_problem(&b, direction);
-        let occurrence = all_revolute_but_the_actuator(&problem);
+        let occurrence = all_revolute_but_the_actuator(&problem).remove(0);
         let model = NodeModel::new(&problem, &occurrence);
         let d = decompose(&problem, &occurrence).best.expect("decomposable");
         assert_eq!(d.socs.len(), 1);
@@ -256,11 +267,142 @@ fn a_hinged_flap_driven_by_a_carriage_is_recovered_exactly() {
             &alternative,
             &m,
             &[
-                ("J1_5", "J2_5"),
                 ("E4", "J1_5"),
                 ("E4", "N1"),
                 ("N1", "J1_5"),
+                ("J1_5", "J2_5"),
             ],
         );
     }
+}
+
+/// A four-bar O2-A-B-O4 whose coupler (body 1, guided point N1) is the task, its rocker
+/// pushed at D by a carriage's rod from C on a straight track (`GUIDE_DEG` through S_0):
+/// per crank angle, every joint by forward kinematics. Ids as the synthesis numbers the
+/// links of the occurrence: `crank`, `rocker` (ternary: O4, B, D), `rod`.
+fn pushed_rocker(crank: u32, rocker: u32, rod: u32) -> Built {
+    let (o2, o4) = (Complex::new(0.0, 0.0), Complex::new(0.6, 0.05));
+    let (r2, r4, l3) = (0.35, 0.4, 0.55);
+    let thetas = [-100.0f64, -80.0, -60.0].map(f64::to_radians);
+    let four_bar: Vec<(Complex, Complex)> = thetas
+        .iter()
+        .map(|&t| {
+            let a = o2 + cis(t) * r2;
+            let d = (o4 - a).norm();
+            let along = (l3 * l3 - r4 * r4 + d * d) / (2.0 * d);
+            let u = (o4 - a) / d;
+            (
+                a,
+                a + u * along - u * Complex::new(0.0, (l3 * l3 - along * along).sqrt()),
+            )
+        })
+        .collect();
+    let turn = |j: usize, p: Complex, q: Complex, f: &dyn Fn(usize) -> (Complex, Complex)| {
+        let (pj, qj) = f(j);
+        ((qj - pj) / (q - p)).arg()
+    };
+    let (a0, b0) = four_bar[0];
+    let coupler: Vec<f64> = (0..3).map(|j| turn(j, a0, b0, &|j| four_bar[j])).collect();
+    let rocker_turn: Vec<f64> = (0..3)
+        .map(|j| turn(j, o4, b0, &|j| (o4, four_bar[j].1)))
+        .collect();
+    let crank_turn: Vec<f64> = thetas.iter().map(|t| t - thetas[0]).collect();
+    let n1_0 = a0 + (b0 - a0) * Complex::new(0.5, -0.2);
+    let d0 = o4 + (b0 - o4) * cis(0.4) * 0.6;
+    let origin = Complex::new(-0.5, -0.45);
+    let u = cis(GUIDE_DEG.to_radians());
+    let l = (d0 - origin).norm();
+    let d: Vec<Complex> = rocker_turn
+        .iter()
+        .map(|&t| o4 + (d0 - o4) * cis(t))
+        .collect();
+    let sign = (u.conj() * (origin - d0)).re.signum();
+    let strokes: Vec<f64> = d.iter().map(|&dj| stroke(origin, u, dj, l, sign)).collect();
+    let c: Vec<Complex> = strokes.iter().map(|&s| origin + u * s).collect();
+    let rod_turn: Vec<f64> = (0..3)
+        .map(|j| ((d[j] - c[j]) / (d0 - origin)).arg())
+        .collect();
+    let name = |a: u32, b: u32| format!("J{}_{}", a.min(b), a.max(b));
+    Built {
+        nodes: vec![
+            (
+                "N1".into(),
+                (0..3)
+                    .map(|j| four_bar[j].0 + (n1_0 - a0) * cis(coupler[j]))
+                    .collect(),
+            ),
+            (format!("P{crank}"), vec![o2; 3]),
+            (format!("P{rocker}"), vec![o4; 3]),
+            (name(1, crank), four_bar.iter().map(|p| p.0).collect()),
+            (name(1, rocker), four_bar.iter().map(|p| p.1).collect()),
+            (name(rocker, rod), d),
+            (name(2, rod), c.clone()),
+            ("E3".into(), c),
+        ],
+        rotations: vec![
+            (1, coupler),
+            (crank, crank_turn),
+            (rocker, rocker_turn),
+            (rod, rod_turn),
+        ],
+        strokes,
+        origin,
+        guide_deg: GUIDE_DEG,
+    }
+}
+
+/// The ids of the crank, the ternary rocker and the rod in an occurrence of the pushed
+/// rocker's topology: the rod joins the block 2 and a link joined to the ground and to the
+/// coupler 1; the crank is the other link on the ground and the coupler.
+fn pushed_rocker_ids(o: &Occurrence) -> Option<(u32, u32, u32)> {
+    let rod = *o.neighbours(2).iter().find(|&&l| l != 0)?;
+    let rocker = *o.neighbours(rod).iter().find(|&&l| l != 2)?;
+    let on = |l: u32, m: u32| o.neighbours(l).contains(&m);
+    if !(on(rocker, 0) && on(rocker, 1) && o.neighbours(rocker).len() == 3) {
+        return None;
+    }
+    let crank = *o
+        .link_ids
+        .iter()
+        .find(|&&l| ![0, 1, 2, rod, rocker].contains(&l))?;
+    (on(crank, 0) && on(crank, 1)).then_some((crank, rocker, rod))
+}
+
+#[test]
+fn a_four_bar_whose_rocker_a_carriage_pushes_is_recovered_exactly() {
+    // The task does not depend on the ids: build once to write it, again with the
+    // occurrence's ids to compare.
+    let problem = task(&pushed_rocker(4, 5, 6), true, "", 6);
+    let (occurrence, (crank, rocker, rod)) = all_revolute_but_the_actuator(&problem)
+        .into_iter()
+        .find_map(|o| Some((pushed_rocker_ids(&o)?, o)).map(|(ids, o)| (o, ids)))
+        .expect("the pushed rocker's topology");
+    let b = pushed_rocker(crank, rocker, rod);
+    let model = NodeModel::new(&problem, &occurrence);
+    let d = decompose(&problem, &occurrence).best.expect("decomposable");
+    let actuator_soc = d.actuator_soc.expect("the actuator's SOC");
+    assert_eq!(d.socs[actuator_soc].choice.module, Module::DyadKnownEnds);
+    let alternative = Alternative::new(&problem, &occurrence, model, d);
+    let names = alternative.variable_names();
+    assert!(names.contains(&"stroke2@1".to_string()) && names.contains(&"stroke2@2".to_string()));
+    assert!(!names.iter().any(|n| n.starts_with("gamma")), "{names:?}");
+    let m = recovered(&b, &alternative);
+    let j = |a: u32, c: u32| format!("J{}_{}", a.min(c), a.max(c));
+    let (pc, pr) = (format!("P{crank}"), format!("P{rocker}"));
+    let (a, bb, dd, cc) = (j(1, crank), j(1, rocker), j(rocker, rod), j(2, rod));
+    along_the_motion(
+        &b,
+        &alternative,
+        &m,
+        &[
+            (pc.as_str(), a.as_str()),
+            (a.as_str(), bb.as_str()),
+            ("N1", a.as_str()),
+            ("N1", bb.as_str()),
+            (pr.as_str(), bb.as_str()),
+            (pr.as_str(), dd.as_str()),
+            (bb.as_str(), dd.as_str()),
+            (dd.as_str(), cc.as_str()),
+        ],
+    );
 }

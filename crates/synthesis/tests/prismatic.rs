@@ -3,7 +3,8 @@
 //! (slider modules for 3, 4 and 5 positions) and driven through them defect-free; over the
 //! RP atlases the pipeline sizes exactly the occurrences whose sliders the modules take (a
 //! block on a ground guide) and leaves the others not decomposable with the reason; a
-//! prescribed prismatic joint leaves every occurrence unsized with its reason. (The
+//! prescribed prismatic joint other than a linear actuator leaves every occurrence unsized
+//! with its reason (the linear actuator: `linear_actuator.rs`). (The
 //! recomputation of every sized slider from results.json is in the CLI's synth tests.)
 
 use linksyn_kinematics::{Complex, cis};
@@ -111,24 +112,52 @@ fn rp_sixbar_occurrences_decompose_exactly_when_their_sliders_are_supported() {
     assert!(decomposable >= 1 && decomposable < with.len());
 }
 
-/// A prescribed prismatic joint (a linear actuator) is not sized yet: every occurrence is
-/// left unsized with that reason, whatever path reaches the library.
-#[test]
-fn a_prescribed_slider_leaves_every_occurrence_unsized_with_the_reason() {
+/// The V1 task with its input joint O2 made prismatic (`input` as given), over the RP
+/// four-links.
+fn prescribed_slider(input: bool) -> Problem {
     let text = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../../examples/fourbar-v1.toml"
     ))
     .unwrap()
     .replace("kind = \"revolute\"", "kind = \"prismatic\"")
+    .replace("input = true", &format!("input = {input}"))
     .replace("RigidOneDofR\"", "RigidOneDofRP\"");
-    let problem = parse(&text, "prescribed-slider.toml").unwrap().0;
+    parse(&text, "prescribed-slider.toml").unwrap().0
+}
+
+/// A prescribed prismatic joint other than a linear actuator (here a prescribed track, not
+/// an input) is not sized: every occurrence is left unsized with that reason, whatever path
+/// reaches the library.
+#[test]
+fn a_prescribed_track_leaves_every_occurrence_unsized_with_the_reason() {
+    let problem = prescribed_slider(false);
     let all = occurrences(&problem);
     assert!(!all.is_empty());
     for occurrence in &all {
         let alternative = process(&problem, occurrence, 1);
         assert_eq!(alternative.status, Status::NotDecomposable);
-        assert!(alternative.reason.unwrap().contains("prescribed prismatic"));
+        let reason = alternative.reason.unwrap();
+        assert!(reason.contains("prescribed prismatic"), "{reason}");
+        assert!(reason.contains("prescribed track"), "{reason}");
+    }
+}
+
+/// The same joint as the input is a linear actuator, which is sized: no occurrence is
+/// refused for it; pinned directly to the guided coupler (the four-links), its block would
+/// move the coupler's point S along a line, which three prescribed poses do not, so those
+/// are not decomposable, with a reason naming the slider (never sized as a pin).
+#[test]
+fn a_linear_actuator_pinned_to_the_guided_body_is_not_decomposable_with_the_reason() {
+    let problem = prescribed_slider(true);
+    let all = occurrences(&problem);
+    assert!(!all.is_empty());
+    for occurrence in &all {
+        let alternative = process(&problem, occurrence, 1);
+        let reason = alternative.reason.unwrap_or_default();
+        assert!(!reason.contains("prescribed prismatic"), "{reason}");
+        assert_eq!(alternative.status, Status::NotDecomposable, "{reason}");
+        assert!(reason.contains("prismatic"), "{reason}");
     }
 }
 

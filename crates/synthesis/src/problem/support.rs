@@ -4,33 +4,62 @@
 //! code 2). A prismatic joint the synthesis types is sized end to end in the shape the slider
 //! modules take (a block on a ground guide pinned to a link of known motion; any other slider
 //! leaves its occurrence not decomposable, with the reason: docs/prismatic.md). A joint the
-//! problem **prescribes** as prismatic (a linear actuator, a prescribed track) is not sized
-//! yet: its stroke input and prescribed guide are not in the modules, so `decompose` and
-//! `synth` refuse it with the reason, and on every other path into the library
-//! (`Alternative::decompose`) its occurrences are left unsized with [`unsized_joint`].
-//! Flexible hinges and clamped joints are refused the same way. `atlas` and `topologies`,
-//! which only enumerate, accept them all.
+//! problem **prescribes** as prismatic is sized in one shape, the linear actuator (a
+//! prismatic input of the ground on an actuator body, the problem's one input, three
+//! positions: `crate::actuator`); any other (a prescribed track, a slider between moving
+//! bodies, a second input) is refused by `decompose` and `synth` with the reason, and on
+//! every other path into the library (`Alternative::decompose`) its occurrences are left
+//! unsized with [`unsized_joint`]. Flexible hinges and clamped joints are refused the same
+//! way. `atlas` and `topologies`, which only enumerate, accept them all.
 
 use linksyn_topology::JointType;
 
 use super::error::{ErrorDetails, ErrorKind, ProblemError};
 use super::model::Problem;
 
-/// Why the problem's prescribed joints cannot be sized (the first that is not revolute), or
-/// `None` when they can.
+/// Why the problem's prescribed joints cannot be sized (the first that is neither revolute
+/// nor the supported linear actuator, [`linear_actuator_refusal`]), or `None` when they can.
 pub fn unsized_joint(problem: &Problem) -> Option<String> {
-    problem
-        .joints
-        .iter()
-        .find(|j| j.kind != JointType::Revolute)
-        .map(|j| prescribed_reason(&j.name, j.kind))
+    first_unsized(problem).map(|(_, why)| why)
+}
+
+/// The first prescribed joint that cannot be sized, with its index and why.
+fn first_unsized(problem: &Problem) -> Option<(usize, String)> {
+    problem.joints.iter().enumerate().find_map(|(i, j)| {
+        let why = match j.kind {
+            JointType::Revolute => return None,
+            JointType::Prismatic => linear_actuator_refusal(problem, j)?,
+            kind => prescribed_reason(&j.name, kind),
+        };
+        Some((i, why))
+    })
+}
+
+/// Why a prescribed prismatic joint is not the linear actuator the sizing takes, or `None`
+/// when it is: a prismatic **input** joint of the ground whose other body is an actuator
+/// (its block), the only input, with three precision positions (the actuator's dyad with a
+/// moving end, `crate::actuator`). A prescribed track (not an input), a slider between two
+/// moving bodies, a block with a task, a second input or other positions are refused.
+fn linear_actuator_refusal(problem: &Problem, j: &super::Joint) -> Option<String> {
+    let name = &j.name;
+    let why = if !j.is_input {
+        "it is not an input (a prescribed track): only a linear actuator (input = true) is sized"
+    } else if problem.linear_actuator().map(|a| a.id) != Some(j.id) {
+        "only a linear actuator is sized: a prismatic input joining the ground to a body of role \"actuator\" (its block)"
+    } else if problem.input_joints().len() > 1 {
+        "a linear actuator is sized only as the problem's one input"
+    } else if problem.precision_positions != 3 {
+        "a linear actuator is sized for three precision positions only (its dyad with a moving end)"
+    } else {
+        return None;
+    };
+    Some(format!(
+        "joint {name} is a prescribed prismatic joint: {why}"
+    ))
 }
 
 fn prescribed_reason(name: &str, kind: JointType) -> String {
     match kind {
-        JointType::Prismatic => format!(
-            "joint {name} is a prescribed prismatic joint: only sliders the synthesis adds (a block on a ground guide) are sized yet, not a prescribed slider or linear actuator"
-        ),
         _ => format!(
             "joint {name} is {}: only revolute and (synthesised) prismatic joints can be sized",
             kind_name(kind)
@@ -54,15 +83,10 @@ pub fn check_sizable(problem: &Problem, file: &str) -> Result<(), ProblemError> 
         }
         .into()
     };
-    if let Some((i, j)) = problem
-        .joints
-        .iter()
-        .enumerate()
-        .find(|(_, j)| j.kind != JointType::Revolute)
-    {
+    if let Some((i, why)) = first_unsized(problem) {
         return Err(refuse(
             format!("joints[{i}].kind"),
-            prescribed_reason(&j.name, j.kind),
+            why,
             "`linksyn topologies` lists the topologies; to size them, make the joint revolute (an RP atlas adds sliders itself)",
         ));
     }
