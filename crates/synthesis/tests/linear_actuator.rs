@@ -406,3 +406,35 @@ fn a_four_bar_whose_rocker_a_carriage_pushes_is_recovered_exactly() {
         ],
     );
 }
+
+/// The refusal is lifted for exactly the supported shape: the linear actuator is sizable;
+/// a prescribed track, four positions, or a second input are refused with the field and why.
+#[test]
+fn only_the_supported_linear_actuator_is_sizable() {
+    use linksyn_synthesis::problem::{check_sizable, unsized_joint};
+    let problem = flap_problem(&hinged_flap(), true);
+    assert!(check_sizable(&problem, "f.toml").is_ok());
+    assert_eq!(unsized_joint(&problem), None);
+    let (e3, e4) = if problem.joints[0].name == "E3" {
+        (0, 1)
+    } else {
+        (1, 0)
+    };
+    let refused = |edit: &dyn Fn(&mut Problem), why: &str| {
+        let mut p = problem.clone();
+        edit(&mut p);
+        let e = check_sizable(&p, "f.toml").expect_err(why);
+        assert_eq!(e.field, format!("joints[{e3}].kind"), "{e}");
+        assert!(e.message.contains(why), "{e}");
+        assert!(unsized_joint(&p).is_some_and(|r| r.contains(why)));
+    };
+    refused(&|p| p.joints[e3].is_input = false, "prescribed track");
+    refused(&|p| p.precision_positions = 4, "three precision positions");
+    refused(
+        &|p| {
+            p.atlas.dof = 2;
+            p.joints[e4].is_input = true;
+        },
+        "one input",
+    );
+}

@@ -59,12 +59,10 @@ fn linear_actuator_refusal(problem: &Problem, j: &super::Joint) -> Option<String
 }
 
 fn prescribed_reason(name: &str, kind: JointType) -> String {
-    match kind {
-        _ => format!(
-            "joint {name} is {}: only revolute and (synthesised) prismatic joints can be sized",
-            kind_name(kind)
-        ),
-    }
+    format!(
+        "joint {name} is {}: only revolute and (synthesised) prismatic joints can be sized",
+        kind_name(kind)
+    )
 }
 
 /// `Ok` when every joint the problem can contain is one the sizing handles (revolute, and
