@@ -350,10 +350,14 @@ pub fn print_summary(results: &Results, times: &BTreeMap<usize, f64>) {
 }
 
 /// "12.34° (J6_8 @ 77.5°)": the smallest transmission angle along the motion, its joint
-/// and the input angle where it occurs; empty when none is watched.
+/// and the input angle where it occurs (a linear actuator's stroke, "@ s=-0.202");
+/// empty when none is watched.
 fn transmission_cell(s: &linksyn_synthesis::results::Solution) -> String {
     match (s.min_transmission_deg, &s.min_transmission_at) {
-        (Some(t), Some(at)) => format!("{t:.2}° ({} @ {:.1}°)", at.joint, at.input_deg),
+        (Some(t), Some(at)) => match at.input_stroke {
+            Some(stroke) => format!("{t:.2}° ({} @ s={stroke:.3})", at.joint),
+            None => format!("{t:.2}° ({} @ {:.1}°)", at.joint, at.input_deg),
+        },
         (Some(t), None) => format!("{t:.2}°"),
         _ => String::new(),
     }

@@ -1805,6 +1805,8 @@ fn the_slider_crank_example_is_sized_drawn_and_checked_from_the_files() {
         let text = std::fs::read_to_string(&path).unwrap_or_default();
         if path.extension().is_some_and(|e| e == "toml")
             && path != problem
+            // The linear actuator's example has its own test (below).
+            && !path.ends_with("slider-actuator.toml")
             && (text.contains("RP\"") || text.contains("\"prismatic\""))
         {
             let out = scratch(&format!("example-{}", path.display()).replace('/', "_"));
@@ -1812,6 +1814,103 @@ fn the_slider_crank_example_is_sized_drawn_and_checked_from_the_files() {
             check_run(&path, &out);
         }
     }
+}
+
+/// Issue 16: `examples/slider-actuator.toml`, a flap driven by a linear actuator (a
+/// carriage on a fixed track, the input its stroke). Every solution recomputes from the
+/// files with its sliders on their guides ([`check_run`]); its best alternative has zero
+/// violations and a defect-free motion; and, from the files alone, the actuator's input is
+/// a stroke: its node starts at the prescribed location, its guide runs along the
+/// prescribed `direction_deg`, `input.strokes` are its travel along it at the positions (the
+/// angles zero), `trajectories.input_strokes` its travel at every sample, and the smallest
+/// transmission angle is placed at a stroke.
+#[test]
+fn the_linear_actuator_example_is_sized_and_its_strokes_check_from_the_files() {
+    let problem = example("slider-actuator.toml");
+    let out = scratch("slider-actuator");
+    synth(&problem, &out, &[]);
+    let (r, sliders) = check_run(&problem, &out);
+    let t: toml::Value = std::fs::read_to_string(&problem).unwrap().parse().unwrap();
+    let e3 = &t["joints"][0];
+    let origin = (
+        e3["location"][0].as_float().unwrap(),
+        e3["location"][1].as_float().unwrap(),
+    );
+    let gamma = e3["direction_deg"].as_float().unwrap().to_radians();
+    let sized: Vec<&Value> = r["alternatives"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|a| a["status"] == "sized")
+        .collect();
+    assert!(sliders >= sized.len(), "every solution has the actuator");
+    // The best one (the first sized) meets every constraint, defect-free.
+    assert_met(&sized[0]["solutions"][0]);
+    let mut analysed = 0;
+    for a in &sized {
+        let s = &a["solutions"][0];
+        assert_eq!(s["input"]["joint"], "E3");
+        let strokes: Vec<f64> = s["input"]["strokes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect();
+        assert_eq!(strokes.len(), 3);
+        assert!(
+            s["input"]["angles_deg"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .all(|v| v == 0.0)
+        );
+        let x = sliders_of(s).into_iter().find(|x| x.node == "E3").unwrap();
+        assert_eq!((x.guide, x.block), (0, 2));
+        let u = (gamma.cos(), gamma.sin());
+        assert!(
+            norm(sub(x.direction, u)) < 1e-9,
+            "{:?} against {u:?}",
+            x.direction
+        );
+        let k = s["nodes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .position(|n| n["name"] == "E3")
+            .unwrap();
+        let travel = |p: P| {
+            let d = sub(p, origin);
+            (d.0 * u.0 + d.1 * u.1, d.1 * u.0 - d.0 * u.1)
+        };
+        for (j, p) in s["nodes"][k]["positions"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .enumerate()
+        {
+            let (along, off) = travel(pt(p));
+            assert!(
+                off.abs() < 1e-12 && (along - strokes[j]).abs() < 1e-12,
+                "{j}"
+            );
+        }
+        let Some(samples) = s["trajectories"]["positions"][k].as_array() else {
+            continue;
+        };
+        analysed += 1;
+        let sampled = s["trajectories"]["input_strokes"].as_array().unwrap();
+        assert_eq!(sampled.len(), samples.len());
+        for (p, stroke) in samples.iter().zip(sampled) {
+            let (along, off) = travel(pt(p));
+            assert!(off.abs() < 1e-8 && (along - stroke.as_f64().unwrap()).abs() < 1e-8);
+        }
+        let at = &s["min_transmission_at"];
+        assert!(
+            at["input_stroke"].is_f64() && at["input_deg"] == 0.0,
+            "{at}"
+        );
+    }
+    assert!(analysed >= 1);
 }
 
 /// Issue 16's bar: the V1 task over the RP four-bar and six-bar atlases (the six-bars with

@@ -175,15 +175,28 @@ impl Alternative<'_> {
     /// degrees, from position 0, unwrapped position by position (the smallest turn between
     /// consecutive positions; the motion analysis refines this along the continuous
     /// motion).
+    ///
+    /// A linear actuator's are its strokes (its angles zero), from the mechanism itself, so
+    /// that a solution whose motion is not analysed still states them.
     fn input_out(&self, s: &SizedSolution) -> InputOut {
-        let Some(joint) = self.linkage.as_ref().map(|l| l.input) else {
+        let Some(linkage) = self.linkage.as_ref() else {
             return InputOut {
                 joint: String::new(),
                 angles_deg: Vec::new(),
                 strokes: Vec::new(),
             };
         };
-        self.joint_angles_out(joint, s)
+        if linkage.input_slider().is_some() {
+            let m = &s.mechanism;
+            let oriented = super::linkage::with_guides(linkage.clone(), &m.positions);
+            let strokes = crate::motion::input_values(&oriented, &m.positions, &m.rotations);
+            return InputOut {
+                joint: self.model.nodes[linkage.input.node].name.clone(),
+                angles_deg: vec![0.0; strokes.len()],
+                strokes,
+            };
+        }
+        self.joint_angles_out(linkage.input, s)
     }
 
     /// The further input joints' angles, as [`Self::input_out`]'s (empty with one input).
