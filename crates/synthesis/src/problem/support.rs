@@ -18,7 +18,8 @@ use super::error::{ErrorDetails, ErrorKind, ProblemError};
 use super::model::Problem;
 
 /// Why the problem's prescribed joints cannot be sized (the first that is neither revolute
-/// nor the supported linear actuator, [`linear_actuator_refusal`]), or `None` when they can.
+/// nor the supported linear actuator, `Problem::linear_actuator` in three positions as the
+/// one input), or `None` when they can.
 pub fn unsized_joint(problem: &Problem) -> Option<String> {
     first_unsized(problem).map(|(_, why)| why)
 }
