@@ -40,15 +40,10 @@ impl Actuator {
     /// The actuator of `problem` in the occurrence of `model`: `Ok(None)` without a linear
     /// actuator, `Err(reason)` when its block is not the supported shape.
     pub fn of(problem: &Problem, model: &NodeModel) -> Result<Option<Actuator>, String> {
-        let Some(joint) = problem.linear_actuator() else {
+        let Some((joint, block)) = problem.linear_actuator_block() else {
             return Ok(None);
         };
         let ground = problem.ground().id;
-        let block = *joint
-            .bodies
-            .iter()
-            .find(|&&b| b != ground)
-            .expect("a linear actuator joins the ground to its block");
         let slider = model.index(&joint.name).ok_or_else(|| {
             format!(
                 "the linear actuator {} is not a joint of the occurrence",

@@ -102,15 +102,9 @@ fn floating_box(problem: &Problem, node: &str) -> Option<(f64, f64, f64, f64)> {
 /// A linear actuator's variables, for the SOC `soc` that takes its pin: its guide's
 /// direction unless prescribed, then its strokes at positions 1 … n − 1.
 fn actuator_variables(problem: &Problem, soc: usize) -> Vec<Variable> {
-    let Some(joint) = problem.linear_actuator() else {
+    let Some((joint, block)) = problem.linear_actuator_block() else {
         return Vec::new();
     };
-    let ground = problem.ground().id;
-    let block = *joint
-        .bodies
-        .iter()
-        .find(|&&b| b != ground)
-        .expect("a block");
     let mut out = Vec::new();
     if joint.direction.is_none() {
         out.push(Variable {

@@ -494,6 +494,15 @@ impl Problem {
         self.joints.iter().filter(|j| j.is_input).collect()
     }
 
+    /// The linear actuator's joint and its block (the actuator body's id), when the problem
+    /// has one ([`Problem::linear_actuator`]).
+    pub fn linear_actuator_block(&self) -> Option<(&Joint, u32)> {
+        let joint = self.linear_actuator()?;
+        let ground = self.ground().id;
+        let block = *joint.bodies.iter().find(|&&b| b != ground)?;
+        Some((joint, block))
+    }
+
     /// The linear actuator, when the problem has one: its input joint is prismatic and
     /// joins the ground to an actuator body (a grounded cylinder, the input its stroke).
     pub fn linear_actuator(&self) -> Option<&Joint> {

@@ -177,9 +177,7 @@ fn bound_names(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
             let Some((id, j)) = rest.split_once('@') else {
                 return false;
             };
-            let block = p
-                .linear_actuator()
-                .and_then(|a| a.bodies.iter().copied().find(|&b| b != p.ground().id));
+            let block = p.linear_actuator_block().map(|(_, b)| b);
             return block.is_some_and(|b| parse_id(id) == Some(b as u64))
                 && parse_id(j).is_some_and(|j| j >= 1 && j < p.precision_positions as u64);
         }
