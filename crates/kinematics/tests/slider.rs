@@ -311,6 +311,73 @@ fn a_linear_actuator_drives_the_slider_crank_to_its_dead_point() {
     assert!((at[3].re - far).abs() < 1e-4, "{}", at[3].re);
 }
 
+/// The elliptic trammel: a bar whose ends ride two perpendicular ground tracks, driven by
+/// the first block's stroke. Its ground carries the two guides and no node of its own, which
+/// a linkage may have. The second block follows the closed form `y = √(L² − x²)` up to its
+/// dead point at `x = L` (the bar along the first track).
+#[test]
+fn a_ground_of_guides_alone_drives_the_elliptic_trammel() {
+    let len = 2.0f64;
+    let a = c(1.2, 0.0);
+    let b = c(0.0, (len * len - a.re * a.re).sqrt());
+    // Nodes: S1, A (block 1 and bar), S2, B (block 2 and bar).
+    let linkage = Linkage {
+        bodies: vec![
+            BodyDef::new(&[]),
+            BodyDef::new(&[0, 1]),
+            BodyDef::new(&[2, 3]),
+            BodyDef::new(&[1, 3]),
+        ],
+        nodes: 4,
+        ground: 0,
+        input: InputJoint {
+            node: 0,
+            body_a: 0,
+            body_b: 1,
+        },
+        coupled: Vec::new(),
+        sliders: vec![
+            SliderJoint {
+                node: 0,
+                block: 1,
+                guide: 0,
+                direction: c(1.0, 0.0),
+            },
+            SliderJoint {
+                node: 2,
+                block: 2,
+                guide: 0,
+                direction: c(0.0, 1.0),
+            },
+        ],
+    };
+    assert_eq!(linkage.mobility(), 1);
+    let solver = PositionSolver::new(&linkage, &[a, a, b, b], SolverOptions::default()).unwrap();
+    let mut cfg = solver.reference_configuration();
+    for k in 1..=7 {
+        let stroke = (len - a.re) * f64::from(k) / 8.0;
+        cfg = solver.drive(&cfg, stroke).unwrap();
+        let at = solver.node_positions(&cfg);
+        let x = a.re + stroke;
+        assert!(
+            (at[1] - c(x, 0.0)).norm() < 1e-9,
+            "A on its track at step {k}"
+        );
+        assert!(
+            (at[3] - c(0.0, (len * len - x * x).sqrt())).norm() < 1e-9,
+            "step {k}"
+        );
+        assert!(cfg.poses[1].phi.abs() < 1e-12 && cfg.poses[2].phi.abs() < 1e-12);
+    }
+    let stop = solver.drive(&cfg, len - a.re + 0.2).unwrap_err();
+    assert_eq!(stop.kind, StopKind::DeadPoint);
+    assert!((solver.node_positions(&stop.last)[1].re - len).abs() < 1e-4);
+    // A moving body still needs a node.
+    let mut nodeless = linkage.clone();
+    nodeless.bodies[2] = BodyDef::new(&[]);
+    assert!(nodeless.validate().is_err());
+}
+
 #[test]
 fn sliders_are_validated() {
     let (mut linkage, reference) = slider_crank_linkage(false);

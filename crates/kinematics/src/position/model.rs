@@ -245,7 +245,11 @@ impl Linkage {
             return bad(format!("ground body {} out of range", self.ground));
         }
         for (b, body) in self.bodies.iter().enumerate() {
-            if body.nodes.is_empty() {
+            // The ground needs no node of its own when it carries a guide: it is fixed, and a
+            // guide line is placed by its slider's node (a flap on ground tracks).
+            let guide_only_ground =
+                b == self.ground && self.sliders.iter().any(|s| s.guide == self.ground);
+            if body.nodes.is_empty() && !guide_only_ground {
                 return bad(format!("body {b} has no node"));
             }
             for (i, &n) in body.nodes.iter().enumerate() {
