@@ -297,6 +297,7 @@ fn solve(
         ends_at_new_pivot: !closure,
         unknown_rotation: links.iter().map(|&l| !k.rotation[l]).collect(),
         ends_at_slider: false,
+        pivot_slides: false,
     };
     let choice = choose_module(&shape)?;
     let np = s.positions - 1;

@@ -353,8 +353,10 @@ fn the_guide_direction_takes_bounds_by_name() {
         .flat_map(|a| a.variables.clone())
         .filter(|v| v.name == "gamma4")
         .collect();
-    assert_eq!(bounded.len(), 1);
-    assert_eq!((bounded[0].lower, bounded[0].upper), (-0.1, 0.2));
+    // The slider-crank's guide on block 4, and the inverted slider-crank's guide on link 4
+    // (the link pinned to the ground that guides the coupler).
+    assert_eq!(bounded.len(), 2);
+    assert!(bounded.iter().all(|v| (v.lower, v.upper) == (-0.1, 0.2)));
     let revolute = text.replace("RigidOneDofRP\"", "RigidOneDofR\"");
     let e = parse(&revolute, "slider-crank-r.toml").unwrap_err();
     assert!(e.to_string().contains("gamma4"), "{e}");

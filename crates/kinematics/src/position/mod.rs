@@ -34,7 +34,7 @@ pub use motion::{
     BranchReason, Defect, MotionReport, PositionReport, Sample, SimOptions, Target,
     TransmissionSummary, simulate,
 };
-pub use slider::{guide_direction, pin_on_guide, slider_transmission};
+pub use slider::{guide_direction, in_body_frame, pin_on_guide, slider_transmission};
 pub use solver::{DriveStop, Method, PositionSolver, SolverOptions, StepFailure, StopKind};
 pub use sweep::{SweepOptions, SweepReport, sweep};
 pub use transmission::{

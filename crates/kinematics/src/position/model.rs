@@ -300,7 +300,7 @@ impl Linkage {
 
     /// Checks a reference configuration: one finite position per node, and every moving
     /// body with two nodes at distinct positions (otherwise its rotation is undetermined),
-    /// but a slider's block (it turns with its guide).
+    /// but a slider's block or guide (they turn together).
     pub fn validate_reference(&self, reference: &[Complex]) -> Result<(), ModuleError> {
         if reference.len() != self.nodes {
             return Err(ModuleError::InvalidInput(format!(
@@ -316,8 +316,9 @@ impl Linkage {
         }
         let size = reference_size(reference);
         for (b, body) in self.bodies.iter().enumerate() {
-            // A slider's block keeps its guide's rotation: its nodes may coincide.
-            if b == self.ground || self.sliders.iter().any(|s| s.block == b) {
+            // A slider's block keeps its guide's rotation: its nodes may coincide, and so
+            // may a guide's (the two turn together).
+            if b == self.ground || self.sliders.iter().any(|s| s.block == b || s.guide == b) {
                 continue;
             }
             let spread = body

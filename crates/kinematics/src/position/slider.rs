@@ -81,3 +81,19 @@ pub fn guide_direction(positions: &[Complex]) -> Option<Complex> {
         });
     (longest.norm() > 0.0 && is_finite(longest)).then_some(longest)
 }
+
+/// A point's positions seen from a moving body frozen at position 0: `O_0 + e^{−iθ_j}(P_j
+/// − O_j)`, `O` a point of the body (`origin`, its positions) and `θ_j` the body's rotation
+/// from position 0. On a moving guide the slider's node travels along a line of these
+/// (its guide line at position 0); `None` (the ground) gives the positions themselves.
+pub fn in_body_frame(points: &[Complex], frame: Option<(&[Complex], &[f64])>) -> Vec<Complex> {
+    match frame {
+        None => points.to_vec(),
+        Some((origin, rotation)) => points
+            .iter()
+            .zip(origin)
+            .zip(rotation)
+            .map(|((p, o), &t)| origin[0] + crate::complex::cis(-t) * (p - o))
+            .collect(),
+    }
+}

@@ -452,8 +452,8 @@ impl PositionSolver {
 
     /// The configuration that places every node at `positions` (one per node; each moving
     /// body's pose from its first two nodes at distinct reference positions, a slider's
-    /// block without such a pair turning with its guide), `None` when a body has no such
-    /// pair.
+    /// block without such a pair turning with its guide and a guide without one with its
+    /// block), `None` when a body has no such pair.
     pub fn configuration_of(&self, positions: &[Complex], input: f64) -> Option<Configuration> {
         let bodies = self.linkage.bodies.len();
         let spans: Vec<Option<f64>> = (0..bodies)
@@ -464,11 +464,17 @@ impl PositionSolver {
                 if b == self.linkage.ground {
                     return Some(Pose::IDENTITY);
                 }
-                // A block whose nodes coincide turns with its guide.
-                let phi = spans[b].or_else(|| {
-                    let s = self.linkage.sliders.iter().find(|s| s.block == b)?;
-                    spans[s.guide]
-                })?;
+                // A block whose nodes coincide turns with its guide; a guide with one node
+                // (the inverted slider-crank's, pinned to the ground) with its block.
+                let phi = spans[b]
+                    .or_else(|| {
+                        let s = self.linkage.sliders.iter().find(|s| s.block == b)?;
+                        spans[s.guide]
+                    })
+                    .or_else(|| {
+                        let s = self.linkage.sliders.iter().find(|s| s.guide == b)?;
+                        spans[s.block]
+                    })?;
                 let n0 = self.linkage.bodies[b].nodes[0];
                 let t = positions[n0] - cis(phi) * self.reference[n0];
                 Some(Pose {

@@ -4,6 +4,7 @@
 use linksyn_kinematics::Complex;
 use linksyn_kinematics::position::{
     BodyDef, CoupledInput, InputJoint, Linkage, SliderJoint, TransmissionJoint, guide_direction,
+    in_body_frame,
 };
 use linksyn_topology::JointType;
 
@@ -16,9 +17,14 @@ use crate::problem::Problem;
 /// order, its ground and input joint, its further input joints as coupled inputs (their
 /// schedules set per mechanism by the motion analysis), its prismatic joints as sliders
 /// ([`sliders_of`]).
-pub fn linkage(problem: &Problem, occurrence: &Occurrence, model: &NodeModel) -> Option<Linkage> {
+pub fn linkage(
+    problem: &Problem,
+    occurrence: &Occurrence,
+    model: &NodeModel,
+    decomposition: &Decomposition,
+) -> Option<Linkage> {
     let ground = occurrence.vertex(problem.ground().id)?;
-    let sliders = sliders_of(problem, occurrence, model)?;
+    let sliders = sliders_of(problem, occurrence, model, decomposition)?;
     // A slider's node is a point of its block, not of its guide.
     let bodies = model
         .bodies
@@ -55,20 +61,20 @@ pub fn linkage(problem: &Problem, occurrence: &Occurrence, model: &NodeModel) ->
     })
 }
 
-/// The prismatic joints as the position solver's sliders: the guide is the ground when the
-/// joint is on it, else its first body; the node is a point of the other body, the block.
-/// The guide's direction depends on the mechanism: here `1`, set per mechanism by
-/// [`with_guides`].
+/// The prismatic joints as the position solver's sliders, guide and block as
+/// [`slider_roles`] says; the node is a point of the block. The guide's direction depends
+/// on the mechanism: here `1`, set per mechanism by [`with_guides`].
 pub fn sliders_of(
     problem: &Problem,
     occurrence: &Occurrence,
     model: &NodeModel,
+    decomposition: &Decomposition,
 ) -> Option<Vec<SliderJoint>> {
     model
         .nodes
         .iter()
         .enumerate()
-        .filter_map(|(x, n)| Some((x, guide_and_block(problem, n)?)))
+        .filter_map(|(x, n)| Some((x, slider_roles(problem, decomposition, x, n)?)))
         .map(|(node, [guide, block])| {
             Some(SliderJoint {
                 node,
@@ -94,17 +100,63 @@ pub fn guide_and_block(problem: &Problem, node: &crate::nodes::Node) -> Option<[
     }
 }
 
+/// The ids of the prismatic joint at node `x`'s `[guide, block]`: the block the body the
+/// decomposition places the node on ([`Decomposition::slider_block`]: a block on a ground
+/// guide, or the inverted slider-crank's link of known motion), the guide the other body;
+/// without such a SOC, [`guide_and_block`]'s rule. `None` for a node that is no prismatic
+/// joint.
+pub fn slider_roles(
+    problem: &Problem,
+    decomposition: &Decomposition,
+    x: usize,
+    node: &crate::nodes::Node,
+) -> Option<[u32; 2]> {
+    let [guide, block] = guide_and_block(problem, node)?;
+    Some(match decomposition.slider_block(x) {
+        Some(b) if b == guide => [block, guide],
+        _ => [guide, block],
+    })
+}
+
 /// The linkage of one mechanism: each slider's guide direction is the line of its node's
-/// positions (the largest displacement from position 0; the slider modules put every
-/// position on that line). Only a guide on the ground (the slider modules' shape) is
-/// oriented so.
-pub fn with_guides(mut linkage: Linkage, positions: &[Vec<Complex>]) -> Linkage {
-    for s in &mut linkage.sliders {
-        if let Some(u) = guide_direction(&positions[s.node]) {
+/// positions in the guide's frame at position 0 ([`guide_travel`]; the largest
+/// displacement from position 0; the slider modules put every position on that line).
+pub fn with_guides(
+    mut linkage: Linkage,
+    positions: &[Vec<Complex>],
+    rotations: &[Vec<f64>],
+) -> Linkage {
+    let directions: Vec<Option<Complex>> = linkage
+        .sliders
+        .iter()
+        .map(|s| guide_direction(&guide_travel(&linkage, s, positions, rotations)))
+        .collect();
+    for (s, u) in linkage.sliders.iter_mut().zip(directions) {
+        if let Some(u) = u {
             s.direction = u;
         }
     }
     linkage
+}
+
+/// A slider's node at every precision position seen from its guide frozen at position 0
+/// (`kinematics::position::in_body_frame`, the guide's first own node as origin and its
+/// rotations): on a ground guide the node's positions themselves. The node travels along
+/// a line of these, the guide's line at position 0.
+pub fn guide_travel(
+    linkage: &Linkage,
+    s: &SliderJoint,
+    positions: &[Vec<Complex>],
+    rotations: &[Vec<f64>],
+) -> Vec<Complex> {
+    let origin = linkage.bodies[s.guide].nodes.first();
+    let frame = match origin {
+        Some(&o) if s.guide != linkage.ground => {
+            Some((positions[o].as_slice(), rotations[s.guide].as_slice()))
+        }
+        _ => None,
+    };
+    in_body_frame(&positions[s.node], frame)
 }
 
 /// The driven joint: the problem's (first) input joint, the rotation of its second body
@@ -169,9 +221,9 @@ pub fn watched(
     problem: &Problem,
     occurrence: &Occurrence,
     model: &NodeModel,
-    _decomposition: &Decomposition,
+    decomposition: &Decomposition,
 ) -> Vec<TransmissionJoint> {
-    linkage(problem, occurrence, model)
+    linkage(problem, occurrence, model, decomposition)
         .map(|l| crate::motion::watched_of(&l))
         .unwrap_or_default()
 }

@@ -81,7 +81,7 @@ impl<'a> Alternative<'a> {
     ) -> Self {
         let variables = variables_of(problem, &decomposition);
         let initial = InitialState::new(problem, occurrence, &model);
-        let linkage = linkage::linkage(problem, occurrence, &model);
+        let linkage = linkage::linkage(problem, occurrence, &model, &decomposition);
         let watched = linkage::watched(problem, occurrence, &model, &decomposition);
         let solver = ChainSolver::new(
             occurrence,
@@ -91,7 +91,7 @@ impl<'a> Alternative<'a> {
             &initial,
             problem.precision_positions,
         );
-        let fitness = FitnessModel::new(problem, &model, &watched);
+        let fitness = FitnessModel::new(problem, &model, &watched).with_guides_of(linkage.as_ref());
         Alternative {
             problem,
             occurrence,
@@ -149,7 +149,7 @@ impl<'a> Alternative<'a> {
     /// The motion analysis input of a mechanism of this alternative (`None` without a
     /// linkage).
     pub fn motion_input(&self, m: &SizedMechanism) -> Option<MotionInput> {
-        let linkage = linkage::with_guides(self.linkage.clone()?, &m.positions);
+        let linkage = linkage::with_guides(self.linkage.clone()?, &m.positions, &m.rotations);
         let rotation = |joint| crate::motion::joint_rotation(joint, &m.rotations);
         Some(MotionInput {
             input_rotation: crate::motion::input_values(&linkage, &m.positions, &m.rotations),

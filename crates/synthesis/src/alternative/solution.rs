@@ -56,6 +56,19 @@ impl Alternative<'_> {
         }
     }
 
+    /// The guide direction at position 0 of the slider at node `i`: along its node's travel
+    /// in the guide's frame (`linkage::guide_travel`).
+    fn guide_direction_of(&self, i: usize, m: &SizedMechanism) -> Option<Complex> {
+        let travel = match &self.linkage {
+            Some(l) => {
+                let s = l.sliders.iter().find(|s| s.node == i)?;
+                super::linkage::guide_travel(l, s, &m.positions, &m.rotations)
+            }
+            None => m.positions[i].clone(),
+        };
+        guide_direction(&travel)
+    }
+
     /// A sized solution as the contract describes it, with its rank (1 for the best).
     pub fn to_solution(&self, s: &SizedSolution, rank: usize) -> Solution {
         let model = &self.model;
@@ -108,8 +121,12 @@ impl Alternative<'_> {
                             None => *bodies,
                         },
                     );
-                    if let Some([guide, block]) = super::linkage::guide_and_block(self.problem, n) {
-                        let u = guide_direction(&m.positions[i]).unwrap_or(Complex::new(1.0, 0.0));
+                    if let Some([guide, block]) =
+                        super::linkage::slider_roles(self.problem, &self.decomposition, i, n)
+                    {
+                        let u = self
+                            .guide_direction_of(i, m)
+                            .unwrap_or(Complex::new(1.0, 0.0));
                         let u = u / u.norm();
                         (joint.guide, joint.block) = (Some(guide), Some(block));
                         joint.direction = Some([u.re, u.im]);

@@ -30,9 +30,13 @@
 //! | `RigidTernary` (numeric, [`rigid`]) | 3 | a ternary link and its anchors | – | the link's | – | the real roots found, up to 8 |
 //! | `SliderChosenGuide` | 3 | 2 | no (ends at a grounded slider) | none | the guide's direction | 1 |
 //! | `SliderPoint` | 4, 5 | 2 | no (ends at a grounded slider) | none | – | 1 |
+//! | `GuidePivotChosenGuide` | 3 | 2 | no (through a slider to a new pivot) | none | the guide's direction | 1 |
+//! | `GuidePivot` | 4, 5 | 2 | no (through a slider to a new pivot) | none | – | 1 |
 //!
 //! A SOC ending at a grounded slider (a block on a ground guide, `SocShape::ends_at_slider`)
-//! is taken only by the slider modules (`sliders.rs`), and they take nothing else.
+//! is taken only by the slider modules (`sliders.rs`), and they take nothing else; so is a SOC
+//! through a slider to the new ground pivot of its guide link (the inverted slider-crank,
+//! `SocShape::pivot_slides`, `guide_pivots.rs`).
 //!
 //! The dyads with a new pivot choose the pivot (as the paper does: "the coordinates of a
 //! new pivot" are variables of the flap-tab) rather than the rotations, because a pivot has
@@ -45,6 +49,7 @@
 //! ([`PrecisionModule::makes_known`]).
 
 mod dyads;
+mod guide_pivots;
 mod linear;
 pub mod rigid;
 mod sliders;
@@ -58,6 +63,7 @@ pub use dyads::{
     Burmester5, Burmester5ChosenCoupler, Circumcentre, Dyad4ChosenCoupler, Dyad4ChosenRotation,
     DyadChosenPivot, DyadKnownEnds,
 };
+pub use guide_pivots::{GuidePivot, GuidePivotChosenGuide};
 pub use linear::{Linear, TriadChosenPivot};
 pub use rigid::{RigidInput, RigidTernary};
 pub use sliders::{SliderChosenGuide, SliderPoint};
@@ -102,6 +108,13 @@ pub enum Module {
     /// Slider on a ground guide pinned to a link of known motion, four or five positions:
     /// the pin is the link's unique slider point.
     SliderPoint,
+    /// The inverted slider-crank, three positions: a link pinned to the ground at a new
+    /// pivot guides a block fixed on a link of known motion; the guide's direction chosen,
+    /// the pivot the link's guide pivot along it ([`guide_pivots`]).
+    GuidePivotChosenGuide,
+    /// The inverted slider-crank, four or five positions: the pivot is the link's unique
+    /// guide pivot.
+    GuidePivot,
 }
 
 /// Every module, in the order [`choose`] tries them: the specialised ones first, the
@@ -119,6 +132,8 @@ pub static MODULES: &[&dyn PrecisionModule] = &[
     &RigidTernary,
     &SliderChosenGuide,
     &SliderPoint,
+    &GuidePivotChosenGuide,
+    &GuidePivot,
 ];
 
 impl Module {
@@ -178,6 +193,10 @@ pub struct SocShape {
     /// Whether the B end is a prismatic joint of a block on a ground guide (its position
     /// and motion unknown: it slides).
     pub ends_at_slider: bool,
+    /// Whether the middle node of a dyad is a prismatic joint and its B end the new ground
+    /// pivot of the guide link (the inverted slider-crank: the A-side link carries the
+    /// block, the B-side link the guide).
+    pub pivot_slides: bool,
 }
 
 impl SocShape {
@@ -389,7 +408,8 @@ pub trait PrecisionModule: Sync {
         equations(shape)
     }
 
-    /// Whether it takes SOCs ending at a grounded slider (and only those).
+    /// Whether it takes SOCs with a slider (ending at a grounded one, or through one to its
+    /// guide's new pivot), and only those.
     fn slides(&self) -> bool {
         false
     }
@@ -411,7 +431,7 @@ pub trait PrecisionModule: Sync {
 pub fn choose(shape: &SocShape) -> Option<ModuleChoice> {
     let module = MODULES
         .iter()
-        .filter(|m| m.slides() == shape.ends_at_slider)
+        .filter(|m| m.slides() == (shape.ends_at_slider || shape.pivot_slides))
         .find(|m| m.solves(shape))?;
     let chosen = module.chooses(shape);
     let multiplicity = module.multiplicity();
@@ -451,6 +471,7 @@ mod tests {
             ends_at_new_pivot: false,
             unknown_rotation: vec![false; links],
             ends_at_slider: false,
+            pivot_slides: false,
         };
         assert!(Linear.solves(&shape(2, false)));
         assert!(Linear.solves(&shape(3, true)));

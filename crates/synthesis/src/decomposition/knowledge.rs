@@ -136,6 +136,22 @@ impl<'a> Topology<'a> {
         self.slides[x] && self.links_of[x].contains(&self.ground) && !k.position[x]
     }
 
+    /// Whether the dyad `nodes` over `links` is the inverted slider-crank's: from a known
+    /// node of a link of known rotation (the block) through a prismatic joint not yet
+    /// placed to a new ground pivot of the other link (the guide), the shape the
+    /// guide-pivot modules take (`catalogue::guide_pivots`).
+    fn pivot_slides(&self, k: &Knowledge, nodes: &[usize], links: &[usize]) -> bool {
+        let [a, s, g] = nodes else { return false };
+        self.slides[*s]
+            && k.determined(*a)
+            && k.rotation[links[0]]
+            && !k.position[*s]
+            && !k.position[*g]
+            && k.motion[*g]
+            && !self.slides[*g]
+            && self.links_of[*g].contains(&self.ground)
+    }
+
     /// A prismatic joint keeps its two links' relative rotation: a known rotation on one
     /// side is known on the other, to the fixed point.
     pub(super) fn share_rotations(&self, k: &mut Knowledge) {
@@ -233,13 +249,15 @@ impl<'a> Topology<'a> {
         }
         let a = nodes[0];
         let slider_end = self.ends_on_guide(k, nodes[m]);
+        let pivot_slides = self.pivot_slides(k, &nodes, &links);
         if let Some(&x) = nodes[..m]
             .iter()
             .chain(if slider_end { None } else { Some(&nodes[m]) })
+            .filter(|&&x| !(pivot_slides && x == nodes[1]))
             .find(|&&x| self.slides[x])
         {
             return Err(format!(
-                "the {} {} passes through the prismatic joint {}, which no module takes (a slider module takes a chain ending at a block on a ground guide)",
+                "the {} {} passes through the prismatic joint {}, which no module takes (a slider module takes a chain ending at a block on a ground guide, or through a block on a link of known motion to its guide's new ground pivot)",
                 chain_kind(m),
                 self.names_nodes(&nodes),
                 self.model.nodes[x].name
@@ -268,6 +286,7 @@ impl<'a> Topology<'a> {
             ends_at_new_pivot: !closure && !slider_end,
             unknown_rotation: links.iter().map(|&l| !k.rotation[l]).collect(),
             ends_at_slider: slider_end,
+            pivot_slides,
         };
         // The dyad modules expect the unknown rotation on the A side when both ends are
         // known; the equations are symmetric, so reverse to match.
@@ -286,6 +305,8 @@ impl<'a> Topology<'a> {
                     "both end positions known"
                 } else if slider_end {
                     "ending at a slider on a ground guide"
+                } else if pivot_slides {
+                    "through a slider to its guide's new pivot"
                 } else {
                     "ending at a new pivot"
                 },

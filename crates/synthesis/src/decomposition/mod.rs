@@ -30,7 +30,9 @@
 //! order (deterministic, see [`search`]).
 //!
 //! Prismatic joints: a slider keeps its two links' relative rotation (the bookkeeping knows
-//! it); the slider modules size a block on a ground guide pinned to a link of known motion;
+//! it); the slider modules size a block on a ground guide pinned to a link of known motion,
+//! and a block on a link of known motion in the guide of a link pinned to a new ground
+//! pivot (the inverted slider-crank);
 //! a topology with any other slider is not decomposable, with that reason (see
 //! `knowledge`), rather than sized as if its slider were a pin.
 //!
@@ -133,7 +135,7 @@ pub fn decompose_with(
         let reason = match &search.furthest {
             // The equation counts of a stuck state take every joint for a pin: not told.
             _ if !sliders.is_empty() => format!(
-                "no order of chains determines it with its prismatic joint(s) {}: the slider modules take only a block on a ground guide pinned to a link of known motion",
+                "no order of chains determines it with its prismatic joint(s) {}: the slider modules take only a block on a ground guide pinned to a link of known motion, or a block on a link of known motion in the guide of a link pinned to a new ground pivot",
                 sliders.join(", ")
             ),
             Some(stuck) => stuck.reason(topo.model.nodes.len(), topo.positions),
@@ -164,5 +166,16 @@ impl Decomposition {
     /// Whether it uses the numeric module for rigid links.
     pub fn is_numeric(&self) -> bool {
         self.socs.iter().any(|s| s.rigid.is_some())
+    }
+
+    /// The block of the prismatic joint at `node` (its link id): the link through which
+    /// the SOC that places the node reaches it, the body the node is a point of (a block on
+    /// a ground guide, or the inverted slider-crank's link of known motion,
+    /// `catalogue::guide_pivots`); `None` when no SOC places it after a link.
+    pub fn slider_block(&self, node: usize) -> Option<u32> {
+        self.socs.iter().find_map(|s| {
+            let t = s.nodes.iter().position(|&x| x == node)?;
+            t.checked_sub(1).map(|t| s.links[t])
+        })
     }
 }

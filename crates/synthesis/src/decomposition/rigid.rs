@@ -193,6 +193,7 @@ impl Topology<'_> {
             ends_at_new_pivot: !closure,
             unknown_rotation: links.iter().map(|&v| !k.rotation[v]).collect(),
             ends_at_slider: false,
+            pivot_slides: false,
         };
         let choice = ModuleChoice {
             module: Module::RigidTernary,

@@ -132,7 +132,9 @@ impl Soc {
     pub fn chosen_positions_of(&self, k: usize) -> Vec<usize> {
         let pivot_link = k + 1 == self.links.len();
         match self.choice.module {
-            Module::Dyad4ChosenRotation | Module::SliderChosenGuide => vec![1],
+            Module::Dyad4ChosenRotation
+            | Module::SliderChosenGuide
+            | Module::GuidePivotChosenGuide => vec![1],
             Module::Dyad4ChosenCoupler if pivot_link => vec![1],
             _ => (1..self.shape.positions).collect(),
         }
@@ -167,6 +169,7 @@ mod tests {
             ends_at_new_pivot: pivot,
             unknown_rotation: unknown.to_vec(),
             ends_at_slider: false,
+            pivot_slides: false,
         }
     }
 

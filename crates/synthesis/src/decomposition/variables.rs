@@ -10,8 +10,9 @@
 //!   holding its disc (the disc itself is enforced by q_A);
 //! * a chosen rotation at a precision position: [−180°, 180°] relative to the reference
 //!   position, the whole circle once;
-//! * a slider's guide direction (`gamma<block>`, three positions): [−90°, 90°], every line
-//!   once.
+//! * a slider's guide direction (`gamma<block>`, three positions; `gamma<guide link>` for
+//!   the inverted slider-crank's guide on a link pinned to a new ground pivot): [−90°, 90°],
+//!   every line once.
 //!
 //! All are overridable in the problem's `[sizing]` table: `pivot_box`, `rotation_bounds_deg`
 //! and, per variable by name, `[sizing.bounds]` (`"P5.x" = [20.0, 21.0]`).
@@ -35,8 +36,9 @@ pub enum VariableKind {
         /// Precision position (1 … n − 1).
         position: usize,
     },
-    /// Direction of a slider's ground guide at position 0 (block link id), radians in
-    /// [−90°, 90°] (a line's direction is defined modulo 180°).
+    /// Direction of a slider's ground guide at position 0 (block link id), or of the guide
+    /// of the inverted slider-crank's link pinned to a new ground pivot (that guide link's
+    /// id), radians in [−90°, 90°] (a line's direction is defined modulo 180°).
     Guide(u32),
 }
 
@@ -114,8 +116,11 @@ pub fn variables_of(problem: &Problem, d: &Decomposition) -> Vec<Variable> {
                 upper: y1,
             });
         }
-        if s.choice.module == Module::SliderChosenGuide {
-            let block = *s.links.last().expect("a slider SOC has its block");
+        if matches!(
+            s.choice.module,
+            Module::SliderChosenGuide | Module::GuidePivotChosenGuide
+        ) {
+            let block = *s.links.last().expect("a slider SOC has its block or guide");
             out.push(Variable {
                 name: format!("gamma{block}"),
                 kind: VariableKind::Guide(block),

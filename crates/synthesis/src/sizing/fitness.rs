@@ -41,7 +41,7 @@
 //! in `space_violation_continuous`), so the guide's used length lies in the allowed space.
 
 use linksyn_kinematics::Complex;
-use linksyn_kinematics::position::{TransmissionJoint, outside_interval};
+use linksyn_kinematics::position::{Linkage, TransmissionJoint, in_body_frame, outside_interval};
 use linksyn_topology::JointType;
 
 use crate::chain_solver::SizedMechanism;
@@ -83,6 +83,9 @@ pub struct FitnessModel {
     pub delta: f64,
     /// The prismatic joints' nodes.
     pub sliders: Vec<usize>,
+    /// Per slider of a moving guide: the node, the guide's origin node and its vertex (the
+    /// stroke is taken in the guide's frame, `alternative::linkage::guide_travel`).
+    pub moving_guides: Vec<(usize, usize, usize)>,
 }
 
 /// The length of a slider's block along its guide: L_min, the shortest link the problem
@@ -153,6 +156,33 @@ impl FitnessModel {
                     )
                 })
                 .collect(),
+            moving_guides: Vec::new(),
+        }
+    }
+
+    /// The model with the sliders on moving guides of `linkage` taken in their guides'
+    /// frames.
+    pub fn with_guides_of(mut self, linkage: Option<&Linkage>) -> Self {
+        self.moving_guides = linkage
+            .into_iter()
+            .flat_map(|l| {
+                l.sliders.iter().filter_map(|s| {
+                    let origin = *l.bodies[s.guide].nodes.first()?;
+                    (s.guide != l.ground).then_some((s.node, origin, s.guide))
+                })
+            })
+            .collect();
+        self
+    }
+
+    /// A slider node's stroke range over the precision positions, in its guide's frame.
+    fn stroke_of(&self, m: &SizedMechanism, s: usize) -> f64 {
+        match self.moving_guides.iter().find(|g| g.0 == s) {
+            Some(&(_, o, v)) => stroke_range(&in_body_frame(
+                &m.positions[s],
+                Some((&m.positions[o], &m.rotations[v])),
+            )),
+            None => stroke_range(&m.positions[s]),
         }
     }
 
@@ -171,7 +201,7 @@ impl FitnessModel {
             + self
                 .sliders
                 .iter()
-                .map(|&s| stroke_range(&p[s]) + block_length(self.l_min))
+                .map(|&s| self.stroke_of(m, s) + block_length(self.l_min))
                 .sum::<f64>();
         let violations = Violations {
             min_length: self.min_length_term(m, |_| true),
@@ -201,7 +231,7 @@ impl FitnessModel {
             }
         }
         for &s in self.sliders.iter().filter(|&&s| keep(s)) {
-            q += (self.l_min - stroke_range(&m.positions[s])).max(0.0);
+            q += (self.l_min - self.stroke_of(m, s)).max(0.0);
         }
         q
     }

@@ -108,7 +108,7 @@ impl MotionCheck {
         let guided = if self.linkage.sliders.is_empty() {
             std::borrow::Cow::Borrowed(&self.linkage)
         } else {
-            std::borrow::Cow::Owned(with_guides(self.linkage.clone(), positions))
+            std::borrow::Cow::Owned(with_guides(self.linkage.clone(), positions, &m.rotations))
         };
         let reference: Vec<Complex> = positions.iter().map(|p| p[0]).collect();
         // A linear actuator is swept by its strokes, at a length step (see `crate::motion`).
