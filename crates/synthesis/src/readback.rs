@@ -145,14 +145,22 @@ pub fn motion_input(
                 let (t0, t1) = (node(&w.through[0])?, node(&w.through[1])?);
                 let across = match w.guide_normal {
                     Some(g) => {
+                        let bad = || ReadbackError::Slider(w.joint.clone());
                         let slider = [t0, t1]
                             .into_iter()
-                            .find(|&t| linkage.sliders.iter().any(|s| s.node == t))
-                            .ok_or_else(|| ReadbackError::Slider(w.joint.clone()))?;
-                        Some(GuideNormal {
-                            slider,
-                            normal: Complex::new(g[0], g[1]),
-                        })
+                            .find_map(|t| linkage.sliders.iter().find(|s| s.node == t))
+                            .ok_or_else(bad)?;
+                        // On a moving guide the normal turns with it, from its reference.
+                        let mut normal = GuideNormal::on(&linkage, slider).ok_or_else(bad)?;
+                        normal.normal = Complex::new(g[0], g[1]);
+                        if let Some(turn) = &mut normal.turn {
+                            let at = |x: usize| {
+                                let p = sol.nodes[x].positions.first().ok_or_else(bad)?;
+                                Ok::<_, ReadbackError>(Complex::new(p[0], p[1]))
+                            };
+                            turn.reference = at(turn.pair.1)? - at(turn.pair.0)?;
+                        }
+                        Some(normal)
                     }
                     None => None,
                 };

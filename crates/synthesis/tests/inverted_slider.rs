@@ -233,6 +233,29 @@ fn along_the_motion(
     let samples = findings.trajectories.input_deg.len();
     assert!(samples > 10, "{samples}");
     let coupler0 = at(p, 0) - at(a, 0);
+    // The watched angle at the crank pin A (the sleeve drives): the coupler's line there is
+    // the guide's normal turned with the coupler; the smallest over the samples, computed
+    // here from the trajectories alone.
+    let watched: Vec<_> = alternative.watched.iter().filter(|t| !t.on_input).collect();
+    assert!(
+        watched.len() == 1 && watched[0].node == a && watched[0].across.is_some(),
+        "{:?}",
+        alternative.watched
+    );
+    let mut smallest = f64::INFINITY;
+    for i in 0..samples {
+        let turn = (at(p, i) - at(a, i)) / coupler0;
+        let normal = Complex::new(0.0, 1.0) * w0 * turn / turn.norm();
+        let crank = at(o2, i) - at(a, i);
+        let psi = (normal / crank).arg().abs();
+        smallest = smallest.min(psi.min(std::f64::consts::PI - psi));
+    }
+    let reported = findings.min_transmission_deg.expect("an angle is watched");
+    assert!(
+        (reported - smallest.to_degrees()).abs() < 1e-6,
+        "{reported} {}",
+        smallest.to_degrees()
+    );
     for i in 0..samples {
         let turn = (at(p, i) - at(a, i)) / coupler0;
         let turn = turn / turn.norm();

@@ -38,6 +38,6 @@ pub use slider::{guide_direction, in_body_frame, pin_on_guide, slider_transmissi
 pub use solver::{DriveStop, Method, PositionSolver, SolverOptions, StepFailure, StopKind};
 pub use sweep::{SweepOptions, SweepReport, sweep};
 pub use transmission::{
-    GuideNormal, TransmissionJoint, TransmissionRange, fold, loops, outside_interval, signed_angle,
-    transmission_joints,
+    GuideNormal, GuideTurn, TransmissionJoint, TransmissionRange, fold, loops, outside_interval,
+    signed_angle, transmission_joints,
 };

@@ -47,7 +47,9 @@
 //! linksyn's sliders). The angle between the link's line and that normal is `90° − φ`, `φ`
 //! the pressure angle between the force line and the guide ([`super::slider_transmission`]):
 //! 0 when the link stands normal to the guide (the block's dead point), 90° when it pushes
-//! along it. A block on a moving guide has no watched angle (no module sizes one).
+//! along it. On a **moving** guide the normal turns with the guide ([`GuideTurn`]); the
+//! slider's own node between two moving links is not watched (its block's line has no
+//! length, and in the inverted slider-crank its guide's line runs along the guide).
 
 use super::model::Linkage;
 use crate::complex::{Complex, is_finite};
@@ -71,14 +73,44 @@ pub struct TransmissionJoint {
 }
 
 /// The guide's normal standing in for a block's force line (see the module
-/// documentation): the slider's node and the unit normal of its ground guide (fixed, as the
-/// guide does not move).
+/// documentation): the slider's node and the unit normal of its guide at the reference
+/// (fixed for a ground guide; turned with a moving guide, [`GuideTurn`]).
 #[derive(Debug, Clone, Copy)]
 pub struct GuideNormal {
     /// The slider's node (the `through` it replaces).
     pub slider: usize,
-    /// The guide direction turned by +90°, unit length.
+    /// The guide direction turned by +90°, unit length, at the reference (position 0).
     pub normal: Complex,
+    /// On a moving guide: how the normal turns with it; `None` on the ground.
+    pub turn: Option<GuideTurn>,
+}
+
+/// How a moving guide's normal turns: the guide's rotation is that of the line between two
+/// nodes of its block or of itself (a slider keeps the two bodies' relative rotation), and
+/// a node of the guide is the origin of its frame (for its direction from the slider node's
+/// positions, [`TransmissionJoint::oriented`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GuideTurn {
+    /// A node of the guide body (not the slider's node).
+    pub origin: usize,
+    /// Two nodes of the block or of the guide, rigid with it.
+    pub pair: (usize, usize),
+    /// `P[pair.1] − P[pair.0]` at the reference (set per mechanism by `oriented`).
+    pub reference: Complex,
+}
+
+impl GuideTurn {
+    /// The guide's rotation `e^{iθ}` (unit) where the nodes are at `at`; `1` when a line
+    /// is degenerate.
+    pub fn rotation(&self, at: impl Fn(usize) -> Option<Complex>) -> Option<Complex> {
+        let v = at(self.pair.1)? - at(self.pair.0)?;
+        let r = v / self.reference;
+        Some(if r.norm() > 0.0 && is_finite(r) {
+            r / r.norm()
+        } else {
+            Complex::new(1.0, 0.0)
+        })
+    }
 }
 
 impl GuideNormal {
@@ -88,6 +120,15 @@ impl GuideNormal {
         GuideNormal {
             slider,
             normal: n / n.norm(),
+            turn: None,
+        }
+    }
+
+    /// The normal where the nodes are at `at`: turned with a moving guide.
+    pub fn normal_at(&self, at: impl Fn(usize) -> Option<Complex>) -> Option<Complex> {
+        match &self.turn {
+            None => Some(self.normal),
+            Some(t) => Some(self.normal * t.rotation(at)?),
         }
     }
 
@@ -139,7 +180,7 @@ impl TransmissionJoint {
     ) -> Option<(Complex, Complex, Complex)> {
         let o = at(self.node)?;
         let end = |k: usize| match self.across {
-            Some(g) if g.slider == k => Some(o + g.normal),
+            Some(g) if g.slider == k => Some(o + g.normal_at(&at)?),
             _ => at(k),
         };
         Some((o, end(self.through.0)?, end(self.through.1)?))
@@ -152,11 +193,16 @@ impl TransmissionJoint {
     pub fn oriented(&self, positions: &[Vec<Complex>]) -> Self {
         let mut t = *self;
         if let Some(g) = &mut t.across
-            && let Some(u) = positions
-                .get(g.slider)
-                .and_then(|p| super::guide_direction(p))
+            && let Some(u) = guide_travel(g, positions).and_then(|p| super::guide_direction(&p))
         {
-            *g = GuideNormal::of(g.slider, u);
+            let turn = g.turn.map(|mut turn| {
+                turn.reference = positions[turn.pair.1][0] - positions[turn.pair.0][0];
+                turn
+            });
+            *g = GuideNormal {
+                turn,
+                ..GuideNormal::of(g.slider, u)
+            };
         }
         t
     }
@@ -165,6 +211,28 @@ impl TransmissionJoint {
     pub fn folded_angle(&self, positions: &[Complex]) -> f64 {
         fold(self.signed_angle(positions))
     }
+}
+
+/// The slider node's positions in its guide's frame at the reference: its positions on a
+/// ground guide, seen from the guide's origin turned back by the guide's rotation on a
+/// moving one (`super::in_body_frame`).
+fn guide_travel(g: &GuideNormal, positions: &[Vec<Complex>]) -> Option<Vec<Complex>> {
+    let node = positions.get(g.slider)?;
+    let Some(turn) = g.turn else {
+        return Some(node.clone());
+    };
+    let (p, q) = (positions.get(turn.pair.0)?, positions.get(turn.pair.1)?);
+    let reference = q[0] - p[0];
+    let rotation: Vec<f64> = p
+        .iter()
+        .zip(q)
+        .map(|(a, b)| ((b - a) / reference).arg())
+        .collect();
+    if !rotation.iter().all(|r| r.is_finite()) {
+        return None;
+    }
+    let origin = positions.get(turn.origin)?;
+    Some(super::in_body_frame(node, Some((origin, &rotation))))
 }
 
 /// `arg((b − o) / (a − o))`, the signed angle at `o` from `o → a` to `o → b`; 0 when a line
@@ -209,13 +277,43 @@ fn joint_edges(linkage: &Linkage) -> Vec<(usize, usize, usize)> {
 }
 
 /// The guide normal replacing the line from a joint of `block` to the slider node `node`
-/// between `block` and `next`, when that is a slider of `block` on a ground guide.
+/// between `block` and `next`, when that is a slider of `block` (on a ground guide, or on a
+/// moving one whose normal turns with it, [`GuideNormal::on`]).
 fn guide_normal(linkage: &Linkage, block: usize, next: usize, node: usize) -> Option<GuideNormal> {
     linkage
         .sliders
         .iter()
-        .find(|s| s.node == node && s.block == block && s.guide == next && next == linkage.ground)
-        .map(|s| GuideNormal::of(s.node, s.direction))
+        .find(|s| s.node == node && s.block == block && s.guide == next)
+        .and_then(|s| GuideNormal::on(linkage, s))
+}
+
+impl GuideNormal {
+    /// The normal of slider `s` of `linkage` at its reference direction: fixed on a ground
+    /// guide; on a moving guide turning with the line between the first two nodes of the
+    /// block other than the slider's (else of the guide), about a frame whose origin is the
+    /// guide's first node. `None` when a moving guide has no node or no such pair.
+    pub fn on(linkage: &Linkage, s: &super::SliderJoint) -> Option<GuideNormal> {
+        let mut g = GuideNormal::of(s.node, s.direction);
+        if s.guide == linkage.ground {
+            return Some(g);
+        }
+        let own = |b: usize| -> Vec<usize> {
+            linkage.bodies[b]
+                .nodes
+                .iter()
+                .copied()
+                .filter(|&x| x != s.node)
+                .collect()
+        };
+        let (block, guide) = (own(s.block), own(s.guide));
+        let pair = [&block, &guide].into_iter().find(|n| n.len() >= 2)?;
+        g.turn = Some(GuideTurn {
+            origin: *guide.first()?,
+            pair: (pair[0], pair[1]),
+            reference: Complex::new(1.0, 0.0),
+        });
+        Some(g)
+    }
 }
 
 /// Whether `node` is a slider between two moving links (a guide on a moving link): no
