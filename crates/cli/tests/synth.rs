@@ -259,6 +259,85 @@ fn sliders_of(s: &Value) -> Vec<SliderOut> {
         .collect()
 }
 
+/// The nodes of body `id` rigid with it: all but the nodes of the sliders it guides (a
+/// slider's node is a point of its block, not of its guide).
+fn own_nodes<'a>(s: &'a Value, sliders: &[SliderOut], id: u32) -> Vec<&'a str> {
+    s["bodies"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|b| b["id"].as_u64() == Some(u64::from(id)))
+        .map_or(Vec::new(), |b| strs(&b["nodes"]))
+        .into_iter()
+        .filter(|n| !sliders.iter().any(|x| x.node == *n && x.guide == id))
+        .collect()
+}
+
+/// The rotation from position 0 of the guide of the slider at node `slider`, where the
+/// nodes are at `at(name)`: 0 on the ground; else the turn of the first pair of its own
+/// nodes at distinct places at position 0, of the guide itself or, when it has none (a
+/// sleeve pinned to the ground), of its block (a slider keeps the two turning together).
+fn guide_turn<'a>(
+    s: &'a Value,
+    sliders: &'a [SliderOut],
+    slider: &str,
+) -> impl Fn(&dyn Fn(&str) -> P) -> f64 + 'a {
+    let x = sliders.iter().find(|x| x.node == slider).unwrap();
+    let ground = s["bodies"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|b| b["role"] == "ground" && b["id"].as_u64() == Some(u64::from(x.guide)));
+    let p0 = |n: &str| {
+        let i = node_names(s).iter().position(|m| *m == n).unwrap();
+        pt(&s["nodes"][i]["positions"][0])
+    };
+    let pair = [x.guide, x.block]
+        .into_iter()
+        .filter(|_| !ground)
+        .find_map(|b| {
+            let own = own_nodes(s, sliders, b);
+            own.iter().enumerate().find_map(|(i, a)| {
+                own[i + 1..]
+                    .iter()
+                    .find(|c| norm(sub(p0(c), p0(a))) > 1e-9)
+                    .map(|c| (a.to_string(), c.to_string()))
+            })
+        });
+    move |at: &dyn Fn(&str) -> P| match &pair {
+        None => 0.0,
+        Some((a, c)) => wrap(angle(sub(at(c), at(a))) - angle(sub(p0(c), p0(a)))),
+    }
+}
+
+/// A slider's node at every position seen from its guide frozen at position 0 (its
+/// positions themselves on the ground): `O_0 + R(−θ_j)(S_j − O_j)`, `O` a node of the guide
+/// of its own, `θ` the guide's rotations; `track(name)` gives a node's positions.
+fn in_guide_frame(
+    s: &Value,
+    sliders: &[SliderOut],
+    x: &SliderOut,
+    track: &dyn Fn(&str) -> Vec<P>,
+    theta: &[f64],
+) -> Vec<P> {
+    let p = track(&x.node);
+    let Some(origin) = own_nodes(s, sliders, x.guide).first().map(|o| track(o)) else {
+        return p;
+    };
+    p.iter()
+        .zip(&origin)
+        .zip(theta)
+        .map(|((q, o), &t)| {
+            let d = sub(*q, *o);
+            let (c, sn) = (t.cos(), t.sin());
+            (
+                origin[0].0 + d.0 * c + d.1 * sn,
+                origin[0].1 - d.0 * sn + d.1 * c,
+            )
+        })
+        .collect()
+}
+
 /// A watched angle's guide normal: `(the slider's node, the unit normal)`, which must be
 /// normal to that slider's direction and one of the angle's `through`; `None` without one.
 fn guide_normal<'a>(w: &'a Value, sliders: &[SliderOut]) -> Result<Option<(&'a str, P)>, String> {
@@ -266,12 +345,16 @@ fn guide_normal<'a>(w: &'a Value, sliders: &[SliderOut]) -> Result<Option<(&'a s
         return Ok(None);
     }
     let n = pt(&w["guide_normal"]);
+    // The `through` whose slider's guide it is normal to (both may be sliders' nodes).
     let (slider, x) = (0..2)
         .filter_map(|i| {
             let t = w["through"][i].as_str().unwrap();
             sliders.iter().find(|x| x.node == t).map(|x| (t, x))
         })
-        .next()
+        .min_by(|a, b| {
+            let along = |x: &SliderOut| (n.0 * x.direction.0 + n.1 * x.direction.1).abs();
+            along(a.1).total_cmp(&along(b.1))
+        })
         .ok_or_else(|| format!("{w}: a guide normal through no slider"))?;
     let along = n.0 * x.direction.0 + n.1 * x.direction.1;
     if along.abs() > 1e-12 || (norm(n) - 1.0).abs() > 1e-12 {
@@ -349,7 +432,16 @@ fn check_solution(task: &Task, alt: &Value, s: &Value, l_min: f64) -> Result<(),
         }
     }
     for x in &sliders {
-        let guide = rotation_of[&x.guide].clone();
+        // A guide with one node of its own (the inverted slider-crank's sleeve, pinned to
+        // the ground) turns with its block.
+        let Some(guide) = rotation_of
+            .get(&x.guide)
+            .or(rotation_of.get(&x.block))
+            .cloned()
+        else {
+            return Err(format!("slider {}: neither body turns observably", x.node));
+        };
+        rotation_of.entry(x.guide).or_insert_with(|| guide.clone());
         match rotation_of.get(&x.block) {
             Some(r) if r.iter().zip(&guide).any(|(a, g)| wrap(a - g).abs() > 1e-7) => {
                 return Err(format!("block {} does not turn with its guide", x.block));
@@ -420,7 +512,13 @@ fn check_solution(task: &Task, alt: &Value, s: &Value, l_min: f64) -> Result<(),
     // A guide counts by its stroke range (over the positions) plus the block's length, L_min;
     // a stroke range below L_min is a shortfall.
     for x in &sliders {
-        let p = &nodes[x.node.as_str()];
+        let p = in_guide_frame(
+            s,
+            &sliders,
+            x,
+            &|n| nodes[n].clone(),
+            &rotation_of[&x.guide],
+        );
         let along: Vec<f64> = p
             .iter()
             .map(|q| (q.0 - p[0].0) * x.direction.0 + (q.1 - p[0].1) * x.direction.1)
@@ -486,23 +584,36 @@ fn check_solution(task: &Task, alt: &Value, s: &Value, l_min: f64) -> Result<(),
             w["through"][1].as_str().unwrap(),
         );
         let normal = guide_normal(w, &sliders)?;
+        // The guide's rotation at a position and at a sample (0 on the ground).
+        let turn = normal.map(|(slider, _)| guide_turn(s, &sliders, slider));
+        let turned = |n: P, t: f64| (n.0 * t.cos() - n.1 * t.sin(), n.0 * t.sin() + n.1 * t.cos());
         // The signed angle from o → a to o → b; at a block's pin, the line to the slider's
-        // node is the guide's normal.
-        let psi = |po: P, pa: P, pb: P| {
+        // node is the guide's normal, turned with the guide.
+        let psi = |po: P, pa: P, pb: P, t: f64| {
             let end = |name: &str, p: P| match normal {
-                Some((slider, n)) if slider == name => (po.0 + n.0, po.1 + n.1),
+                Some((slider, n)) if slider == name => {
+                    let n = turned(n, t);
+                    (po.0 + n.0, po.1 + n.1)
+                }
                 _ => p,
             };
             let (pa, pb) = (end(a, pa), end(b, pb));
             wrap(angle(sub(pb, po)) - angle(sub(pa, po)))
         };
-        let at_position = |j: usize| psi(nodes[o][j], nodes[a][j], nodes[b][j]);
+        let turn_at = |at: &dyn Fn(&str) -> P| turn.as_ref().map_or(0.0, |f| f(at));
+        let at_position = |j: usize| {
+            let t = turn_at(&|n| nodes[n][j]);
+            psi(nodes[o][j], nodes[a][j], nodes[b][j], t)
+        };
         let sign = if at_position(0) < 0.0 { -1.0 } else { 1.0 };
         let outside = |p: f64| {
             let s = sign * p;
             (task.delta - s).max(0.0) + (s - (pi - task.delta)).max(0.0)
         };
-        let along = (0..samples).map(|k| outside(psi(sample(o, k), sample(a, k), sample(b, k))));
+        let along = (0..samples).map(|k| {
+            let t = turn_at(&|n| sample(n, k));
+            outside(psi(sample(o, k), sample(a, k), sample(b, k), t))
+        });
         let worst = (0..npos)
             .map(|j| outside(at_position(j)))
             .chain(along)
@@ -527,12 +638,17 @@ fn check_solution(task: &Task, alt: &Value, s: &Value, l_min: f64) -> Result<(),
                 continue;
             }
             let normal = guide_normal(w, &sliders)?;
+            let turn = normal.map(|(slider, _)| guide_turn(s, &sliders, slider));
             for k in 0..samples {
                 let o = sample(w["joint"].as_str().unwrap(), k);
+                let t = turn.as_ref().map_or(0.0, |f| f(&|n| sample(n, k)));
                 let end = |i: usize| {
                     let name = w["through"][i].as_str().unwrap();
                     match normal {
-                        Some((slider, n)) if slider == name => (o.0 + n.0, o.1 + n.1),
+                        Some((slider, n)) if slider == name => {
+                            let (c, sn) = (t.cos(), t.sin());
+                            (o.0 + n.0 * c - n.1 * sn, o.1 + n.0 * sn + n.1 * c)
+                        }
                         _ => sample(name, k),
                     }
                 };
@@ -1652,13 +1768,21 @@ fn check_sliders(s: &Value) -> Result<usize, String> {
         out
     };
     for x in &sliders {
-        if ground["id"].as_u64() != Some(u64::from(x.guide)) {
+        // The guide's rotation at every position and sample (0 on the ground), and the
+        // node seen from the guide frozen at position 0.
+        let turn = guide_turn(s, &sliders, &x.node);
+        let count = track(index(&x.node)).len();
+        let theta: Vec<f64> = (0..count)
+            .map(|i| turn(&|n: &str| track(index(n))[i]))
+            .collect();
+        let on_ground = ground["id"].as_u64() == Some(u64::from(x.guide));
+        if !on_ground && own_nodes(s, &sliders, x.guide).is_empty() {
             return Err(format!(
-                "slider {} has a guide that is not the ground",
+                "slider {}: its guide has no node of its own",
                 x.node
             ));
         }
-        let p = track(index(&x.node));
+        let p = in_guide_frame(s, &sliders, x, &|n| track(index(n)), &theta);
         let scale = 1.0 + p.iter().map(|q| norm(sub(*q, p[0]))).fold(0.0, f64::max);
         for (i, q) in p.iter().enumerate() {
             let d = sub(*q, p[0]);
@@ -1673,15 +1797,21 @@ fn check_sliders(s: &Value) -> Result<usize, String> {
             .iter()
             .find(|b| b["id"].as_u64() == Some(u64::from(x.block)))
             .unwrap();
-        let names = strs(&block["nodes"]);
-        for (i, a) in names.iter().enumerate() {
-            for b in &names[i + 1..] {
+        // The block turns with its guide: each pair of its nodes keeps its vector seen
+        // from the guide (when the guide's turn is the guide's own, this is the equal
+        // rotation; for a sleeve of one node it is the block's rigidity).
+        let block_nodes = strs(&block["nodes"]);
+        for (i, a) in block_nodes.iter().enumerate() {
+            for b in &block_nodes[i + 1..] {
                 let (pa, pb) = (track(index(a)), track(index(b)));
                 let v0 = sub(pb[0], pa[0]);
                 for (k, (qa, qb)) in pa.iter().zip(&pb).enumerate() {
-                    if norm(sub(sub(*qb, *qa), v0)) > 1e-8 * scale {
+                    let d = sub(*qb, *qa);
+                    let (c, sn) = (theta[k].cos(), theta[k].sin());
+                    let back = (d.0 * c + d.1 * sn, -d.0 * sn + d.1 * c);
+                    if norm(sub(back, v0)) > 1e-8 * scale {
                         return Err(format!(
-                            "block {}: {a}-{b} turns or stretches at {k} (its guide does not turn)",
+                            "block {}: {a}-{b} does not turn with its guide at {k}",
                             x.block
                         ));
                     }
@@ -1839,6 +1969,100 @@ fn rp_atlases_over_the_v1_task_keep_every_slider_on_its_guide() {
         synth(&problem, &out, &[]);
         let (r, sliders) = check_run(&problem, &out);
         assert!(sliders >= 1, "{links} links: no slider sized");
+        // Among them, guides on moving links (the inverted slider-crank's sleeve), checked
+        // in the guide's frame.
+        let moving = r["alternatives"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .flat_map(|a| a["solutions"].as_array().unwrap())
+            .flat_map(|s| {
+                let ground = s["bodies"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .find(|b| b["role"] == "ground")
+                    .map(|b| b["id"].clone());
+                sliders_of(s)
+                    .into_iter()
+                    .filter(move |x| ground != Some(x.guide.into()))
+            })
+            .count();
+        assert!(
+            moving >= 1,
+            "{links} links: no slider on a moving guide sized"
+        );
+        // The checker is not blind in the guide's frame: the node moved by 1e-4 at one
+        // sample, across its (turning) guide, is off it.
+        let s = r["alternatives"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .flat_map(|a| a["solutions"].as_array().unwrap())
+            .find(|s| {
+                let ground = s["bodies"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .find(|b| b["role"] == "ground");
+                sliders_of(s)
+                    .iter()
+                    .any(|x| ground.map(|b| b["id"].clone()) != Some(x.guide.into()))
+                    && s["trajectories"]["positions"][0]
+                        .as_array()
+                        .is_some_and(|t| t.len() > 3)
+            })
+            .unwrap();
+        let ground = s["bodies"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|b| b["role"] == "ground")
+            .unwrap();
+        let x = sliders_of(s)
+            .into_iter()
+            .find(|x| ground["id"] != x.guide)
+            .unwrap();
+        let k = node_names(s).iter().position(|n| *n == x.node).unwrap();
+        let mut moved = s.clone();
+        let p = &mut moved["trajectories"]["positions"][k][3];
+        p[0] = serde_json::json!(p[0].as_f64().unwrap() - 1e-4);
+        p[1] = serde_json::json!(p[1].as_f64().unwrap() + 1e-4);
+        let e = check_sliders(&moved).unwrap_err();
+        assert!(e.contains("off its guide"), "{e}");
+        // And the library refuses a file whose slider leaves its moving guide at a position.
+        let mut damaged = r.clone();
+        let (ai, si) = damaged["alternatives"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .enumerate()
+            .find_map(|(ai, a)| {
+                let si = a["solutions"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .position(|t| t["nodes"] == s["nodes"])?;
+                Some((ai, si))
+            })
+            .unwrap();
+        let q = &mut damaged["alternatives"][ai]["solutions"][si]["nodes"][k]["positions"][1];
+        q[0] = serde_json::json!(q[0].as_f64().unwrap() - 1e-4);
+        q[1] = serde_json::json!(q[1].as_f64().unwrap() + 1e-4);
+        let file = dir.join(format!("damaged{links}.json"));
+        std::fs::write(&file, damaged.to_string()).unwrap();
+        let o = Command::new(env!("CARGO_BIN_EXE_linksyn"))
+            .arg("simulate")
+            .arg(&file)
+            .args([
+                "--alternative",
+                &damaged["alternatives"][ai]["id"].to_string(),
+            ])
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{err}");
+        assert!(err.contains("off its moving guide"), "{err}");
         let fitness = |with: bool| -> Vec<f64> {
             r["alternatives"]
                 .as_array()

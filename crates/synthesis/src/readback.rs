@@ -146,9 +146,17 @@ pub fn motion_input(
                 let across = match w.guide_normal {
                     Some(g) => {
                         let bad = || ReadbackError::Slider(w.joint.clone());
+                        // The `through` whose slider's guide the normal is normal to.
+                        let n = Complex::new(g[0], g[1]);
                         let slider = [t0, t1]
                             .into_iter()
-                            .find_map(|t| linkage.sliders.iter().find(|s| s.node == t))
+                            .filter_map(|t| linkage.sliders.iter().find(|s| s.node == t))
+                            .min_by(|a, b| {
+                                let along = |s: &SliderJoint| {
+                                    (s.direction.conj() * n).re.abs() / s.direction.norm()
+                                };
+                                along(a).total_cmp(&along(b))
+                            })
                             .ok_or_else(bad)?;
                         // On a moving guide the normal turns with it, from its reference.
                         let mut normal = GuideNormal::on(&linkage, slider).ok_or_else(bad)?;

@@ -277,13 +277,24 @@ fn joint_edges(linkage: &Linkage) -> Vec<(usize, usize, usize)> {
 }
 
 /// The guide normal replacing the line from a joint of `block` to the slider node `node`
-/// between `block` and `next`, when that is a slider of `block` (on a ground guide, or on a
-/// moving one whose normal turns with it, [`GuideNormal::on`]).
-fn guide_normal(linkage: &Linkage, block: usize, next: usize, node: usize) -> Option<GuideNormal> {
+/// between `block` and `next`, when that is a slider of `block` on a ground guide
+/// (`on_ground`) or on a moving one, whose normal turns with it ([`GuideNormal::on`]).
+fn guide_normal(
+    linkage: &Linkage,
+    block: usize,
+    next: usize,
+    node: usize,
+    on_ground: bool,
+) -> Option<GuideNormal> {
     linkage
         .sliders
         .iter()
-        .find(|s| s.node == node && s.block == block && s.guide == next)
+        .find(|s| {
+            s.node == node
+                && s.block == block
+                && s.guide == next
+                && (next == linkage.ground) == on_ground
+        })
         .and_then(|s| GuideNormal::on(linkage, s))
 }
 
@@ -484,8 +495,12 @@ pub fn transmission_joints(linkage: &Linkage, loops: &[Vec<usize>]) -> Vec<Trans
             if moving_slider(linkage, n) {
                 continue;
             }
-            let across =
-                guide_normal(linkage, b2, next, j2).or(guide_normal(linkage, b1, prev, j1));
+            // A ground guide's normal first: its block's line to the slider's node has no
+            // length (the node is at the block's pin); a moving guide's where none is.
+            let across = [true, false].into_iter().find_map(|ground| {
+                guide_normal(linkage, b2, next, j2, ground)
+                    .or(guide_normal(linkage, b1, prev, j1, ground))
+            });
             let (bodies, through) = if b1 < b2 {
                 ((b1, b2), (j1, j2))
             } else {

@@ -9,12 +9,14 @@
 //! per node and one sample per input angle; the alternative's SOCs name its nodes and links,
 //! one link fewer than nodes; a prismatic joint names its block and guide (its two bodies)
 //! and a finite unit direction, and its node lies on the guide's line at every position
-//! (for a ground guide; docs/prismatic.md); a linear actuator (a prismatic input joint) has
+//! (seen from the guide on a moving one; docs/prismatic.md); a linear actuator (a prismatic input joint) has
 //! one stroke per position, its node's travel along the guide, zero angles, and one stroke
 //! per trajectory sample; no other input has strokes. Across the file: alternative ids unique, and the
 //! number of precision positions in 2..=5.
 
 use std::collections::HashSet;
+
+use linksyn_kinematics::Complex;
 
 use super::{Results, Solution};
 use crate::problem::{MAX_PRECISION_POSITIONS, MIN_PRECISION_POSITIONS};
@@ -262,11 +264,99 @@ fn strokes(sol: &Solution, n: usize) -> Result<(), String> {
     Ok(())
 }
 
+/// The positions of node `name` as complex numbers (`None`: no such node).
+fn track(sol: &Solution, name: &str) -> Option<Vec<Complex>> {
+    let n = sol.nodes.iter().find(|n| n.name == name)?;
+    Some(
+        n.positions
+            .iter()
+            .map(|p| Complex::new(p[0], p[1]))
+            .collect(),
+    )
+}
+
+/// The nodes of body `id` rigid with it: all but the nodes of the sliders it guides.
+fn own_nodes<'a>(sol: &'a Solution, id: u32) -> Vec<&'a str> {
+    let guided = |n: &str| {
+        sol.joints
+            .iter()
+            .any(|j| j.node == n && j.guide == Some(id) && j.block != Some(id))
+    };
+    sol.bodies
+        .iter()
+        .find(|b| b.id == id)
+        .map_or(Vec::new(), |b| {
+            b.nodes
+                .iter()
+                .map(String::as_str)
+                .filter(|n| !guided(n))
+                .collect()
+        })
+}
+
+/// A slider on a moving guide: its node, seen from the guide frozen at position 0 (a node
+/// of the guide as origin, the guide's rotation that of two nodes of the guide or, for a
+/// guide with one, of its block), lies on the line through its position 0 along
+/// `direction` at every position.
+fn on_moving_guide(
+    sol: &Solution,
+    j: &super::JointOut,
+    block: u32,
+    guide: u32,
+    u: [f64; 2],
+) -> Result<(), String> {
+    let err = |why: &str| format!("prismatic joint {}: {why}", j.node);
+    let origin = own_nodes(sol, guide)
+        .first()
+        .and_then(|o| track(sol, o))
+        .ok_or_else(|| err("its moving guide has no node of its own"))?;
+    let pair = [guide, block]
+        .into_iter()
+        .find_map(|b| {
+            let own: Vec<Vec<Complex>> = own_nodes(sol, b)
+                .iter()
+                .filter_map(|n| track(sol, n))
+                .collect();
+            own.iter().enumerate().find_map(|(i, a)| {
+                own[i + 1..]
+                    .iter()
+                    .find(|c| (c[0] - a[0]).norm() > 0.0)
+                    .map(|c| (a.clone(), c.clone()))
+            })
+        })
+        .ok_or_else(|| err("neither its guide nor its block has two distinct nodes"))?;
+    let node = track(sol, &j.node).unwrap_or_default();
+    let u = Complex::new(u[0], u[1]);
+    let reference = pair.1[0] - pair.0[0];
+    let frame = |k: usize| {
+        let turn = (pair.1[k] - pair.0[k]) / reference;
+        (node[k] - origin[k]) * turn.conj() / turn.norm()
+    };
+    let scale = (0..node.len())
+        .map(|k| (frame(k) - frame(0)).norm())
+        .fold(1.0, f64::max);
+    for k in 0..node
+        .len()
+        .min(origin.len())
+        .min(pair.0.len())
+        .min(pair.1.len())
+    {
+        let off = (u.conj() * (frame(k) - frame(0))).im;
+        if !off.is_finite() || off.abs() > ON_GUIDE * scale {
+            return Err(err(&format!(
+                "{off:e} off its moving guide's line at position {k}"
+            )));
+        }
+    }
+    Ok(())
+}
+
 /// Relative tolerance of a slider's node on its guide line (the modules place it exactly).
 const ON_GUIDE: f64 = 1e-7;
 
 /// A prismatic joint: block and guide are its two bodies, the direction a finite unit
-/// vector, and (on a ground guide) the node on the guide's line at every position.
+/// vector, and the node on the guide's line at every position (seen from a moving guide
+/// frozen at position 0, [`on_moving_guide`]).
 fn slider(sol: &Solution, j: &super::JointOut) -> Result<(), String> {
     let (Some(block), Some(guide), Some(u)) = (j.block, j.guide, j.direction) else {
         return Err(format!(
@@ -290,7 +380,10 @@ fn slider(sol: &Solution, j: &super::JointOut) -> Result<(), String> {
     let Some(node) = sol.nodes.iter().find(|n| n.name == j.node) else {
         return Ok(());
     };
-    if on_ground && let Some(p0) = node.positions.first() {
+    if !on_ground {
+        return on_moving_guide(sol, j, block, guide, u);
+    }
+    if let Some(p0) = node.positions.first() {
         let scale = node
             .positions
             .iter()
