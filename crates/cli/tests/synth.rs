@@ -1929,6 +1929,56 @@ fn the_slider_crank_example_is_sized_drawn_and_checked_from_the_files() {
     let dxf = std::fs::read_to_string(out.join(format!("{stem}-pos-0.dxf"))).unwrap();
     let four_bar_lines = 1 + 3; // crank bar, coupler triangle
     assert_eq!(dxf.matches("\nLINE\n").count(), four_bar_lines + 1 + 4);
+    // The inverted slider-crank (a guide on the link pinned to the ground, which turns with
+    // the coupler) is sized too, defect-free; its guide line is drawn turned with the guide:
+    // between positions 0 and 2 it turns in the drawing as the coupler's rotation (the
+    // picture's y axis points down).
+    let inverted = r["alternatives"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|a| {
+            a["status"] == "sized"
+                && a["socs"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .any(|c| c["module"] == "guide-pivot-chosen-guide")
+        })
+        .expect("the inverted slider-crank is sized");
+    let s6 = &inverted["solutions"][0];
+    assert!(s6["defects"].as_array().unwrap().is_empty());
+    let line_angle = |j: usize| {
+        let svg =
+            std::fs::read_to_string(out.join(format!("alt-{}-rank-1-pos-{j}.svg", inverted["id"])))
+                .unwrap();
+        let tag = svg.split("class=\"slider-guide\"").nth(1).unwrap();
+        let attr = |name: &str| -> f64 {
+            let rest = tag.split(&format!(" {name}=\"")).nth(1).unwrap();
+            rest.split('"').next().unwrap().parse().unwrap()
+        };
+        (attr("y2") - attr("y1")).atan2(attr("x2") - attr("x1"))
+    };
+    let coupler = s6["bodies"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|b| b["role"] == "guided")
+        .unwrap();
+    let names = strs(&coupler["nodes"]);
+    let at = |n: &str, j: usize| {
+        let i = node_names(s6).iter().position(|m| *m == n).unwrap();
+        pt(&s6["nodes"][i]["positions"][j])
+    };
+    let (a, b) = (names[0], names[names.len() - 1]);
+    let turn = angle(sub(at(b, 2), at(a, 2))) - angle(sub(at(b, 0), at(a, 0)));
+    let drawn = line_angle(2) - line_angle(0);
+    let diff = wrap(2.0 * (drawn + turn)) / 2.0;
+    assert!(
+        diff.abs() < 1e-3,
+        "guide drawn turned by {drawn}, coupler turns {turn}"
+    );
+    assert!(html.contains("data-turn="));
     // The other shipped examples with sliders, if any.
     for entry in std::fs::read_dir(example("")).unwrap() {
         let path = entry.unwrap().path();

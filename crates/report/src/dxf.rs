@@ -467,6 +467,9 @@ fn entities<'a>(
         let Some(&c) = at.get(solution.nodes[g.k].name.as_str()) else {
             continue;
         };
+        let g = g.now(solution, &|k| {
+            at.get(solution.nodes.get(k)?.name.as_str()).copied()
+        });
         let mut line = |body: u32, a: [f64; 2], b: [f64; 2]| {
             doc.entity("LINE", owner, layer(body), "AcDbLine");
             doc.point(10, a);

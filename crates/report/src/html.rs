@@ -153,6 +153,29 @@ const SCRIPT_SLIDER: &str = r#"          } else if (tag === 'polygon' && el.hasA
             }).join(' '));
 "#;
 
+/// The animation's case for a slider on a moving guide (`data-turn`, `data-ref`: its line's
+/// ends and its block's corners as offsets from their node, turned as the line between two
+/// nodes of the guide or its block turns), written only into reports with such sliders.
+const SCRIPT_MOVING_SLIDER: &str = r#"          } else if (el.hasAttribute('data-turn')) {
+            var t = el.getAttribute('data-turn').split(',').map(Number);
+            var r = el.getAttribute('data-ref').split(',').map(Number);
+            var a = fr[t[0]], b = fr[t[1]];
+            if (!a || !b) { continue; }
+            var dx = b[0] - a[0], dy = b[1] - a[1];
+            var len = Math.sqrt((dx * dx + dy * dy) * (r[0] * r[0] + r[1] * r[1])) || 1;
+            var c = (dx * r[0] + dy * r[1]) / len, s = (dy * r[0] - dx * r[1]) / len;
+            var pts = el.getAttribute('data-shape').split(' ').map(function (d) {
+              var o = d.split(',').map(Number);
+              return [q[0] + c * o[0] - s * o[1], q[1] + s * o[0] + c * o[1]];
+            });
+            if (tag === 'line') {
+              el.setAttribute('x1', pts[0][0]); el.setAttribute('y1', pts[0][1]);
+              el.setAttribute('x2', pts[1][0]); el.setAttribute('y2', pts[1][1]);
+            } else {
+              el.setAttribute('points', pts.map(function (p) { return p[0] + ',' + p[1]; }).join(' '));
+            }
+"#;
+
 const SCRIPT_TAIL: &str = r#"          } else if (tag === 'polygon') {
             el.setAttribute('points', [[q[0], q[1] - 5], [q[0] + 5, q[1]], [q[0], q[1] + 5], [q[0] - 5, q[1]]]
               .map(function (p) { return p[0] + ',' + p[1]; }).join(' '));
@@ -279,9 +302,18 @@ pub fn report_html(problem: &Problem, results: &Results) -> String {
             .any(|s| s.joints.iter().any(|j| j.kind == JointKind::Prismatic))
     });
     let slider = if with_sliders { SCRIPT_SLIDER } else { "" };
+    let moving = results.alternatives.iter().any(|a| {
+        a.solutions.iter().any(|s| {
+            let ground = s.ground().map(|g| g.id);
+            s.joints
+                .iter()
+                .any(|j| j.kind == JointKind::Prismatic && j.guide.is_some() && j.guide != ground)
+        })
+    });
+    let moving = if moving { SCRIPT_MOVING_SLIDER } else { "" };
     let _ = write!(
         h,
-        "<script>{SCRIPT_HEAD}{slider}{SCRIPT_TAIL}</script>\n</body>\n</html>\n"
+        "<script>{SCRIPT_HEAD}{moving}{slider}{SCRIPT_TAIL}</script>\n</body>\n</html>\n"
     );
     h
 }

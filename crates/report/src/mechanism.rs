@@ -123,6 +123,13 @@ pub fn mechanism_view(problem: &Problem, solution: &Solution) -> View {
     }
     for g in sliders(solution) {
         pts.extend(g.ends);
+        // A moving guide's line at every position too.
+        if g.frame.is_some() {
+            for j in 0..positions_of(solution) {
+                let at = |k: usize| solution.nodes.get(k)?.positions.get(j).copied();
+                pts.extend(g.now(solution, &at).ends);
+            }
+        }
     }
     View::fit(&pts, WIDTH, HEIGHT)
 }
@@ -519,9 +526,9 @@ pub(crate) fn draw_state(
     }
 }
 
-/// Each slider's guide (a fixed line) and its block at `at(k)`: a polygon that carries its
-/// corners as offsets from the node in `data-shape`, so the animation moves it with the
-/// node (the block does not turn on a ground guide).
+/// Each slider's guide (a fixed line, or carried by its moving guide) and its block at
+/// `at(k)`: a polygon that carries its corners as offsets from the node in `data-shape`, so
+/// the animation moves it with the node (the block does not turn on a ground guide).
 fn draw_sliders(
     svg: &mut Svg,
     geo: &Geo,
@@ -530,10 +537,28 @@ fn draw_sliders(
     paint: &Paint,
 ) {
     let stroke = paint.colour.unwrap_or("#333");
+    let offsets = |pts: &[(f64, f64)], (cx, cy): (f64, f64)| {
+        pts.iter()
+            .map(|(x, y)| format!("{},{}", num(x - cx), num(y - cy)))
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
     for g in &geo.sliders {
+        let g = &g.now(geo.solution, at);
         let (a, b) = (view.map(g.ends[0]), view.map(g.ends[1]));
+        // A moving guide turns in the animation: its ends as offsets from the frame's
+        // origin node, turned as the line between its pair of nodes ([`moving_guide`]).
+        let turning = moving_guide(g, view, at);
+        let line_data = match (&turning, g.frame.and_then(|f| Some((f, at(f.origin)?)))) {
+            (Some(t), Some((f, o))) => format!(
+                r#" data-k="{}" {t} data-shape="{}""#,
+                f.origin,
+                offsets(&[a, b], view.map(o))
+            ),
+            _ => String::new(),
+        };
         svg.raw(&format!(
-            r#"<line class="slider-guide" data-body="{}" x1="{}" y1="{}" x2="{}" y2="{}" stroke="{stroke}" stroke-opacity="{}" stroke-width="2"/>"#,
+            r#"<line class="slider-guide" data-body="{}"{line_data} x1="{}" y1="{}" x2="{}" y2="{}" stroke="{stroke}" stroke-opacity="{}" stroke-width="2"/>"#,
             g.guide,
             num(a.0),
             num(a.1),
@@ -542,15 +567,11 @@ fn draw_sliders(
             num(paint.opacity),
         ));
         let Some(c) = at(g.k) else { continue };
-        let (cx, cy) = view.map(c);
         let corners: Vec<(f64, f64)> = g.corners(c).iter().map(|&p| view.map(p)).collect();
-        let shape = corners
-            .iter()
-            .map(|(x, y)| format!("{},{}", num(x - cx), num(y - cy)))
-            .collect::<Vec<_>>()
-            .join(" ");
+        let shape = offsets(&corners, view.map(c));
+        let turn = turning.map_or(String::new(), |t| format!(" {t}"));
         svg.raw(&format!(
-            r##"<polygon class="slider-block" data-body="{}" data-k="{}" data-shape="{shape}" points="{}" fill="{}" fill-opacity="{}" stroke="{stroke}" stroke-width="1.5"/>"##,
+            r##"<polygon class="slider-block" data-body="{}" data-k="{}"{turn} data-shape="{shape}" points="{}" fill="{}" fill-opacity="{}" stroke="{stroke}" stroke-width="1.5"/>"##,
             g.block,
             g.k,
             points_attr(&corners),
@@ -558,6 +579,25 @@ fn draw_sliders(
             num(0.85 * paint.opacity),
         ));
     }
+}
+
+/// The attributes by which the animation turns a moving guide's line and block:
+/// `data-turn="P,Q"` (the two nodes whose line turns with the guide) and `data-ref="DX,DY"`
+/// (that line in picture coordinates in this drawing's state); `None` on a ground guide.
+fn moving_guide(
+    g: &SliderShape,
+    view: &View,
+    at: &dyn Fn(usize) -> Option<[f64; 2]>,
+) -> Option<String> {
+    let f = g.frame?;
+    let (p, q) = (view.map(at(f.pair.0)?), view.map(at(f.pair.1)?));
+    Some(format!(
+        r#"data-turn="{},{}" data-ref="{},{}""#,
+        f.pair.0,
+        f.pair.1,
+        num(q.0 - p.0),
+        num(q.1 - p.1)
+    ))
 }
 
 /// The vertices of the diamond marking a guided point.

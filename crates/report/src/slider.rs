@@ -2,10 +2,12 @@
 //! node, as long as `block_length` along the guide and half as high, turned with the guide;
 //! the guide, a line along the guide's direction through the node, over the node's travel
 //! (every precision position and every sampled trajectory point) plus half a block at each
-//! end ([`linksyn_synthesis::build_data::guides`], from `results.json` alone). Only ground
-//! guides are sized, so the block keeps the direction it has at position 0.
+//! end ([`linksyn_synthesis::build_data::guides`], from `results.json` alone). On a ground
+//! guide the block keeps the direction it has at position 0; on a moving guide (the inverted
+//! slider-crank's sleeve) line and block move and turn with the guide
+//! ([`SliderShape::now`]).
 
-use linksyn_synthesis::build_data::{Guide, guides};
+use linksyn_synthesis::build_data::{Guide, GuideFrame, guides, position0_of};
 use linksyn_synthesis::results::Solution;
 
 /// One slider's drawing data.
@@ -21,8 +23,10 @@ pub(crate) struct SliderShape {
     pub u: [f64; 2],
     /// The block's length along the guide.
     pub length: f64,
-    /// The guide line's two ends (world coordinates).
+    /// The guide line's two ends (world coordinates, at position 0).
     pub ends: [[f64; 2]; 2],
+    /// On a moving guide, how it moves; `None` on the ground.
+    pub frame: Option<GuideFrame>,
 }
 
 impl SliderShape {
@@ -32,6 +36,23 @@ impl SliderShape {
         let [ux, uy] = self.u;
         let at = |s: f64, t: f64| [c[0] + s * ux - t * uy, c[1] + s * uy + t * ux];
         [at(-a, -h), at(a, -h), at(a, h), at(-a, h)]
+    }
+
+    /// The slider where the nodes are at `at`: on a moving guide its line's ends and its
+    /// direction carried by the guide's motion from position 0 (itself on the ground, or
+    /// when the guide's nodes are not all placed).
+    pub fn now(&self, solution: &Solution, at: &dyn Fn(usize) -> Option<[f64; 2]>) -> SliderShape {
+        let motion = self
+            .frame
+            .and_then(|f| f.motion(|k| position0_of(solution, k), at));
+        match motion {
+            None => self.clone(),
+            Some(m) => SliderShape {
+                u: m.turn(self.u),
+                ends: [m.map(self.ends[0]), m.map(self.ends[1])],
+                ..self.clone()
+            },
+        }
     }
 }
 
@@ -46,6 +67,7 @@ pub(crate) fn sliders(solution: &Solution) -> Vec<SliderShape> {
             u: g.direction,
             length: g.block_length,
             ends: g.ends(),
+            frame: g.frame,
         })
         .collect()
 }

@@ -79,6 +79,117 @@ pub fn ground_pivots(solution: &Solution) -> Vec<(String, [f64; 2])> {
         .collect()
 }
 
+/// How a moving guide moves, from `results.json` alone: a node of the guide of its own (the
+/// frame's origin) and two nodes rigid with the guide or, for a guide with a single node of
+/// its own (the inverted slider-crank's sleeve), with its block (a slider keeps the two
+/// turning together), at distinct places at position 0 (indices into `Solution::nodes`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GuideFrame {
+    /// A node of the guide.
+    pub origin: usize,
+    /// Two nodes whose line turns with the guide.
+    pub pair: (usize, usize),
+}
+
+impl GuideFrame {
+    /// The frame of the guide of prismatic joint `joint`; `None` on the ground or when the
+    /// bodies have no such nodes.
+    pub fn of(solution: &Solution, joint: &crate::results::JointOut) -> Option<GuideFrame> {
+        let (guide, block) = (joint.guide?, joint.block?);
+        if solution.ground().is_some_and(|g| g.id == guide) {
+            return None;
+        }
+        let index = |n: &str| solution.nodes.iter().position(|m| m.name == n);
+        let own = |id: u32| -> Vec<usize> {
+            let guided = |n: &str| {
+                solution
+                    .joints
+                    .iter()
+                    .any(|j| j.node == n && j.guide == Some(id) && j.block != Some(id))
+            };
+            solution
+                .bodies
+                .iter()
+                .find(|b| b.id == id)
+                .map_or(Vec::new(), |b| {
+                    b.nodes
+                        .iter()
+                        .filter(|n| !guided(n))
+                        .filter_map(|n| index(n))
+                        .collect()
+                })
+        };
+        let at0 = |k: usize| solution.nodes[k].positions.first().copied();
+        let origin = *own(guide).first()?;
+        let pair = [guide, block].into_iter().find_map(|b| {
+            let nodes = own(b);
+            nodes.iter().enumerate().find_map(|(i, &a)| {
+                nodes[i + 1..]
+                    .iter()
+                    .find(|&&c| matches!((at0(a), at0(c)), (Some(p), Some(q)) if p != q))
+                    .map(|&c| (a, c))
+            })
+        })?;
+        Some(GuideFrame { origin, pair })
+    }
+
+    /// The guide's motion from position 0 where the nodes are at `at`: the rotation (unit,
+    /// `[cos, sin]`) and the rigid map of a point at position 0, `O + R (X − O_0)`.
+    pub fn motion(
+        &self,
+        at0: impl Fn(usize) -> Option<[f64; 2]>,
+        at: impl Fn(usize) -> Option<[f64; 2]>,
+    ) -> Option<GuideMotion> {
+        let (p0, q0, o0) = (at0(self.pair.0)?, at0(self.pair.1)?, at0(self.origin)?);
+        let (p, q, o) = (at(self.pair.0)?, at(self.pair.1)?, at(self.origin)?);
+        let turn = (q[1] - p[1]).atan2(q[0] - p[0]) - (q0[1] - p0[1]).atan2(q0[0] - p0[0]);
+        Some(GuideMotion {
+            rotation: [turn.cos(), turn.sin()],
+            from: o0,
+            to: o,
+        })
+    }
+}
+
+/// A guide's rigid motion from position 0 (see [`GuideFrame::motion`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GuideMotion {
+    /// The rotation, `[cos θ, sin θ]`.
+    pub rotation: [f64; 2],
+    /// The frame's origin at position 0.
+    pub from: [f64; 2],
+    /// The origin now.
+    pub to: [f64; 2],
+}
+
+impl GuideMotion {
+    /// A point of the guide at position 0, where it is now.
+    pub fn map(&self, x: [f64; 2]) -> [f64; 2] {
+        let d = [x[0] - self.from[0], x[1] - self.from[1]];
+        let [c, s] = self.rotation;
+        [
+            self.to[0] + c * d[0] - s * d[1],
+            self.to[1] + s * d[0] + c * d[1],
+        ]
+    }
+
+    /// Where a point now is in the guide's frame at position 0 (the inverse of [`Self::map`]).
+    pub fn back(&self, x: [f64; 2]) -> [f64; 2] {
+        let d = [x[0] - self.to[0], x[1] - self.to[1]];
+        let [c, s] = self.rotation;
+        [
+            self.from[0] + c * d[0] + s * d[1],
+            self.from[1] - s * d[0] + c * d[1],
+        ]
+    }
+
+    /// A direction at position 0, turned with the guide.
+    pub fn turn(&self, u: [f64; 2]) -> [f64; 2] {
+        let [c, s] = self.rotation;
+        [c * u[0] - s * u[1], s * u[0] + c * u[1]]
+    }
+}
+
 /// A slider's guide as built: the line through its node's position 0 along `direction`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Guide {
@@ -99,6 +210,9 @@ pub struct Guide {
     pub travel: [f64; 2],
     /// The block's length along the guide.
     pub block_length: f64,
+    /// On a moving guide, how it moves (the line and the travel are in its frame at
+    /// position 0); `None` on the ground.
+    pub frame: Option<GuideFrame>,
 }
 
 impl Guide {
@@ -129,15 +243,16 @@ pub fn guides(solution: &Solution) -> Vec<Guide> {
             let index = solution.nodes.iter().position(|n| n.name == j.node)?;
             let (u, block_length) = (j.direction?, j.block_length?);
             let p0 = *solution.nodes[index].positions.first()?;
-            let sampled = solution
-                .trajectories
-                .as_ref()
-                .and_then(|t| t.positions.get(index))
-                .map_or(&[][..], Vec::as_slice);
-            let travel = solution.nodes[index]
-                .positions
-                .iter()
-                .chain(sampled)
+            let frame = GuideFrame::of(solution, j);
+            let travel = states(solution)
+                .filter_map(|at| {
+                    let p = at(index)?;
+                    // Seen from a moving guide frozen at position 0.
+                    Some(match frame {
+                        None => p,
+                        Some(f) => f.motion(|k| position0_of(solution, k), &at)?.back(p),
+                    })
+                })
                 .map(|p| (p[0] - p0[0]) * u[0] + (p[1] - p0[1]) * u[1])
                 .fold([0.0f64, 0.0f64], |[lo, hi], s| [lo.min(s), hi.max(s)]);
             Some(Guide {
@@ -149,9 +264,42 @@ pub fn guides(solution: &Solution) -> Vec<Guide> {
                 direction: u,
                 travel,
                 block_length,
+                frame,
             })
         })
         .collect()
+}
+
+/// Where node `k` (`Solution::nodes` index) is at position 0.
+pub fn position0_of(solution: &Solution, k: usize) -> Option<[f64; 2]> {
+    solution.nodes.get(k)?.positions.first().copied()
+}
+
+/// Every state of a solution, each as where a node is (`Solution::nodes` index): the
+/// precision positions, then every sample of the motion.
+fn states(solution: &Solution) -> impl Iterator<Item = impl Fn(usize) -> Option<[f64; 2]>> {
+    let positions = solution.nodes.first().map_or(0, |n| n.positions.len());
+    let samples = solution
+        .trajectories
+        .as_ref()
+        .and_then(|t| t.positions.first())
+        .map_or(0, Vec::len);
+    (0..positions)
+        .map(|j| (Some(j), None))
+        .chain((0..samples).map(|i| (None, Some(i))))
+        .map(move |(j, i)| {
+            move |k: usize| match (j, i) {
+                (Some(j), _) => solution.nodes.get(k)?.positions.get(j).copied(),
+                (_, Some(i)) => solution
+                    .trajectories
+                    .as_ref()?
+                    .positions
+                    .get(k)?
+                    .get(i)
+                    .copied(),
+                _ => None,
+            }
+        })
 }
 
 /// The classical name of a six-link, seven-joint 1-DOF topology: Watt (the two ternary links

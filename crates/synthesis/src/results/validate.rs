@@ -16,8 +16,6 @@
 
 use std::collections::HashSet;
 
-use linksyn_kinematics::Complex;
-
 use super::{Results, Solution};
 use crate::problem::{MAX_PRECISION_POSITIONS, MIN_PRECISION_POSITIONS};
 
@@ -264,87 +262,39 @@ fn strokes(sol: &Solution, n: usize) -> Result<(), String> {
     Ok(())
 }
 
-/// The positions of node `name` as complex numbers (`None`: no such node).
-fn track(sol: &Solution, name: &str) -> Option<Vec<Complex>> {
-    let n = sol.nodes.iter().find(|n| n.name == name)?;
-    Some(
-        n.positions
-            .iter()
-            .map(|p| Complex::new(p[0], p[1]))
-            .collect(),
-    )
-}
-
-/// The nodes of body `id` rigid with it: all but the nodes of the sliders it guides.
-fn own_nodes<'a>(sol: &'a Solution, id: u32) -> Vec<&'a str> {
-    let guided = |n: &str| {
-        sol.joints
-            .iter()
-            .any(|j| j.node == n && j.guide == Some(id) && j.block != Some(id))
-    };
-    sol.bodies
-        .iter()
-        .find(|b| b.id == id)
-        .map_or(Vec::new(), |b| {
-            b.nodes
-                .iter()
-                .map(String::as_str)
-                .filter(|n| !guided(n))
-                .collect()
-        })
-}
-
-/// A slider on a moving guide: its node, seen from the guide frozen at position 0 (a node
-/// of the guide as origin, the guide's rotation that of two nodes of the guide or, for a
-/// guide with one, of its block), lies on the line through its position 0 along
-/// `direction` at every position.
-fn on_moving_guide(
-    sol: &Solution,
-    j: &super::JointOut,
-    block: u32,
-    guide: u32,
-    u: [f64; 2],
-) -> Result<(), String> {
+/// A slider on a moving guide: its node, seen from the guide frozen at position 0
+/// ([`crate::build_data::GuideFrame`]: a node of the guide as origin, the rotation of two
+/// nodes of the guide or, for a guide with one, of its block), lies on the line through its
+/// position 0 along `direction` at every position.
+fn on_moving_guide(sol: &Solution, j: &super::JointOut, u: [f64; 2]) -> Result<(), String> {
     let err = |why: &str| format!("prismatic joint {}: {why}", j.node);
-    let origin = own_nodes(sol, guide)
-        .first()
-        .and_then(|o| track(sol, o))
-        .ok_or_else(|| err("its moving guide has no node of its own"))?;
-    let pair = [guide, block]
-        .into_iter()
-        .find_map(|b| {
-            let own: Vec<Vec<Complex>> = own_nodes(sol, b)
-                .iter()
-                .filter_map(|n| track(sol, n))
-                .collect();
-            own.iter().enumerate().find_map(|(i, a)| {
-                own[i + 1..]
-                    .iter()
-                    .find(|c| (c[0] - a[0]).norm() > 0.0)
-                    .map(|c| (a.clone(), c.clone()))
-            })
-        })
-        .ok_or_else(|| err("neither its guide nor its block has two distinct nodes"))?;
-    let node = track(sol, &j.node).unwrap_or_default();
-    let u = Complex::new(u[0], u[1]);
-    let reference = pair.1[0] - pair.0[0];
-    let frame = |k: usize| {
-        let turn = (pair.1[k] - pair.0[k]) / reference;
-        (node[k] - origin[k]) * turn.conj() / turn.norm()
+    let frame = crate::build_data::GuideFrame::of(sol, j).ok_or_else(|| {
+        err("its moving guide has no node of its own, or neither it nor its block two distinct nodes")
+    })?;
+    let Some(k) = sol.nodes.iter().position(|n| n.name == j.node) else {
+        return Ok(());
     };
-    let scale = (0..node.len())
-        .map(|k| (frame(k) - frame(0)).norm())
+    let at0 = |x: usize| crate::build_data::position0_of(sol, x);
+    let seen: Vec<[f64; 2]> = (0..sol.nodes[k].positions.len())
+        .map(|pos| {
+            let at = |x: usize| sol.nodes.get(x)?.positions.get(pos).copied();
+            let p = at(k).ok_or_else(|| err("a position is missing"))?;
+            let motion = frame
+                .motion(at0, at)
+                .ok_or_else(|| err("a position of its guide is missing"))?;
+            Ok(motion.back(p))
+        })
+        .collect::<Result<_, String>>()?;
+    let p0 = seen[0];
+    let scale = seen
+        .iter()
+        .map(|p| (p[0] - p0[0]).hypot(p[1] - p0[1]))
         .fold(1.0, f64::max);
-    for k in 0..node
-        .len()
-        .min(origin.len())
-        .min(pair.0.len())
-        .min(pair.1.len())
-    {
-        let off = (u.conj() * (frame(k) - frame(0))).im;
+    for (pos, p) in seen.iter().enumerate() {
+        let off = u[0] * (p[1] - p0[1]) - u[1] * (p[0] - p0[0]);
         if !off.is_finite() || off.abs() > ON_GUIDE * scale {
             return Err(err(&format!(
-                "{off:e} off its moving guide's line at position {k}"
+                "{off:e} off its moving guide's line at position {pos}"
             )));
         }
     }
@@ -381,7 +331,7 @@ fn slider(sol: &Solution, j: &super::JointOut) -> Result<(), String> {
         return Ok(());
     };
     if !on_ground {
-        return on_moving_guide(sol, j, block, guide, u);
+        return on_moving_guide(sol, j, u);
     }
     if let Some(p0) = node.positions.first() {
         let scale = node
