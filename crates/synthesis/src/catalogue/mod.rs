@@ -110,7 +110,7 @@ pub enum Module {
     SliderPoint,
     /// The inverted slider-crank, three positions: a link pinned to the ground at a new
     /// pivot guides a block fixed on a link of known motion; the guide's direction chosen,
-    /// the pivot the link's guide pivot along it ([`guide_pivots`]).
+    /// the pivot the link's guide pivot along it (`catalogue::guide_pivots`).
     GuidePivotChosenGuide,
     /// The inverted slider-crank, four or five positions: the pivot is the link's unique
     /// guide pivot.
