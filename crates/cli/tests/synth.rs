@@ -1822,6 +1822,20 @@ fn check_sliders(s: &Value) -> Result<usize, String> {
     Ok(sliders.len())
 }
 
+/// The sliders of a solution whose guide is not the ground.
+fn on_moving_guides(s: &Value) -> Vec<SliderOut> {
+    let ground = s["bodies"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|b| b["role"] == "ground")
+        .map(|b| b["id"].clone());
+    sliders_of(s)
+        .into_iter()
+        .filter(|x| ground != Some(x.guide.into()))
+        .collect()
+}
+
 /// Every solution of a results file checked from the files alone ([`check_solution`],
 /// [`check_sliders`]); returns the sliders checked.
 fn check_run(problem: &Path, out: &Path) -> (Value, usize) {
@@ -2021,57 +2035,30 @@ fn rp_atlases_over_the_v1_task_keep_every_slider_on_its_guide() {
         assert!(sliders >= 1, "{links} links: no slider sized");
         // Among them, guides on moving links (the inverted slider-crank's sleeve), checked
         // in the guide's frame.
-        let moving = r["alternatives"]
+        let solutions: Vec<&Value> = r["alternatives"]
             .as_array()
             .unwrap()
             .iter()
             .flat_map(|a| a["solutions"].as_array().unwrap())
-            .flat_map(|s| {
-                let ground = s["bodies"]
-                    .as_array()
-                    .unwrap()
-                    .iter()
-                    .find(|b| b["role"] == "ground")
-                    .map(|b| b["id"].clone());
-                sliders_of(s)
-                    .into_iter()
-                    .filter(move |x| ground != Some(x.guide.into()))
-            })
-            .count();
+            .collect();
+        let moving = solutions
+            .iter()
+            .map(|s| on_moving_guides(s).len())
+            .sum::<usize>();
         assert!(
             moving >= 1,
             "{links} links: no slider on a moving guide sized"
         );
         // The checker is not blind in the guide's frame: the node moved by 1e-4 at one
         // sample, across its (turning) guide, is off it.
-        let s = r["alternatives"]
-            .as_array()
-            .unwrap()
+        let (s, x) = solutions
             .iter()
-            .flat_map(|a| a["solutions"].as_array().unwrap())
-            .find(|s| {
-                let ground = s["bodies"]
+            .filter(|s| {
+                s["trajectories"]["positions"][0]
                     .as_array()
-                    .unwrap()
-                    .iter()
-                    .find(|b| b["role"] == "ground");
-                sliders_of(s)
-                    .iter()
-                    .any(|x| ground.map(|b| b["id"].clone()) != Some(x.guide.into()))
-                    && s["trajectories"]["positions"][0]
-                        .as_array()
-                        .is_some_and(|t| t.len() > 3)
+                    .is_some_and(|t| t.len() > 3)
             })
-            .unwrap();
-        let ground = s["bodies"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .find(|b| b["role"] == "ground")
-            .unwrap();
-        let x = sliders_of(s)
-            .into_iter()
-            .find(|x| ground["id"] != x.guide)
+            .find_map(|s| Some((*s, on_moving_guides(s).into_iter().next()?)))
             .unwrap();
         let k = node_names(s).iter().position(|n| *n == x.node).unwrap();
         let mut moved = s.clone();
