@@ -2067,6 +2067,56 @@ fn rp_atlases_over_the_v1_task_keep_every_slider_on_its_guide() {
         p[1] = serde_json::json!(p[1].as_f64().unwrap() + 1e-4);
         let e = check_sliders(&moved).unwrap_err();
         assert!(e.contains("off its guide"), "{e}");
+        // Read back and driven again as the file says (`linksyn simulate`), a solution whose
+        // smallest angle is against a moving guide's normal (turned with it) finds it again.
+        let turned = r["alternatives"].as_array().unwrap().iter().filter(|a| {
+            let s = &a["solutions"][0];
+            if s.is_null() {
+                return false;
+            }
+            let at = s["min_transmission_at"]["joint"].as_str();
+            let moving = on_moving_guides(s);
+            s["transmission_joints"].as_array().is_some_and(|ws| {
+                ws.iter().any(|w| {
+                    w["joint"].as_str() == at
+                        && w["counted"] == true
+                        && guide_normal(w, &moving).ok().flatten().is_some()
+                })
+            })
+        });
+        let turned: Vec<&Value> = turned.take(3).collect();
+        assert!(
+            links == 4 || !turned.is_empty(),
+            "no smallest angle at a turned normal"
+        );
+        for a in turned {
+            let o = Command::new(env!("CARGO_BIN_EXE_linksyn"))
+                .arg("simulate")
+                .arg(out.join("results.json"))
+                .args(["--alternative", &a["id"].to_string()])
+                .output()
+                .unwrap();
+            let text = String::from_utf8_lossy(&o.stdout);
+            let line = text
+                .lines()
+                .find(|l| l.starts_with("smallest transmission angle"))
+                .unwrap_or_else(|| panic!("{text}"));
+            let deg: f64 = line
+                .split(": ")
+                .nth(1)
+                .unwrap()
+                .split(' ')
+                .next()
+                .unwrap()
+                .parse()
+                .unwrap();
+            let want = a["solutions"][0]["min_transmission_deg"].as_f64().unwrap();
+            assert!(
+                (deg - want).abs() < 1e-3,
+                "alternative {}: {line}, file {want}",
+                a["id"]
+            );
+        }
         // And the library refuses a file whose slider leaves its moving guide at a position.
         let mut damaged = r.clone();
         let (ai, si) = damaged["alternatives"]
