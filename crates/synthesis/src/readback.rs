@@ -145,14 +145,30 @@ pub fn motion_input(
                 let (t0, t1) = (node(&w.through[0])?, node(&w.through[1])?);
                 let across = match w.guide_normal {
                     Some(g) => {
+                        let bad = || ReadbackError::Slider(w.joint.clone());
+                        // The `through` whose slider's guide the normal is normal to.
+                        let n = Complex::new(g[0], g[1]);
                         let slider = [t0, t1]
                             .into_iter()
-                            .find(|&t| linkage.sliders.iter().any(|s| s.node == t))
-                            .ok_or_else(|| ReadbackError::Slider(w.joint.clone()))?;
-                        Some(GuideNormal {
-                            slider,
-                            normal: Complex::new(g[0], g[1]),
-                        })
+                            .filter_map(|t| linkage.sliders.iter().find(|s| s.node == t))
+                            .min_by(|a, b| {
+                                let along = |s: &SliderJoint| {
+                                    (s.direction.conj() * n).re.abs() / s.direction.norm()
+                                };
+                                along(a).total_cmp(&along(b))
+                            })
+                            .ok_or_else(bad)?;
+                        // On a moving guide the normal turns with it, from its reference.
+                        let mut normal = GuideNormal::on(&linkage, slider).ok_or_else(bad)?;
+                        normal.normal = Complex::new(g[0], g[1]);
+                        if let Some(turn) = &mut normal.turn {
+                            let at = |x: usize| {
+                                let p = sol.nodes[x].positions.first().ok_or_else(bad)?;
+                                Ok::<_, ReadbackError>(Complex::new(p[0], p[1]))
+                            };
+                            turn.reference = at(turn.pair.1)? - at(turn.pair.0)?;
+                        }
+                        Some(normal)
                     }
                     None => None,
                 };

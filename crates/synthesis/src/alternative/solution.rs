@@ -56,6 +56,19 @@ impl Alternative<'_> {
         }
     }
 
+    /// The guide direction at position 0 of the slider at node `i`: along its node's travel
+    /// in the guide's frame (`linkage::guide_travel`).
+    fn guide_direction_of(&self, i: usize, m: &SizedMechanism) -> Option<Complex> {
+        let travel = match &self.linkage {
+            Some(l) => {
+                let s = l.sliders.iter().find(|s| s.node == i)?;
+                super::linkage::guide_travel(l, s, &m.positions, &m.rotations)
+            }
+            None => m.positions[i].clone(),
+        };
+        guide_direction(&travel)
+    }
+
     /// A sized solution as the contract describes it, with its rank (1 for the best).
     pub fn to_solution(&self, s: &SizedSolution, rank: usize) -> Solution {
         let model = &self.model;
@@ -108,8 +121,12 @@ impl Alternative<'_> {
                             None => *bodies,
                         },
                     );
-                    if let Some([guide, block]) = super::linkage::guide_and_block(self.problem, n) {
-                        let u = guide_direction(&m.positions[i]).unwrap_or(Complex::new(1.0, 0.0));
+                    if let Some([guide, block]) =
+                        super::linkage::slider_roles(self.problem, &self.decomposition, i, n)
+                    {
+                        let u = self
+                            .guide_direction_of(i, m)
+                            .unwrap_or(Complex::new(1.0, 0.0));
                         let u = u / u.norm();
                         let u = match super::linkage::guide_reference(self.problem, n) {
                             Some(r) => super::linkage::oriented(u, r),
@@ -188,7 +205,7 @@ impl Alternative<'_> {
         };
         if linkage.input_slider().is_some() {
             let m = &s.mechanism;
-            let oriented = super::linkage::with_guides(linkage.clone(), &m.positions);
+            let oriented = super::linkage::with_guides(linkage.clone(), &m.positions, &m.rotations);
             let strokes = crate::motion::input_values(&oriented, &m.positions, &m.rotations);
             return InputOut {
                 joint: self.model.nodes[linkage.input.node].name.clone(),

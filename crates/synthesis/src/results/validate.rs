@@ -9,7 +9,7 @@
 //! per node and one sample per input angle; the alternative's SOCs name its nodes and links,
 //! one link fewer than nodes; a prismatic joint names its block and guide (its two bodies)
 //! and a finite unit direction, and its node lies on the guide's line at every position
-//! (for a ground guide; docs/prismatic.md); a linear actuator (a prismatic input joint) has
+//! (seen from the guide on a moving one; docs/prismatic.md); a linear actuator (a prismatic input joint) has
 //! one stroke per position, its node's travel along the guide, zero angles, and one stroke
 //! per trajectory sample; no other input has strokes. Across the file: alternative ids unique, and the
 //! number of precision positions in 2..=5.
@@ -262,11 +262,51 @@ fn strokes(sol: &Solution, n: usize) -> Result<(), String> {
     Ok(())
 }
 
+/// A slider on a moving guide: its node, seen from the guide frozen at position 0
+/// ([`crate::build_data::GuideFrame`]: a node of the guide as origin, the rotation of two
+/// nodes of the guide or, for a guide with one, of its block), lies on the line through its
+/// position 0 along `direction` at every position.
+fn on_moving_guide(sol: &Solution, j: &super::JointOut, u: [f64; 2]) -> Result<(), String> {
+    let err = |why: &str| format!("prismatic joint {}: {why}", j.node);
+    let frame = crate::build_data::GuideFrame::of(sol, j).ok_or_else(|| {
+        err("its moving guide has no node of its own, or neither it nor its block two distinct nodes")
+    })?;
+    let Some(k) = sol.nodes.iter().position(|n| n.name == j.node) else {
+        return Ok(());
+    };
+    let at0 = |x: usize| crate::build_data::position0_of(sol, x);
+    let seen: Vec<[f64; 2]> = (0..sol.nodes[k].positions.len())
+        .map(|pos| {
+            let at = |x: usize| sol.nodes.get(x)?.positions.get(pos).copied();
+            let p = at(k).ok_or_else(|| err("a position is missing"))?;
+            let motion = frame
+                .motion(at0, at)
+                .ok_or_else(|| err("a position of its guide is missing"))?;
+            Ok(motion.back(p))
+        })
+        .collect::<Result<_, String>>()?;
+    let p0 = seen[0];
+    let scale = seen
+        .iter()
+        .map(|p| (p[0] - p0[0]).hypot(p[1] - p0[1]))
+        .fold(1.0, f64::max);
+    for (pos, p) in seen.iter().enumerate() {
+        let off = u[0] * (p[1] - p0[1]) - u[1] * (p[0] - p0[0]);
+        if !off.is_finite() || off.abs() > ON_GUIDE * scale {
+            return Err(err(&format!(
+                "{off:e} off its moving guide's line at position {pos}"
+            )));
+        }
+    }
+    Ok(())
+}
+
 /// Relative tolerance of a slider's node on its guide line (the modules place it exactly).
 const ON_GUIDE: f64 = 1e-7;
 
 /// A prismatic joint: block and guide are its two bodies, the direction a finite unit
-/// vector, and (on a ground guide) the node on the guide's line at every position.
+/// vector, and the node on the guide's line at every position (seen from a moving guide
+/// frozen at position 0, [`on_moving_guide`]).
 fn slider(sol: &Solution, j: &super::JointOut) -> Result<(), String> {
     let (Some(block), Some(guide), Some(u)) = (j.block, j.guide, j.direction) else {
         return Err(format!(
@@ -290,7 +330,10 @@ fn slider(sol: &Solution, j: &super::JointOut) -> Result<(), String> {
     let Some(node) = sol.nodes.iter().find(|n| n.name == j.node) else {
         return Ok(());
     };
-    if on_ground && let Some(p0) = node.positions.first() {
+    if !on_ground {
+        return on_moving_guide(sol, j, u);
+    }
+    if let Some(p0) = node.positions.first() {
         let scale = node
             .positions
             .iter()
