@@ -87,7 +87,7 @@ pub fn run(args: &SimulateArgs) -> anyhow::Result<()> {
     })?;
     let Some(f) = analyse_input(&input) else {
         bail!(
-            "the position solver refused this linkage (its degrees of freedom are not its inputs, or an input is not revolute)"
+            "the position solver refused this linkage (its degrees of freedom are not its inputs, or a moving body has no joint, or a slider is malformed)"
         );
     };
     println!(
