@@ -15,9 +15,12 @@
 //! rotation, and the line through G is fixed in both). The block is the body the chain
 //! reaches S through, as for a block on a ground guide ([`crate::decomposition::Decomposition::slider_block`]).
 
-use linksyn_kinematics::{Complex, Motion, Slider, guide_pivot, guide_pivot3};
+use linksyn_kinematics::{
+    Complex, ModuleError, Motion, Slider, Tolerance, guide_pivot, guide_pivot3,
+};
 
-use super::{Chosen, Module, PrecisionModule, SocInput, SocShape, SocSolution, SolveError};
+use super::sliding::Sliding;
+use super::{Module, SocInput, SocShape, SocSolution};
 
 /// Guide pivot, three positions: the guide's direction in L at position 0 is chosen (one
 /// variable, radians), then the pivot is the unique ground point along it.
@@ -32,15 +35,6 @@ fn pivot_soc(s: &SocShape) -> bool {
     s.links == 2 && s.pivot_slides && s.unknown().is_empty()
 }
 
-/// L's motion: A's positions and L's rotations.
-fn motion_of(input: &SocInput<'_>) -> Motion {
-    Motion {
-        p0: input.a[0],
-        delta: input.delta_a.clone(),
-        alpha: input.rotations[0].clone().expect("L's rotation known"),
-    }
-}
-
 /// A → S along L to the pivot's place at position 0, S → G the zero vector there; both
 /// links turn with L; the pivot is G.
 fn solution(input: &SocInput<'_>, slider: Slider) -> SocSolution {
@@ -52,64 +46,36 @@ fn solution(input: &SocInput<'_>, slider: Slider) -> SocSolution {
     }
 }
 
-impl PrecisionModule for GuidePivotChosenGuide {
-    fn id(&self) -> Module {
-        Module::GuidePivotChosenGuide
+impl Sliding for GuidePivotChosenGuide {
+    const ID: Module = Module::GuidePivotChosenGuide;
+    const NAME: &'static str = "guide-pivot-chosen-guide";
+    const CHOSEN_DIRECTION: bool = true;
+    fn takes(s: &SocShape) -> bool {
+        pivot_soc(s)
     }
-    fn name(&self) -> &'static str {
-        "guide-pivot-chosen-guide"
+    fn point(motion: &Motion, gamma: Option<f64>, tol: &Tolerance) -> Result<Slider, ModuleError> {
+        guide_pivot3(
+            motion,
+            gamma.expect("three positions choose the direction"),
+            tol,
+        )
     }
-    fn solves(&self, s: &SocShape) -> bool {
-        s.positions == 3 && pivot_soc(s)
-    }
-    /// The guide direction, held as the guide link's chosen "rotation" variable (one value).
-    fn chooses(&self, _: &SocShape) -> Chosen {
-        Chosen {
-            rotations: vec![1],
-            pivot: false,
-        }
-    }
-    fn multiplicity(&self) -> usize {
-        1
-    }
-    fn chosen_rotations_are_rotations(&self) -> bool {
-        false
-    }
-    fn slides(&self) -> bool {
-        true
-    }
-    fn solve(&self, input: &SocInput<'_>) -> Result<SocSolution, SolveError> {
-        input.single_branch()?;
-        let gamma = input.chosen[1].as_ref().expect("chosen guide direction")[0];
-        let slider =
-            guide_pivot3(&motion_of(input), gamma, input.tol).map_err(|e| input.module_error(e))?;
-        Ok(solution(input, slider))
+    fn solution(input: &SocInput<'_>, slider: Slider) -> SocSolution {
+        solution(input, slider)
     }
 }
 
-impl PrecisionModule for GuidePivot {
-    fn id(&self) -> Module {
-        Module::GuidePivot
+impl Sliding for GuidePivot {
+    const ID: Module = Module::GuidePivot;
+    const NAME: &'static str = "guide-pivot";
+    const CHOSEN_DIRECTION: bool = false;
+    fn takes(s: &SocShape) -> bool {
+        pivot_soc(s)
     }
-    fn name(&self) -> &'static str {
-        "guide-pivot"
+    fn point(motion: &Motion, _: Option<f64>, tol: &Tolerance) -> Result<Slider, ModuleError> {
+        guide_pivot(motion, tol)
     }
-    fn solves(&self, s: &SocShape) -> bool {
-        (4..=5).contains(&s.positions) && pivot_soc(s)
-    }
-    fn chooses(&self, _: &SocShape) -> Chosen {
-        Chosen::default()
-    }
-    fn multiplicity(&self) -> usize {
-        1
-    }
-    fn slides(&self) -> bool {
-        true
-    }
-    fn solve(&self, input: &SocInput<'_>) -> Result<SocSolution, SolveError> {
-        input.single_branch()?;
-        let slider =
-            guide_pivot(&motion_of(input), input.tol).map_err(|e| input.module_error(e))?;
-        Ok(solution(input, slider))
+    fn solution(input: &SocInput<'_>, slider: Slider) -> SocSolution {
+        solution(input, slider)
     }
 }

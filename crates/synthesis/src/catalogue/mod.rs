@@ -53,6 +53,7 @@ mod guide_pivots;
 mod linear;
 pub mod rigid;
 mod sliders;
+mod sliding;
 
 use std::fmt;
 

@@ -7,9 +7,10 @@
 //! along the guide line through the pin's positions. The guide line at position 0 is the
 //! line through S_0 along the positions of C; a checker finds it from the node's positions.
 
-use linksyn_kinematics::{Complex, Motion, Slider, slider_point, slider3};
+use linksyn_kinematics::{Complex, ModuleError, Motion, Slider, Tolerance, slider_point, slider3};
 
-use super::{Chosen, Module, PrecisionModule, SocInput, SocShape, SocSolution, SolveError};
+use super::sliding::Sliding;
+use super::{Module, SocInput, SocShape, SocSolution};
 
 /// Slider, three positions: the guide's direction is chosen (one variable, radians, the
 /// direction at position 0), then the pin is the unique slider point along it.
@@ -18,19 +19,10 @@ pub struct SliderChosenGuide;
 /// Slider, four or five positions: the unique slider point of L (five: when one exists).
 pub struct SliderPoint;
 
-/// A slider SOC of `positions` positions: two links, ending at a grounded slider, every
-/// rotation known (L's from earlier SOCs or the task, the block's zero).
+/// A slider SOC: two links, ending at a grounded slider, every rotation known (L's from
+/// earlier SOCs or the task, the block's zero).
 fn slider_soc(s: &SocShape) -> bool {
     s.links == 2 && s.ends_at_slider && s.unknown().is_empty()
-}
-
-/// The motion of L about the pin: the module's input is A's motion and L's rotations.
-fn motion_of(input: &SocInput<'_>) -> Motion {
-    Motion {
-        p0: input.a[0],
-        delta: input.delta_a.clone(),
-        alpha: input.rotations[0].clone().expect("L's rotation known"),
-    }
 }
 
 /// A → C along L, C → S the zero vector: S is the pin, the block does not turn.
@@ -46,64 +38,36 @@ fn solution(input: &SocInput<'_>, slider: Slider) -> SocSolution {
     }
 }
 
-impl PrecisionModule for SliderChosenGuide {
-    fn id(&self) -> Module {
-        Module::SliderChosenGuide
+impl Sliding for SliderChosenGuide {
+    const ID: Module = Module::SliderChosenGuide;
+    const NAME: &'static str = "slider-chosen-guide";
+    const CHOSEN_DIRECTION: bool = true;
+    fn takes(s: &SocShape) -> bool {
+        slider_soc(s)
     }
-    fn name(&self) -> &'static str {
-        "slider-chosen-guide"
+    fn point(motion: &Motion, gamma: Option<f64>, tol: &Tolerance) -> Result<Slider, ModuleError> {
+        slider3(
+            motion,
+            gamma.expect("three positions choose the direction"),
+            tol,
+        )
     }
-    fn solves(&self, s: &SocShape) -> bool {
-        s.positions == 3 && slider_soc(s)
-    }
-    /// The guide direction, held as the block's chosen "rotation" variable (one value).
-    fn chooses(&self, _: &SocShape) -> Chosen {
-        Chosen {
-            rotations: vec![1],
-            pivot: false,
-        }
-    }
-    fn multiplicity(&self) -> usize {
-        1
-    }
-    fn chosen_rotations_are_rotations(&self) -> bool {
-        false
-    }
-    fn slides(&self) -> bool {
-        true
-    }
-    fn solve(&self, input: &SocInput<'_>) -> Result<SocSolution, SolveError> {
-        input.single_branch()?;
-        let gamma = input.chosen[1].as_ref().expect("chosen guide direction")[0];
-        let slider =
-            slider3(&motion_of(input), gamma, input.tol).map_err(|e| input.module_error(e))?;
-        Ok(solution(input, slider))
+    fn solution(input: &SocInput<'_>, slider: Slider) -> SocSolution {
+        solution(input, slider)
     }
 }
 
-impl PrecisionModule for SliderPoint {
-    fn id(&self) -> Module {
-        Module::SliderPoint
+impl Sliding for SliderPoint {
+    const ID: Module = Module::SliderPoint;
+    const NAME: &'static str = "slider-point";
+    const CHOSEN_DIRECTION: bool = false;
+    fn takes(s: &SocShape) -> bool {
+        slider_soc(s)
     }
-    fn name(&self) -> &'static str {
-        "slider-point"
+    fn point(motion: &Motion, _: Option<f64>, tol: &Tolerance) -> Result<Slider, ModuleError> {
+        slider_point(motion, tol)
     }
-    fn solves(&self, s: &SocShape) -> bool {
-        (4..=5).contains(&s.positions) && slider_soc(s)
-    }
-    fn chooses(&self, _: &SocShape) -> Chosen {
-        Chosen::default()
-    }
-    fn multiplicity(&self) -> usize {
-        1
-    }
-    fn slides(&self) -> bool {
-        true
-    }
-    fn solve(&self, input: &SocInput<'_>) -> Result<SocSolution, SolveError> {
-        input.single_branch()?;
-        let slider =
-            slider_point(&motion_of(input), input.tol).map_err(|e| input.module_error(e))?;
-        Ok(solution(input, slider))
+    fn solution(input: &SocInput<'_>, slider: Slider) -> SocSolution {
+        solution(input, slider)
     }
 }
