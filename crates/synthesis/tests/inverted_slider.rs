@@ -6,15 +6,19 @@
 //! line fixed in the guide link at every position; and driven by its crank through the
 //! positions it stays so at every sample of the motion.
 
+#[path = "common/one_slider.rs"]
+mod one_slider;
+
 use linksyn_kinematics::{Complex, cis};
 use linksyn_synthesis::alternative::Alternative;
 use linksyn_synthesis::chain_solver::{ChainSolver, SizedMechanism};
 use linksyn_synthesis::decomposition::{Module, VariableKind, decompose, variables_of};
 use linksyn_synthesis::initial_state::InitialState;
 use linksyn_synthesis::nodes::{NodeKind, NodeModel};
-use linksyn_synthesis::number_synthesis::{Occurrence, SearchSettings, search};
-use linksyn_synthesis::{InitialGraph, Problem, parse};
+use linksyn_synthesis::number_synthesis::Occurrence;
+use linksyn_synthesis::{Problem, parse};
 use linksyn_topology::JointType;
+use one_slider::one_slider_occurrence;
 
 /// The general frame: rotated by −35°, shifted.
 const FRAME_DEG: f64 = -35.0;
@@ -78,22 +82,8 @@ fn guidance_problem(poses: &[Pose]) -> Problem {
 /// The inverted slider-crank: the four-bar whose one slider joins the coupler to a link
 /// pinned to the ground.
 fn inverted_occurrence(problem: &Problem) -> Occurrence {
-    search(
-        &InitialGraph::new(problem),
-        &SearchSettings::from_problem(problem),
-    )
-    .unwrap()
-    .occurrences
-    .into_iter()
-    .find(|o| {
-        let sliders: Vec<_> = o
-            .typed_edges()
-            .into_iter()
-            .filter(|e| e.2 == JointType::Prismatic)
-            .collect();
-        matches!(sliders[..], [(a, b, _)] if (a == 1 || b == 1) && a != 0 && b != 0)
-    })
-    .expect("the RP atlas has the inverted slider-crank")
+    one_slider_occurrence(problem, |a, b| (a == 1 || b == 1) && a != 0 && b != 0)
+        .expect("the RP atlas has the inverted slider-crank")
 }
 
 /// The line direction at position 0 modulo π, in (−π/2, π/2].

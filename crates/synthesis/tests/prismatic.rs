@@ -7,6 +7,9 @@
 //! with its reason (the linear actuator: `linear_actuator.rs`). (The
 //! recomputation of every sized slider from results.json is in the CLI's synth tests.)
 
+#[path = "common/one_slider.rs"]
+mod one_slider;
+
 use linksyn_kinematics::{Complex, cis};
 use linksyn_synthesis::alternative::Alternative;
 use linksyn_synthesis::chain_solver::{ChainSolver, SizedMechanism};
@@ -15,11 +18,12 @@ use linksyn_synthesis::decomposition::{
 };
 use linksyn_synthesis::initial_state::InitialState;
 use linksyn_synthesis::nodes::{NodeKind, NodeModel};
-use linksyn_synthesis::number_synthesis::{Occurrence, SearchSettings, search};
+use linksyn_synthesis::number_synthesis::Occurrence;
 use linksyn_synthesis::pipeline::process;
 use linksyn_synthesis::results::Status;
-use linksyn_synthesis::{InitialGraph, Problem, parse};
+use linksyn_synthesis::{Problem, parse};
 use linksyn_topology::JointType;
+use one_slider::{occurrences, one_slider_occurrence};
 
 /// The V1 task over the RP atlas of up to `max_links` links.
 fn rp_v1(max_links: usize) -> Problem {
@@ -34,14 +38,6 @@ fn rp_v1(max_links: usize) -> Problem {
 }
 
 /// The occurrences of a problem's number synthesis.
-fn occurrences(problem: &Problem) -> Vec<Occurrence> {
-    search(
-        &InitialGraph::new(problem),
-        &SearchSettings::from_problem(problem),
-    )
-    .unwrap()
-    .occurrences
-}
 
 /// The occurrences of a problem, split into those with a slider and those without.
 fn split(problem: &Problem) -> (Vec<Occurrence>, Vec<Occurrence>) {
@@ -214,16 +210,7 @@ fn guidance_problem(poses: &[Pose]) -> Problem {
 /// The slider-crank: the occurrence whose one slider is a synthesised link's joint with the
 /// ground.
 fn slider_crank_occurrence(problem: &Problem) -> Occurrence {
-    occurrences(problem)
-        .into_iter()
-        .find(|o| {
-            let sliders: Vec<_> = o
-                .typed_edges()
-                .into_iter()
-                .filter(|e| e.2 == JointType::Prismatic)
-                .collect();
-            matches!(sliders[..], [(a, b, _)] if (a == 0 || b == 0) && a != 1 && b != 1)
-        })
+    one_slider_occurrence(problem, |a, b| (a == 0 || b == 0) && a != 1 && b != 1)
         .expect("the RP atlas has the slider-crank")
 }
 
