@@ -16,7 +16,7 @@ use linksyn_synthesis::decomposition::{Module, VariableKind, decompose, variable
 use linksyn_synthesis::initial_state::InitialState;
 use linksyn_synthesis::nodes::{NodeKind, NodeModel};
 use linksyn_synthesis::number_synthesis::Occurrence;
-use linksyn_synthesis::{Problem, parse};
+use linksyn_synthesis::Problem;
 use linksyn_topology::JointType;
 use one_slider::one_slider_occurrence;
 
@@ -62,21 +62,8 @@ fn inverted(crank_deg: &[f64]) -> Vec<Pose> {
 
 /// The coupler's body-guidance task through the poses, RP four-bars.
 fn guidance_problem(poses: &[Pose]) -> Problem {
-    let (p0, a0) = (poses[0].p, poses[0].angle);
-    let list = |f: &dyn Fn(&Pose) -> String| poses.iter().map(f).collect::<Vec<_>>().join(", ");
-    let text = format!(
-        "[problem]\nname = \"inverted-slider-crank-fk\"\nprecision_positions = {}\n\n\
-         [[bodies]]\nid = 0\nname = \"ground\"\nrole = \"ground\"\n\n\
-         [[bodies]]\nid = 1\nname = \"coupler\"\nrole = \"guided\"\nnode = \"P\"\n\
-         reference = [{:?}, {:?}]\ndisplacements = [{}]\nrotations_deg = [{}]\n\n\
-         [atlas]\nname = \"RigidOneDofRP\"\nmax_links = 4\n",
-        poses.len(),
-        p0.re,
-        p0.im,
-        list(&|q| format!("[{:?}, {:?}]", q.p.re - p0.re, q.p.im - p0.im)),
-        list(&|q| format!("{:?}", (q.angle - a0).to_degrees())),
-    );
-    parse(&text, "inverted-slider-crank-fk.toml").unwrap().0
+    let degrees: Vec<(Complex, f64)> = poses.iter().map(|q| (q.p, q.angle.to_degrees())).collect();
+    one_slider::guidance_problem("inverted-slider-crank-fk", &degrees)
 }
 
 /// The inverted slider-crank: the four-bar whose one slider joins the coupler to a link

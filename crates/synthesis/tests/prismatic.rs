@@ -37,8 +37,6 @@ fn rp_v1(max_links: usize) -> Problem {
     parse(&text, "fourbar-v1-rp.toml").unwrap().0
 }
 
-/// The occurrences of a problem's number synthesis.
-
 /// The occurrences of a problem, split into those with a slider and those without.
 fn split(problem: &Problem) -> (Vec<Occurrence>, Vec<Occurrence>) {
     occurrences(problem)
@@ -190,21 +188,8 @@ fn slider_crank(crank_deg: &[f64]) -> Vec<Pose> {
 /// The coupler's body-guidance task through the poses, atlas RP four-bars, no actuator (the
 /// crank's pivot is found by the sizing).
 fn guidance_problem(poses: &[Pose]) -> Problem {
-    let (p0, a0) = (poses[0].0, poses[0].1);
-    let list = |f: &dyn Fn(&Pose) -> String| poses.iter().map(f).collect::<Vec<_>>().join(", ");
-    let text = format!(
-        "[problem]\nname = \"slider-crank-fk\"\nprecision_positions = {}\n\n\
-         [[bodies]]\nid = 0\nname = \"ground\"\nrole = \"ground\"\n\n\
-         [[bodies]]\nid = 1\nname = \"coupler\"\nrole = \"guided\"\nnode = \"P\"\n\
-         reference = [{:?}, {:?}]\ndisplacements = [{}]\nrotations_deg = [{}]\n\n\
-         [atlas]\nname = \"RigidOneDofRP\"\nmax_links = 4\n",
-        poses.len(),
-        p0.re,
-        p0.im,
-        list(&|p| format!("[{:?}, {:?}]", p.0.re - p0.re, p.0.im - p0.im)),
-        list(&|p| format!("{:?}", p.1 - a0)),
-    );
-    parse(&text, "slider-crank-fk.toml").unwrap().0
+    let poses: Vec<(Complex, f64)> = poses.iter().map(|q| (q.0, q.1)).collect();
+    one_slider::guidance_problem("slider-crank-fk", &poses)
 }
 
 /// The slider-crank: the occurrence whose one slider is a synthesised link's joint with the

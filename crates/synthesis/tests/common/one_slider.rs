@@ -1,8 +1,10 @@
-//! The number synthesis's occurrences of a problem, and the one whose single prismatic joint
+//! The slider tests' problem and occurrences: a coupler guided through poses over the RP
+//! four-bars, the number synthesis's occurrences, and the one whose single prismatic joint
 //! joins the links a test wants (the slider-crank's, the inverted slider-crank's).
 
+use linksyn_kinematics::Complex;
 use linksyn_synthesis::number_synthesis::{Occurrence, SearchSettings, search};
-use linksyn_synthesis::{InitialGraph, Problem};
+use linksyn_synthesis::{InitialGraph, Problem, parse};
 use linksyn_topology::JointType;
 
 /// Every occurrence of `problem`.
@@ -30,4 +32,25 @@ pub fn one_slider_occurrence(
             .collect();
         matches!(sliders[..], [(a, b)] if wanted(a, b))
     })
+}
+
+/// The coupler's body-guidance task through `poses` (its point P and its angle, degrees),
+/// atlas RP four-bars, no actuator (the crank's pivot is found by the sizing).
+pub fn guidance_problem(name: &str, poses: &[(Complex, f64)]) -> Problem {
+    let (p0, a0) = poses[0];
+    let list =
+        |f: &dyn Fn(&(Complex, f64)) -> String| poses.iter().map(f).collect::<Vec<_>>().join(", ");
+    let text = format!(
+        "[problem]\nname = \"{name}\"\nprecision_positions = {}\n\n\
+         [[bodies]]\nid = 0\nname = \"ground\"\nrole = \"ground\"\n\n\
+         [[bodies]]\nid = 1\nname = \"coupler\"\nrole = \"guided\"\nnode = \"P\"\n\
+         reference = [{:?}, {:?}]\ndisplacements = [{}]\nrotations_deg = [{}]\n\n\
+         [atlas]\nname = \"RigidOneDofRP\"\nmax_links = 4\n",
+        poses.len(),
+        p0.re,
+        p0.im,
+        list(&|q| format!("[{:?}, {:?}]", q.0.re - p0.re, q.0.im - p0.im)),
+        list(&|q| format!("{:?}", q.1 - a0)),
+    );
+    parse(&text, &format!("{name}.toml")).unwrap().0
 }
