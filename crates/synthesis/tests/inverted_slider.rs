@@ -10,13 +10,13 @@
 mod one_slider;
 
 use linksyn_kinematics::{Complex, cis};
+use linksyn_synthesis::Problem;
 use linksyn_synthesis::alternative::Alternative;
 use linksyn_synthesis::chain_solver::{ChainSolver, SizedMechanism};
 use linksyn_synthesis::decomposition::{Module, VariableKind, decompose, variables_of};
 use linksyn_synthesis::initial_state::InitialState;
 use linksyn_synthesis::nodes::{NodeKind, NodeModel};
 use linksyn_synthesis::number_synthesis::Occurrence;
-use linksyn_synthesis::Problem;
 use linksyn_topology::JointType;
 use one_slider::one_slider_occurrence;
 
