@@ -83,15 +83,59 @@ pub const SAMPLE_STEP_DEG: f64 = 2.0;
 pub const CONFIRM_STEP_DEG: f64 = 0.5;
 
 /// The largest stroke between samples of a linear actuator's motion, for a sample step of
-/// `step_deg` at a crank: the distance a crank as long as the mechanism (the largest
-/// distance between two of its nodes at position 0) travels when it turns `step_deg`, so a
-/// stroke input is sampled about as finely as a crank of the same mechanism would be.
-pub fn stroke_step(reference: &[Complex], step_deg: f64) -> f64 {
+/// `step_deg` at a crank: the smaller of
+/// * the distance a crank as long as the mechanism (the largest distance between two of its
+///   nodes at position 0) travels when it turns `step_deg`, so a stroke input is sampled
+///   about as finely as a crank of the same mechanism would be, and
+/// * the stroke over which the bodies turn `step_deg` on average: the strokes' range over
+///   the precision positions times `step_deg` over the largest turn of a body between them.
+///   A short actuator stroke that swings a flap far (a short lever) is sampled so that no
+///   body turns much more than a crank's step between samples.
+///
+/// `positions[node][j]` are the nodes at the precision positions, `strokes[j]` the input's.
+pub fn stroke_step(
+    linkage: &Linkage,
+    positions: &[Vec<Complex>],
+    strokes: &[f64],
+    step_deg: f64,
+) -> f64 {
+    let step = step_deg.to_radians();
+    let reference: Vec<Complex> = positions.iter().map(|p| p[0]).collect();
     let span = reference
         .iter()
         .flat_map(|a| reference.iter().map(move |b| (a - b).norm()))
         .fold(0.0, f64::max);
-    step_deg.to_radians() * span
+    let travel = strokes
+        .iter()
+        .fold(f64::NEG_INFINITY, |m: f64, &s| m.max(s))
+        - strokes.iter().fold(f64::INFINITY, |m: f64, &s| m.min(s));
+    let turn = linkage
+        .bodies
+        .iter()
+        .filter_map(|b| body_turns(&b.nodes, positions))
+        .fold(0.0, f64::max);
+    if travel.is_finite() && travel > 0.0 && turn > 0.0 {
+        (step * span).min(step * travel / turn)
+    } else {
+        step * span
+    }
+}
+
+/// The range of a body's rotation over the precision positions (radians, each position's
+/// from position 0 in (−π, π]), from two of its nodes apart at position 0; `None` when it
+/// has no such pair.
+fn body_turns(nodes: &[usize], positions: &[Vec<Complex>]) -> Option<f64> {
+    let &n0 = nodes.first()?;
+    let &n1 = nodes
+        .iter()
+        .find(|&&n| (positions[n][0] - positions[n0][0]).norm() > 0.0)?;
+    let base = positions[n1][0] - positions[n0][0];
+    let turns: Vec<f64> = (0..positions[n0].len())
+        .map(|j| ((positions[n1][j] - positions[n0][j]) / base).arg())
+        .collect();
+    let hi = turns.iter().fold(f64::NEG_INFINITY, |m: f64, &t| m.max(t));
+    let lo = turns.iter().fold(f64::INFINITY, |m: f64, &t| m.min(t));
+    Some(hi - lo)
 }
 
 /// The input's values at every position, from the nodes' `positions[node][j]` and the
@@ -304,7 +348,7 @@ pub fn analyse_input(input: &MotionInput) -> Option<MotionFindings> {
     let stroke = input.linkage.input_slider().is_some();
     let step = |deg: f64| {
         if stroke {
-            stroke_step(&reference, deg)
+            stroke_step(&input.linkage, &input.positions, &input.input_rotation, deg)
         } else {
             deg.to_radians()
         }

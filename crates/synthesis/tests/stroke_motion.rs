@@ -91,7 +91,9 @@ fn a_slider_crank_driven_by_its_stroke_follows_its_closed_form() {
     // Driven from B far left (90°) to right is a stroke of about 0.9: at the sample step a
     // length, the motion has many samples, and the precision positions are samples.
     let step = stroke_step(
-        &input.positions.iter().map(|p| p[0]).collect::<Vec<_>>(),
+        &input.linkage,
+        &input.positions,
+        &input.input_rotation,
         SAMPLE_STEP_DEG,
     );
     let travel = f.input_angles.iter().fold(0.0f64, |m, s| m.max(s.abs()));
@@ -128,6 +130,51 @@ fn a_slider_crank_driven_by_its_stroke_follows_its_closed_form() {
 
 /// A precision position past the block's reach (the crank and coupler in line at
 /// x = sqrt((R + L)² − E²)) cannot be reached by driving the stroke: a defect.
+/// The stroke step is the smaller of a crank's step as long as the mechanism and the stroke
+/// over which the bodies turn a crank's step on average: with a short stroke that swings the
+/// crank through 70°, the second, and then the crank turns at most a few sample steps
+/// between any two samples of the motion.
+#[test]
+fn a_short_stroke_that_swings_a_link_far_is_sampled_by_the_link_s_turn() {
+    let crank = [20.0, 55.0, 90.0];
+    let input = actuated(&crank);
+    let step = SAMPLE_STEP_DEG.to_radians();
+    // Independently: the crank turns 70° (the coupler less), the block travels B's range.
+    let b: Vec<f64> = crank.iter().map(|&d| pose(d)[2].re).collect();
+    let travel = b.iter().fold(f64::NEG_INFINITY, |m: f64, &x| m.max(x))
+        - b.iter().fold(f64::INFINITY, |m: f64, &x| m.min(x));
+    let reference: Vec<Complex> = input.positions.iter().map(|p| p[0]).collect();
+    let span = reference
+        .iter()
+        .flat_map(|a| reference.iter().map(move |c| (a - c).norm()))
+        .fold(0.0, f64::max);
+    let by_turn = step * travel / 70f64.to_radians();
+    assert!(by_turn < step * span, "the case is the short stroke's");
+    let got = stroke_step(
+        &input.linkage,
+        &input.positions,
+        &input.input_rotation,
+        SAMPLE_STEP_DEG,
+    );
+    assert!(
+        (got - by_turn).abs() < 1e-12 * by_turn,
+        "{got} vs {by_turn}"
+    );
+    let f = analyse_input(&input).expect("analysed");
+    let t = &f.trajectories;
+    let crank_at = |s: usize| Complex::new(t.positions[1][s][0], t.positions[1][s][1]).arg();
+    let widest = (1..t.input_strokes.len())
+        .map(|s| (crank_at(s) - crank_at(s - 1)).abs().to_degrees())
+        .fold(0.0, f64::max);
+    // The crank's rate per stroke varies along the motion (slowest near 90°): within 2.5
+    // sample steps. (By the mechanism's span alone the step would be `step · span`, seven
+    // samples or so for the 70°, 10° apart on average.)
+    assert!(
+        widest <= 2.5 * SAMPLE_STEP_DEG,
+        "the crank turns {widest}° between samples"
+    );
+}
+
 #[test]
 fn a_stroke_beyond_the_reach_is_a_defect() {
     let mut input = actuated(&[20.0, 55.0, 90.0]);

@@ -117,7 +117,7 @@ impl MotionCheck {
             let strokes = crate::motion::input_values(&guided, positions, &m.rotations);
             let step = self.options.step.to_degrees();
             let options = SweepOptions {
-                step: crate::motion::stroke_step(&reference, step),
+                step: crate::motion::stroke_step(&guided, positions, &strokes, step),
                 ..self.options.clone()
             };
             (strokes, std::borrow::Cow::Owned(options))
