@@ -16,9 +16,9 @@
 //! radius of the reference) so that every column of the Jacobian is dimensionless and its
 //! singular values are comparable.
 //!
-//! Newton solves a linkage without sliders in its loop-closure form (module `solver/tree.rs`): the joint
-//! equations along a spanning tree of the body graph are linear in the positions and are
-//! eliminated exactly, leaving the loop closures in the rotations (7 unknowns instead of 21
+//! Newton solves a linkage without sliders in its loop-closure form (module
+//! `solver/tree.rs`): the joint equations along a spanning tree of the body graph are linear
+//! in the positions and are eliminated exactly, leaving the loop closures in the rotations (7 unknowns instead of 21
 //! for an eight-bar), with the same solutions and the same sign changes of `det J`. The
 //! singular values of the dead-point test stay those of the full scaled Jacobian.
 //!
@@ -617,6 +617,13 @@ impl PositionSolver {
             out.push(cross(w, d));
             out.push(self.scale * (self.phi(q, s.block) - self.phi(q, s.guide)));
         }
+        self.push_input_rows(q, rot, input, &mut out);
+        out
+    }
+
+    /// Appends the input rows to `out`: the first input's (its stroke or its angle), then the
+    /// further inputs' schedules.
+    fn push_input_rows(&self, q: &[f64], rot: &[Complex], input: f64, out: &mut Vec<f64>) {
         let inp = self.linkage.input;
         out.push(match self.linkage.input_slider() {
             Some(s) => {
@@ -630,7 +637,6 @@ impl PositionSolver {
             let turned = self.phi(q, j.body_b) - self.phi(q, j.body_a);
             out.push(self.scale * (turned - c.angle_at(input)));
         }
-        out
     }
 
     /// The row of the (first) input's equation: after the joints' and the sliders' rows,
@@ -716,17 +722,26 @@ impl PositionSolver {
         }
     }
 
-    /// The revolute input joints with their rows counted from [`Self::input_row`]: the
-    /// first input unless it is a linear actuator (row 0), then the further inputs.
-    fn revolute_input_rows(&self) -> impl Iterator<Item = (usize, InputJoint)> + '_ {
+    /// The Jacobian entries of the revolute input rows, `(row, body's unknown block, ±1)`
+    /// with rows counted from [`Self::input_row`]: the first input unless it is a linear
+    /// actuator (row 0), then the further inputs; each row is `φ_b − φ_a`.
+    fn input_entries(&self) -> impl Iterator<Item = (usize, usize, f64)> + '_ {
         let first = self.linkage.input_slider().is_none();
-        first.then_some((0, self.linkage.input)).into_iter().chain(
-            self.linkage
-                .coupled
-                .iter()
-                .enumerate()
-                .map(|(k, c)| (1 + k, c.joint)),
-        )
+        first
+            .then_some((0, self.linkage.input))
+            .into_iter()
+            .chain(
+                self.linkage
+                    .coupled
+                    .iter()
+                    .enumerate()
+                    .map(|(k, c)| (1 + k, c.joint)),
+            )
+            .flat_map(move |(row, joint): (usize, InputJoint)| {
+                [(joint.body_b, 1.0), (joint.body_a, -1.0)]
+                    .into_iter()
+                    .filter_map(move |(b, sign)| Some((row, self.var[b]?, sign)))
+            })
     }
 
     /// Jacobian with respect to `(c_x, c_y, L φ)` of every moving body.
@@ -748,14 +763,8 @@ impl PositionSolver {
             }
         }
         let last = self.input_row();
-        for (offset, joint) in self.revolute_input_rows() {
-            let row = last + offset;
-            if let Some(j) = self.var[joint.body_b] {
-                *m.at(row, 3 * j + 2) += 1.0;
-            }
-            if let Some(j) = self.var[joint.body_a] {
-                *m.at(row, 3 * j + 2) -= 1.0;
-            }
+        for (row, j, sign) in self.input_entries() {
+            *m.at(last + row, 3 * j + 2) += sign;
         }
         self.slider_rows(&mut m, q, &rot);
         m
@@ -775,7 +784,7 @@ impl PositionSolver {
         match &self.tree {
             Some(tree) => {
                 let mut phi = self.tree_rotations(&q);
-                let sign = self.newton_iterate(
+                let (sign, placed) = self.newton_iterate(
                     &mut phi,
                     |phi| {
                         let placed = self.tree_unknowns(tree, phi);
@@ -788,14 +797,11 @@ impl PositionSolver {
                             .for_each(|(p, d)| *p += d / self.scale)
                     },
                 )?;
-                Ok((
-                    self.config_of(&self.tree_unknowns(tree, &phi).q, input),
-                    sign,
-                ))
+                Ok((self.config_of(&placed.q, input), sign))
             }
             None => {
                 let mut q = q;
-                let sign = self.newton_iterate(
+                let (sign, ()) = self.newton_iterate(
                     &mut q,
                     |q| (self.f(q, input), ()),
                     |q, _| self.jac(q),
@@ -813,15 +819,17 @@ impl PositionSolver {
     }
 
     /// The Newton iteration on `x` for the equations `residual(x) = 0` (scaled so that a
-    /// residual of `L` is a length `L`), with their Jacobian `jacobian` and the update
-    /// `apply(x, dx)`; returns the sign of `det J` as [`Self::newton_from`] describes.
+    /// residual of `L` is a length `L`; with what it computed on the way, which the
+    /// Jacobian `jacobian` reuses), and the update `apply(x, dx)`; returns the sign of
+    /// `det J` as [`Self::newton_from`] describes, and what `residual` computed at the
+    /// solution.
     fn newton_iterate<S>(
         &self,
         x: &mut [f64],
         residual: impl Fn(&[f64]) -> (Vec<f64>, S),
         jacobian: impl Fn(&[f64], &S) -> Matrix,
         apply: impl Fn(&mut [f64], &[f64]),
-    ) -> Result<f64, StepFailure> {
+    ) -> Result<(f64, S), StepFailure> {
         let tol = self.options.residual * self.scale;
         let mut sign = 0.0;
         let mut factor = None;
@@ -834,7 +842,7 @@ impl PositionSolver {
                 return Err(StepFailure::NoConvergence);
             }
             if fmax <= tol {
-                return Ok(sign);
+                return Ok((sign, state));
             }
             let reuse = self.options.quick_newton
                 && fmax <= CHORD_RESIDUAL * self.scale

@@ -106,13 +106,14 @@ impl PositionSolver {
     /// The loop-closure residual at a configuration of [`Self::tree_unknowns`]: the rows of
     /// the joints off the tree, then the input rows (the tree's rows vanish).
     pub(super) fn tree_residual(&self, tree: &TreeForm, placed: &Placed, input: f64) -> Vec<f64> {
-        let full = self.f_turned(&placed.q, &placed.rot, input);
-        let mut out: Vec<f64> = tree
-            .cochords
-            .iter()
-            .flat_map(|&k| [full[2 * k], full[2 * k + 1]])
-            .collect();
-        out.extend_from_slice(&full[self.input_row()..]);
+        let (q, rot) = (&placed.q, &placed.rot);
+        let mut out = Vec::with_capacity(self.nvar() / 3);
+        for &k in &tree.cochords {
+            let (n, b0, bi) = self.eqs[k];
+            let d = self.point(q, rot, b0, n) - self.point(q, rot, bi, n);
+            out.extend([d.re, d.im]);
+        }
+        self.push_input_rows(q, rot, input, &mut out);
         out
     }
 
@@ -143,13 +144,8 @@ impl PositionSolver {
             }
         }
         let first = 2 * tree.cochords.len();
-        for (k, joint) in self.revolute_input_rows() {
-            if let Some(j) = self.var[joint.body_b] {
-                *m.at(first + k, j) += 1.0;
-            }
-            if let Some(j) = self.var[joint.body_a] {
-                *m.at(first + k, j) -= 1.0;
-            }
+        for (row, j, sign) in self.input_entries() {
+            *m.at(first + row, j) += sign;
         }
         m
     }
