@@ -71,11 +71,7 @@ pub(crate) fn still_pattern<R: AsRef<[f64]>>(
     tol: &Tolerance,
 ) -> Vec<Vec<Complex>> {
     let mut still = a.to_vec();
-    for (j, row) in still
-        .iter_mut()
-        .enumerate()
-        .take(a.len().min(rotation_rows(rotations)))
-    {
+    for (j, row) in still.iter_mut().enumerate().take(rotation_rows(rotations)) {
         for (c, r) in row.iter_mut().zip(rotations) {
             if angle_dist(r.as_ref()[j], 0.0) <= tol.angle {
                 *c = Complex::new(0.0, 0.0);
