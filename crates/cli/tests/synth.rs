@@ -1999,8 +1999,10 @@ fn the_slider_crank_example_is_sized_drawn_and_checked_from_the_files() {
         let text = std::fs::read_to_string(&path).unwrap_or_default();
         if path.extension().is_some_and(|e| e == "toml")
             && path != problem
-            // The linear actuator's example has its own test (below).
-            && !path.ends_with("slider-actuator.toml")
+            // The linear actuator's examples have their own test (below).
+            && !path
+                .file_name()
+                .is_some_and(|f| f.to_string_lossy().starts_with("slider-actuator"))
             && (text.contains("RP\"") || text.contains("\"prismatic\""))
         {
             let out = scratch(&format!("example-{}", path.display()).replace('/', "_"));
@@ -2017,14 +2019,26 @@ fn the_slider_crank_example_is_sized_drawn_and_checked_from_the_files() {
 /// a stroke: its node starts at the prescribed location, its guide runs along the
 /// prescribed `direction_deg`, `input.strokes` are its travel along it at the positions (the
 /// angles zero), `trajectories.input_strokes` its travel at every sample, and the smallest
-/// transmission angle is placed at a stroke.
+/// transmission angle is placed at a stroke. The same for `slider-actuator-4.toml`, the
+/// flap through four positions (the strokes found by the `actuator-rod` module, not chosen).
 #[test]
 fn the_linear_actuator_example_is_sized_and_its_strokes_check_from_the_files() {
-    let problem = example("slider-actuator.toml");
-    let out = scratch("slider-actuator");
+    the_linear_actuator_checks_from_the_files("slider-actuator");
+}
+
+#[test]
+fn the_four_position_linear_actuator_is_sized_and_its_strokes_check_from_the_files() {
+    the_linear_actuator_checks_from_the_files("slider-actuator-4");
+}
+
+/// The checks of the linear actuator examples on `examples/<name>.toml`.
+fn the_linear_actuator_checks_from_the_files(name: &str) {
+    let problem = example(&format!("{name}.toml"));
+    let out = scratch(name);
     synth(&problem, &out, &[]);
     let (r, sliders) = check_run(&problem, &out);
     let t: toml::Value = std::fs::read_to_string(&problem).unwrap().parse().unwrap();
+    let positions = t["problem"]["precision_positions"].as_integer().unwrap() as usize;
     let e3 = &t["joints"][0];
     let origin = (
         e3["location"][0].as_float().unwrap(),
@@ -2042,6 +2056,14 @@ fn the_linear_actuator_example_is_sized_and_its_strokes_check_from_the_files() {
     assert_met(&sized[0]["solutions"][0]);
     let mut analysed = 0;
     for a in &sized {
+        // At four and five positions the strokes are found by the rod from a link of known
+        // motion, at three they are chosen (the rod a dyad with a moving end).
+        let rod = a["socs"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|c| c["module"] == "actuator-rod");
+        assert_eq!(rod, positions > 3, "{}", a["id"]);
         let s = &a["solutions"][0];
         assert_eq!(s["input"]["joint"], "E3");
         let strokes: Vec<f64> = s["input"]["strokes"]
@@ -2050,7 +2072,7 @@ fn the_linear_actuator_example_is_sized_and_its_strokes_check_from_the_files() {
             .iter()
             .map(|v| v.as_f64().unwrap())
             .collect();
-        assert_eq!(strokes.len(), 3);
+        assert_eq!(strokes.len(), positions);
         assert!(
             s["input"]["angles_deg"]
                 .as_array()

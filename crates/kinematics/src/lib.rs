@@ -37,6 +37,7 @@ pub mod position;
 pub mod rigid;
 pub mod slider;
 pub mod tasks;
+pub mod track;
 pub mod triad;
 
 pub use complex::{Complex, cis, cis_m1, wrap};
@@ -47,4 +48,5 @@ pub use slider::{
     Slider, guide_pivot, guide_pivot3, inverse_motion, slider_circle3, slider_point, slider3,
 };
 pub use tasks::{FunctionGenerator, function_generation3, path_with_timing3};
+pub use track::{TrackRod, rod_on_track};
 pub use triad::{Triad, triad3};

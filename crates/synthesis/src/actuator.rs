@@ -18,6 +18,7 @@
 use linksyn_kinematics::{Complex, cis};
 use linksyn_topology::JointType;
 
+use crate::catalogue::Track;
 use crate::nodes::{NodeKind, NodeModel};
 use crate::problem::Problem;
 
@@ -82,6 +83,23 @@ impl Actuator {
                 origin: Complex::new(joint.location[0], joint.location[1]),
                 direction: joint.direction,
             })),
+        }
+    }
+
+    /// Whether the strokes are design variables at `positions` precision positions: at
+    /// three, where the rod from the link it pushes is then a dyad with a moving end; at
+    /// four and five that dyad would be over-determined, so the rod's pin on that link is
+    /// chosen instead and the strokes are found (`catalogue::actuators`, the module
+    /// `actuator-rod`).
+    pub fn strokes_are_chosen(positions: usize) -> bool {
+        positions == 3
+    }
+
+    /// The track: through S_0 along the guide direction `gamma`.
+    pub fn track(&self, gamma: f64) -> Track {
+        Track {
+            origin: self.origin,
+            direction: cis(gamma),
         }
     }
 

@@ -36,6 +36,8 @@ pub struct SizedMechanism {
 struct Slots {
     /// Indices of the pivot's x and y.
     pivot: Option<(usize, usize)>,
+    /// Indices of the chosen pin's x and y (the SOC's middle node at the reference).
+    pin: Option<(usize, usize)>,
     /// Per link of the SOC (by position in the SOC), indices of its chosen rotations,
     /// one per precision position 1..n−1 (one only for the four-position dyad).
     rotations: Vec<Option<Vec<usize>>>,
@@ -52,15 +54,23 @@ struct ActuatorSlots {
 }
 
 impl ActuatorSlots {
-    /// The actuator's node and pin placed for the variable `values`.
-    fn place(&self, values: &[f64], pos: &mut [Option<Vec<Complex>>]) {
-        let a = &self.actuator;
-        let gamma = self.gamma.map_or_else(
-            || a.direction.expect("a prescribed direction"),
+    /// The guide direction for the variable `values`.
+    fn gamma(&self, values: &[f64]) -> f64 {
+        self.gamma.map_or_else(
+            || self.actuator.direction.expect("a prescribed direction"),
             |i| values[i],
-        );
+        )
+    }
+
+    /// The actuator's node and pin placed for the variable `values`, when its strokes are
+    /// among them (three positions; at four and five the SOC ending at the pin finds them).
+    fn place(&self, values: &[f64], pos: &mut [Option<Vec<Complex>>]) {
+        if self.strokes.is_empty() {
+            return;
+        }
+        let a = &self.actuator;
         let strokes: Vec<f64> = self.strokes.iter().map(|&i| values[i]).collect();
-        let p = a.positions(gamma, &strokes);
+        let p = a.positions(self.gamma(values), &strokes);
         pos[a.slider] = Some(p.clone());
         pos[a.pin] = Some(p);
     }
@@ -106,6 +116,7 @@ impl ChainSolver {
             .iter()
             .map(|s| Slots {
                 pivot: None,
+                pin: None,
                 rotations: vec![None; s.links.len()],
             })
             .collect();
@@ -118,7 +129,8 @@ impl ChainSolver {
             let s = &decomposition.socs[var.soc];
             match &var.kind {
                 VariableKind::PivotX(_) => slots[var.soc].pivot = Some((idx, idx + 1)),
-                VariableKind::PivotY(_) => {}
+                VariableKind::PinX(_) => slots[var.soc].pin = Some((idx, idx + 1)),
+                VariableKind::PivotY(_) | VariableKind::PinY(_) => {}
                 VariableKind::Stroke { .. } => actuator
                     .as_mut()
                     .expect("strokes belong to a linear actuator")
@@ -206,9 +218,13 @@ impl ChainSolver {
             let slots = &self.slots[si];
             let m = soc.links.len();
             let verts = &self.soc_vertices[si];
-            let free = slots.pivot.is_none() && slots.rotations.iter().all(Option::is_none);
-            let b_ok =
-                node[soc.nodes[m]] || self.fixed_unplaced[soc.nodes[m]] || soc.shape.ends_at_slider;
+            let free = slots.pivot.is_none()
+                && slots.pin.is_none()
+                && slots.rotations.iter().all(Option::is_none);
+            let b_ok = node[soc.nodes[m]]
+                || self.fixed_unplaced[soc.nodes[m]]
+                || soc.shape.ends_at_slider
+                || soc.shape.ends_at_actuator;
             let rotations_ok = verts.iter().all(|&v| !rot_known[v] || rot[v]);
             let forced = free && node[soc.nodes[0]] && b_ok && rotations_ok;
             socs.push(forced);
@@ -287,6 +303,10 @@ impl ChainSolver {
             }
             let pa = pos[a].clone().expect("a SOC starts at a known node");
             self.place(si, &pa, &solved, &mut pos, &mut rot)?;
+            // The actuator's node S sits at its pin C, found by this SOC.
+            if let Some(act) = self.actuator.as_ref().filter(|_| soc.shape.ends_at_actuator) {
+                pos[act.actuator.slider] = pos[b].clone();
+            }
         }
         let positions: Vec<Vec<Complex>> = pos
             .into_iter()
@@ -325,7 +345,9 @@ impl ChainSolver {
             None => {
                 // A new pivot does not move; a slider's motion is what its module finds
                 // (its right-hand side is not used).
-                debug_assert!(self.fixed_unplaced[b] || soc.shape.ends_at_slider);
+                debug_assert!(
+                    self.fixed_unplaced[b] || soc.shape.ends_at_slider || soc.shape.ends_at_actuator
+                );
                 vec![Complex::new(0.0, 0.0); n - 1]
             }
         };
@@ -365,6 +387,14 @@ impl ChainSolver {
             branch: branches.get(branch_of).copied().unwrap_or(0),
             tol: &self.tol,
             rigid: soc.rigid.as_ref().map(|part| rigid_input(part, pos, rot)),
+            pin: self.slots[si]
+                .pin
+                .map(|(ix, iy)| Complex::new(values[ix], values[iy])),
+            track: self
+                .actuator
+                .as_ref()
+                .filter(|_| soc.shape.ends_at_actuator)
+                .map(|a| a.actuator.track(a.gamma(values))),
         }
     }
 

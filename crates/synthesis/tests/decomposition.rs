@@ -437,8 +437,12 @@ fn every_decomposable_flap_tab_topology_round_trips_through_forward_kinematics()
         let truth: Vec<f64> = variables_of(&q, &d)
             .iter()
             .map(|v| match &v.kind {
-                VariableKind::PivotX(n) => at[0][model.index(n).unwrap()].re,
-                VariableKind::PivotY(n) => at[0][model.index(n).unwrap()].im,
+                VariableKind::PivotX(n) | VariableKind::PinX(n) => {
+                    at[0][model.index(n).unwrap()].re
+                }
+                VariableKind::PivotY(n) | VariableKind::PinY(n) => {
+                    at[0][model.index(n).unwrap()].im
+                }
                 VariableKind::Rotation { link, position } => {
                     configs[*position].poses[o.vertex(*link).unwrap()].phi
                 }

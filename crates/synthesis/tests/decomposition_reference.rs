@@ -298,6 +298,7 @@ fn solve(
         unknown_rotation: links.iter().map(|&l| !k.rotation[l]).collect(),
         ends_at_slider: false,
         pivot_slides: false,
+        ends_at_actuator: false,
     };
     let choice = choose_module(&shape)?;
     let np = s.positions - 1;

@@ -116,7 +116,9 @@ fn recovers(crank_deg: &[f64], pivot_module: Module) {
             VariableKind::PivotY(_) => o2.im,
             VariableKind::Rotation { .. } => crank_turn,
             VariableKind::Guide(_) => line_angle(poses[0].angle),
-            VariableKind::Stroke { .. } => unreachable!("no linear actuator in this task"),
+            VariableKind::Stroke { .. } | VariableKind::PinX(_) | VariableKind::PinY(_) => {
+                unreachable!("no linear actuator in this task")
+            }
         })
         .collect();
     let initial = InitialState::new(&problem, &occurrence, &model);

@@ -1,9 +1,10 @@
 //! Issue 16: the linear actuator (a prescribed prismatic input joint of the ground, the
 //! input a stroke). Mechanisms built by forward kinematics, their poses as the task, are
 //! recovered exactly by the decomposition and the chain solver with the variables set to
-//! the built strokes (and guide direction): every joint at every position, the block not
-//! turning, its node on the guide, the strokes the pin's travel; and driven by their
-//! strokes they keep every link rigid and the block on its guide at every sample.
+//! the built values (at three positions the strokes, at four and five the rod's pin; and
+//! the guide direction): every joint at every position, the block not turning, its node on
+//! the guide, the strokes the pin's travel; and driven by their strokes they keep every
+//! link rigid and the block on its guide at every sample.
 
 use linksyn_kinematics::{Complex, cis};
 use linksyn_synthesis::alternative::Alternative;
@@ -28,7 +29,19 @@ impl Built {
     fn node(&self, name: &str) -> &[Complex] {
         &self.nodes.iter().find(|(n, _)| *n == name).unwrap().1
     }
+
+    /// The number of precision positions.
+    fn positions(&self) -> usize {
+        self.strokes.len()
+    }
 }
+
+/// The flap's turns at three, four and five positions (degrees).
+const FLAP_TURNS: [&[f64]; 3] = [
+    &[0.0, -20.0, -45.0],
+    &[0.0, -15.0, -30.0, -45.0],
+    &[0.0, -10.0, -22.0, -34.0, -45.0],
+];
 
 /// The stroke s along `u` from `origin` at which the pin is `l` from `a`, on the branch of
 /// the root 0 at the reference (`sign`).
@@ -40,9 +53,9 @@ fn stroke(origin: Complex, u: Complex, a: Complex, l: f64, sign: f64) -> f64 {
 
 /// A plain flap on its hinge H, driven by a carriage on a fixed straight track (a ball-screw
 /// actuator) through a push rod from the carriage's pin C to the flap's pin A: the flap
-/// turns 0, −20°, −45°; the track runs at `GUIDE_DEG` through S_0.
+/// turns through `turns_deg`; the track runs at `GUIDE_DEG` through S_0.
 const GUIDE_DEG: f64 = 8.0;
-fn hinged_flap() -> Built {
+fn hinged_flap(turns_deg: &[f64]) -> Built {
     let h = Complex::new(2.0, 0.5);
     let n1 = h + Complex::new(0.9, -0.15);
     let a0 = h + Complex::new(-0.05, -0.6);
@@ -50,7 +63,8 @@ fn hinged_flap() -> Built {
     let u = cis(GUIDE_DEG.to_radians());
     let l = (a0 - origin).norm();
     let sign = (u.conj() * (origin - a0)).re.signum();
-    let turns = [0.0f64, -20.0, -45.0].map(f64::to_radians);
+    let turns: Vec<f64> = turns_deg.iter().map(|t| t.to_radians()).collect();
+    let n = turns.len();
     let at = |p: Complex| {
         turns
             .iter()
@@ -63,7 +77,7 @@ fn hinged_flap() -> Built {
     Built {
         nodes: vec![
             ("N1".into(), at(n1)),
-            ("E4".into(), vec![h; 3]),
+            ("E4".into(), vec![h; n]),
             ("J1_5".into(), a),
             ("J2_5".into(), c.clone()),
             ("E3".into(), c),
@@ -80,10 +94,11 @@ fn hinged_flap() -> Built {
 /// `more` (further joints, d_min) over the RP atlas of `max_links` links.
 fn task(b: &Built, direction: bool, more: &str, max_links: usize) -> Problem {
     let n1 = b.node("N1");
+    let n = b.positions();
     let turns = &b.rotations.iter().find(|r| r.0 == 1).unwrap().1;
-    let list = |f: &dyn Fn(usize) -> String| (0..3).map(f).collect::<Vec<_>>().join(", ");
+    let list = |f: &dyn Fn(usize) -> String| (0..n).map(f).collect::<Vec<_>>().join(", ");
     let text = format!(
-        "[problem]\nname = \"actuated\"\nprecision_positions = 3\n\n\
+        "[problem]\nname = \"actuated\"\nprecision_positions = {n}\n\n\
          [[bodies]]\nid = 0\nname = \"ground\"\nrole = \"ground\"\n\n\
          [[bodies]]\nid = 1\nname = \"guided\"\nrole = \"guided\"\nnode = \"N1\"\n\
          reference = [{:?}, {:?}]\ndisplacements = [{}]\nrotations_deg = [{}]\n{more}\n\
@@ -139,15 +154,15 @@ fn all_revolute_but_the_actuator(problem: &Problem) -> Vec<Occurrence> {
         .collect()
 }
 
-/// The built variables' values, by kind: pivots and rotations from the built nodes and
-/// bodies, the guide direction and the strokes.
+/// The built variables' values, by kind: pivots, pins and rotations from the built nodes
+/// and bodies, the guide direction and the strokes.
 fn values_of(b: &Built, alternative: &Alternative<'_>) -> Vec<f64> {
     alternative
         .variables
         .iter()
         .map(|v| match &v.kind {
-            VariableKind::PivotX(n) => b.node(n)[0].re,
-            VariableKind::PivotY(n) => b.node(n)[0].im,
+            VariableKind::PivotX(n) | VariableKind::PinX(n) => b.node(n)[0].re,
+            VariableKind::PivotY(n) | VariableKind::PinY(n) => b.node(n)[0].im,
             VariableKind::Rotation { link, position } => {
                 b.rotations.iter().find(|r| r.0 == *link).unwrap().1[*position]
             }
@@ -172,7 +187,7 @@ fn recovered<'a>(b: &Built, alternative: &Alternative<'a>) -> SizedMechanism {
     let same = |m: &SizedMechanism| {
         b.nodes.iter().all(|(name, track)| {
             let k = model.index(name).unwrap_or_else(|| panic!("node {name}"));
-            (0..3).all(|j| (m.positions[k][j] - track[j]).norm() < 1e-9)
+            (0..b.positions()).all(|j| (m.positions[k][j] - track[j]).norm() < 1e-9)
         })
     };
     let m = combos
@@ -196,7 +211,13 @@ fn recovered<'a>(b: &Built, alternative: &Alternative<'a>) -> SizedMechanism {
     for (j, (p, stroke)) in s.iter().zip(&b.strokes).enumerate() {
         let travel = u.conj() * (p - b.origin);
         assert!(travel.im.abs() < 1e-12, "off the guide at {j}");
-        assert!((travel.re - stroke).abs() < 1e-12);
+        // The node itself matches to 1e-9 (the four-bar's dyads at four and five positions
+        // are found to about that); on the guide exactly, by construction.
+        assert!(
+            (travel.re - stroke).abs() < 1e-9,
+            "stroke {} for {stroke} at {j}",
+            travel.re
+        );
     }
     m
 }
@@ -215,7 +236,7 @@ fn along_the_motion(
     let findings = alternative.drive(m).expect("the motion is analysed");
     assert!(findings.defects.is_empty(), "{:?}", findings.defects);
     assert!(findings.input_is_stroke);
-    for j in 0..3 {
+    for j in 0..b.positions() {
         assert!((findings.input_angles[j] - b.strokes[j]).abs() < 1e-9);
     }
     let t = &findings.trajectories;
@@ -243,24 +264,31 @@ fn along_the_motion(
     }
 }
 
+/// Three positions: the strokes are the variables, the rod a dyad with a moving end; four
+/// and five: the rod's pin on the flap is, the strokes found by `actuator-rod`.
 #[test]
 fn a_hinged_flap_driven_by_a_carriage_is_recovered_exactly() {
-    let b = hinged_flap();
-    for direction in [true, false] {
+    for (turns, direction) in FLAP_TURNS
+        .iter()
+        .flat_map(|t| [(t, true), (t, false)])
+    {
+        let b = hinged_flap(turns);
         let problem = flap_problem(&b, direction);
         let occurrence = all_revolute_but_the_actuator(&problem).remove(0);
         let model = NodeModel::new(&problem, &occurrence);
         let d = decompose(&problem, &occurrence).best.expect("decomposable");
         assert_eq!(d.socs.len(), 1);
-        assert_eq!(d.socs[0].choice.module, Module::DyadKnownEnds);
-        let alternative = Alternative::new(&problem, &occurrence, model, d);
-        let names = alternative.variable_names();
-        let expected: &[&str] = if direction {
-            &["stroke2@1", "stroke2@2"]
+        let (module, mut expected) = if b.positions() == 3 {
+            (Module::DyadKnownEnds, vec!["stroke2@1", "stroke2@2"])
         } else {
-            &["gamma2", "stroke2@1", "stroke2@2"]
+            (Module::ActuatorRod, vec!["J1_5.x", "J1_5.y"])
         };
-        assert_eq!(names, expected);
+        assert_eq!(d.socs[0].choice.module, module);
+        if !direction {
+            expected.insert(0, "gamma2");
+        }
+        let alternative = Alternative::new(&problem, &occurrence, model, d);
+        assert_eq!(alternative.variable_names(), expected);
         let m = recovered(&b, &alternative);
         along_the_motion(
             &b,
@@ -280,10 +308,11 @@ fn a_hinged_flap_driven_by_a_carriage_is_recovered_exactly() {
 /// pushed at D by a carriage's rod from C on a straight track (`GUIDE_DEG` through S_0):
 /// per crank angle, every joint by forward kinematics. Ids as the synthesis numbers the
 /// links of the occurrence: `crank`, `rocker` (ternary: O4, B, D), `rod`.
-fn pushed_rocker(crank: u32, rocker: u32, rod: u32) -> Built {
+fn pushed_rocker(crank: u32, rocker: u32, rod: u32, crank_deg: &[f64]) -> Built {
     let (o2, o4) = (Complex::new(0.0, 0.0), Complex::new(0.6, 0.05));
     let (r2, r4, l3) = (0.35, 0.4, 0.55);
-    let thetas = [-100.0f64, -80.0, -60.0].map(f64::to_radians);
+    let thetas: Vec<f64> = crank_deg.iter().map(|t| t.to_radians()).collect();
+    let n = thetas.len();
     let four_bar: Vec<(Complex, Complex)> = thetas
         .iter()
         .map(|&t| {
@@ -302,8 +331,8 @@ fn pushed_rocker(crank: u32, rocker: u32, rod: u32) -> Built {
         ((qj - pj) / (q - p)).arg()
     };
     let (a0, b0) = four_bar[0];
-    let coupler: Vec<f64> = (0..3).map(|j| turn(j, a0, b0, &|j| four_bar[j])).collect();
-    let rocker_turn: Vec<f64> = (0..3)
+    let coupler: Vec<f64> = (0..n).map(|j| turn(j, a0, b0, &|j| four_bar[j])).collect();
+    let rocker_turn: Vec<f64> = (0..n)
         .map(|j| turn(j, o4, b0, &|j| (o4, four_bar[j].1)))
         .collect();
     let crank_turn: Vec<f64> = thetas.iter().map(|t| t - thetas[0]).collect();
@@ -319,7 +348,7 @@ fn pushed_rocker(crank: u32, rocker: u32, rod: u32) -> Built {
     let sign = (u.conj() * (origin - d0)).re.signum();
     let strokes: Vec<f64> = d.iter().map(|&dj| stroke(origin, u, dj, l, sign)).collect();
     let c: Vec<Complex> = strokes.iter().map(|&s| origin + u * s).collect();
-    let rod_turn: Vec<f64> = (0..3)
+    let rod_turn: Vec<f64> = (0..n)
         .map(|j| ((d[j] - c[j]) / (d0 - origin)).arg())
         .collect();
     let name = |a: u32, b: u32| format!("J{}_{}", a.min(b), a.max(b));
@@ -327,12 +356,12 @@ fn pushed_rocker(crank: u32, rocker: u32, rod: u32) -> Built {
         nodes: vec![
             (
                 "N1".into(),
-                (0..3)
+                (0..n)
                     .map(|j| four_bar[j].0 + (n1_0 - a0) * cis(coupler[j]))
                     .collect(),
             ),
-            (format!("P{crank}"), vec![o2; 3]),
-            (format!("P{rocker}"), vec![o4; 3]),
+            (format!("P{crank}"), vec![o2; n]),
+            (format!("P{rocker}"), vec![o4; n]),
             (name(1, crank), four_bar.iter().map(|p| p.0).collect()),
             (name(1, rocker), four_bar.iter().map(|p| p.1).collect()),
             (name(rocker, rod), d),
@@ -370,24 +399,47 @@ fn pushed_rocker_ids(o: &Occurrence) -> Option<(u32, u32, u32)> {
 
 #[test]
 fn a_four_bar_whose_rocker_a_carriage_pushes_is_recovered_exactly() {
+    let crank_deg: [&[f64]; 3] = [
+        &[-100.0, -80.0, -60.0],
+        &[-100.0, -85.0, -70.0, -55.0],
+        &[-100.0, -88.0, -76.0, -64.0, -52.0],
+    ];
+    for crank_deg in crank_deg {
+        a_pushed_rocker_is_recovered(crank_deg);
+    }
+}
+
+/// The pushed rocker through the crank angles `crank_deg`: the four-bar's dyads to its new
+/// pivots, then the rod from the rocker to the carriage's pin.
+fn a_pushed_rocker_is_recovered(crank_deg: &[f64]) {
     // The task does not depend on the ids: build once to write it, again with the
     // occurrence's ids to compare.
-    let problem = task(&pushed_rocker(4, 5, 6), true, "", 6);
+    let problem = task(&pushed_rocker(4, 5, 6, crank_deg), true, "", 6);
     let (occurrence, (crank, rocker, rod)) = all_revolute_but_the_actuator(&problem)
         .into_iter()
         .find_map(|o| Some((pushed_rocker_ids(&o)?, o)).map(|(ids, o)| (o, ids)))
         .expect("the pushed rocker's topology");
-    let b = pushed_rocker(crank, rocker, rod);
+    let b = pushed_rocker(crank, rocker, rod, crank_deg);
     let model = NodeModel::new(&problem, &occurrence);
     let d = decompose(&problem, &occurrence).best.expect("decomposable");
     let actuator_soc = d.actuator_soc.expect("the actuator's SOC");
-    assert_eq!(d.socs[actuator_soc].choice.module, Module::DyadKnownEnds);
+    let j = |a: u32, c: u32| format!("J{}_{}", a.min(c), a.max(c));
+    let names = d.socs[actuator_soc].node_names.clone();
+    let variables: Vec<String> = if b.positions() == 3 {
+        assert_eq!(d.socs[actuator_soc].choice.module, Module::DyadKnownEnds);
+        vec!["stroke2@1".into(), "stroke2@2".into()]
+    } else {
+        // From the rocker through the rod's pin D on it (chosen) to the carriage's pin.
+        assert_eq!(d.socs[actuator_soc].choice.module, Module::ActuatorRod);
+        assert_eq!(names[1..], [j(rocker, rod), j(2, rod)], "{names:?}");
+        let pin = j(rocker, rod);
+        vec![format!("{pin}.x"), format!("{pin}.y")]
+    };
     let alternative = Alternative::new(&problem, &occurrence, model, d);
     let names = alternative.variable_names();
-    assert!(names.contains(&"stroke2@1".to_string()) && names.contains(&"stroke2@2".to_string()));
+    assert!(variables.iter().all(|v| names.contains(v)), "{names:?}");
     assert!(!names.iter().any(|n| n.starts_with("gamma")), "{names:?}");
     let m = recovered(&b, &alternative);
-    let j = |a: u32, c: u32| format!("J{}_{}", a.min(c), a.max(c));
     let (pc, pr) = (format!("P{crank}"), format!("P{rocker}"));
     let (a, bb, dd, cc) = (j(1, crank), j(1, rocker), j(rocker, rod), j(2, rod));
     along_the_motion(
@@ -407,14 +459,18 @@ fn a_four_bar_whose_rocker_a_carriage_pushes_is_recovered_exactly() {
     );
 }
 
-/// The refusal is lifted for exactly the supported shape: the linear actuator is sizable;
-/// a prescribed track, four positions, or a second input are refused with the field and why.
+/// The refusal is lifted for exactly the supported shape: the linear actuator is sizable
+/// at three, four and five positions; a prescribed track or a second input are refused
+/// with the field and why.
 #[test]
 fn only_the_supported_linear_actuator_is_sizable() {
     use linksyn_synthesis::problem::{check_sizable, unsized_joint};
-    let problem = flap_problem(&hinged_flap(), true);
-    assert!(check_sizable(&problem, "f.toml").is_ok());
-    assert_eq!(unsized_joint(&problem), None);
+    for turns in FLAP_TURNS {
+        let problem = flap_problem(&hinged_flap(turns), true);
+        assert!(check_sizable(&problem, "f.toml").is_ok());
+        assert_eq!(unsized_joint(&problem), None);
+    }
+    let problem = flap_problem(&hinged_flap(FLAP_TURNS[0]), true);
     let (e3, e4) = if problem.joints[0].name == "E3" {
         (0, 1)
     } else {
@@ -429,7 +485,6 @@ fn only_the_supported_linear_actuator_is_sizable() {
         assert!(unsized_joint(&p).is_some_and(|r| r.contains(why)));
     };
     refused(&|p| p.joints[e3].is_input = false, "prescribed track");
-    refused(&|p| p.precision_positions = 4, "three precision positions");
     refused(
         &|p| {
             p.atlas.dof = 2;

@@ -219,7 +219,9 @@ fn recovers(crank_deg: &[f64], slider_module: Module) {
             VariableKind::PivotY(_) => o2.im,
             VariableKind::Rotation { .. } => (crank_deg[1] - crank_deg[0]).to_radians(),
             VariableKind::Guide(_) => FRAME_DEG.to_radians(),
-            VariableKind::Stroke { .. } => unreachable!("no linear actuator"),
+            VariableKind::Stroke { .. } | VariableKind::PinX(_) | VariableKind::PinY(_) => {
+                unreachable!("no linear actuator")
+            }
         })
         .collect();
     let initial = InitialState::new(&problem, &occurrence, &model);

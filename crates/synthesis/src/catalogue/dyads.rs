@@ -76,6 +76,7 @@ impl PrecisionModule for DyadKnownEnds {
         Chosen {
             rotations: s.unknown()[1..].to_vec(),
             pivot: false,
+            pin: false,
         }
     }
     fn multiplicity(&self) -> usize {
@@ -116,6 +117,7 @@ impl PrecisionModule for DyadChosenPivot {
         Chosen {
             rotations: Vec::new(),
             pivot: true,
+            pin: false,
         }
     }
     fn multiplicity(&self) -> usize {
@@ -177,6 +179,7 @@ impl PrecisionModule for Dyad4ChosenRotation {
         Chosen {
             rotations: s.unknown(),
             pivot: false,
+            pin: false,
         }
     }
     fn multiplicity(&self) -> usize {
@@ -230,6 +233,7 @@ impl PrecisionModule for Burmester5ChosenCoupler {
         Chosen {
             rotations: vec![0],
             pivot: false,
+            pin: false,
         }
     }
     fn multiplicity(&self) -> usize {
@@ -257,6 +261,7 @@ impl PrecisionModule for Dyad4ChosenCoupler {
         Chosen {
             rotations: vec![0, 1],
             pivot: false,
+            pin: false,
         }
     }
     fn multiplicity(&self) -> usize {

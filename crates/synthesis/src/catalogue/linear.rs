@@ -46,6 +46,7 @@ impl PrecisionModule for Linear {
         Chosen {
             rotations: s.unknown(),
             pivot: false,
+            pin: false,
         }
     }
     fn multiplicity(&self) -> usize {
@@ -70,6 +71,7 @@ impl PrecisionModule for TriadChosenPivot {
         Chosen {
             rotations: s.unknown(),
             pivot: true,
+            pin: false,
         }
     }
     fn multiplicity(&self) -> usize {

@@ -32,6 +32,7 @@
 //! | `SliderPoint` | 4, 5 | 2 | no (ends at a grounded slider) | none | – | 1 |
 //! | `GuidePivotChosenGuide` | 3 | 2 | no (through a slider to a new pivot) | none | the guide's direction | 1 |
 //! | `GuidePivot` | 4, 5 | 2 | no (through a slider to a new pivot) | none | – | 1 |
+//! | `ActuatorRod` | 4, 5 | 2 | yes (ends at a linear actuator's pin on its track) | the rod's | the pin on the known link | 1 |
 //!
 //! A SOC ending at a grounded slider (a block on a ground guide, `SocShape::ends_at_slider`)
 //! is taken only by the slider modules (`sliders.rs`), and they take nothing else; so is a SOC
@@ -48,6 +49,7 @@
 //! and motion, the new pivot included) and the rotations of every link of it
 //! ([`PrecisionModule::makes_known`]).
 
+mod actuators;
 mod dyads;
 mod guide_pivots;
 mod linear;
@@ -60,6 +62,7 @@ use std::fmt;
 use linksyn_kinematics::{Complex, Dyad, ModuleError, Tolerance};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
+pub use actuators::ActuatorRod;
 pub use dyads::{
     Burmester5, Burmester5ChosenCoupler, Circumcentre, Dyad4ChosenCoupler, Dyad4ChosenRotation,
     DyadChosenPivot, DyadKnownEnds,
@@ -116,6 +119,10 @@ pub enum Module {
     /// The inverted slider-crank, four or five positions: the pivot is the link's unique
     /// guide pivot.
     GuidePivot,
+    /// A linear actuator's rod, four or five positions: from a link of known motion through
+    /// a chosen pin to the actuator's pin on its track, the strokes found
+    /// (`catalogue::actuators`).
+    ActuatorRod,
 }
 
 /// Every module, in the order [`choose`] tries them: the specialised ones first, the
@@ -135,6 +142,7 @@ pub static MODULES: &[&dyn PrecisionModule] = &[
     &SliderPoint,
     &GuidePivotChosenGuide,
     &GuidePivot,
+    &ActuatorRod,
 ];
 
 impl Module {
@@ -198,6 +206,10 @@ pub struct SocShape {
     /// pivot of the guide link (the inverted slider-crank: the A-side link carries the
     /// block, the B-side link the guide).
     pub pivot_slides: bool,
+    /// Whether the B end is a linear actuator's pin whose strokes are solved, not chosen
+    /// (four and five positions, `crate::actuator`): its position at the reference is the
+    /// actuator's prescribed location, its motion a slide along the actuator's track.
+    pub ends_at_actuator: bool,
 }
 
 impl SocShape {
@@ -230,6 +242,9 @@ pub struct ModuleChoice {
     pub chosen_rotations: Vec<usize>,
     /// Whether the new ground pivot's coordinates become GA variables.
     pub chosen_pivot: bool,
+    /// Whether the coordinates of the SOC's middle node at the reference position become GA
+    /// variables (`actuator-rod`).
+    pub chosen_pin: bool,
     /// Solution branches, tabulated in advance (trivial roots included).
     pub multiplicity: usize,
     /// Branches that can give a mechanism: the multiplicity less the trivial root, which
@@ -244,6 +259,9 @@ pub struct Chosen {
     pub rotations: Vec<usize>,
     /// Whether the new pivot's coordinates are design variables.
     pub pivot: bool,
+    /// Whether the coordinates at the reference position of the SOC's middle node (a
+    /// moving pin) are design variables.
+    pub pin: bool,
 }
 
 /// What solving a SOC makes known.
@@ -314,6 +332,21 @@ pub struct SocInput<'a> {
     pub tol: &'a Tolerance,
     /// For a part of a rigid link ([`RigidTernary`]): its anchors; `None` for other SOCs.
     pub rigid: Option<RigidInput>,
+    /// The chosen position at the reference of the SOC's middle node, when its module
+    /// chooses it ([`Chosen::pin`]).
+    pub pin: Option<Complex>,
+    /// For the SOC ending at a linear actuator's pin whose strokes are solved
+    /// ([`SocShape::ends_at_actuator`]): the track, through the pin's reference position.
+    pub track: Option<Track>,
+}
+
+/// A straight ground track: the line `origin + s · direction`, `direction` a unit vector.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Track {
+    /// The point of stroke 0 (a linear actuator's pin at the reference position).
+    pub origin: Complex,
+    /// The unit direction, along which strokes count positive.
+    pub direction: Complex,
 }
 
 impl SocInput<'_> {
@@ -415,6 +448,12 @@ pub trait PrecisionModule: Sync {
         false
     }
 
+    /// Whether it takes SOCs ending at a linear actuator's pin whose strokes are solved
+    /// ([`SocShape::ends_at_actuator`]), and only those.
+    fn ends_at_actuator(&self) -> bool {
+        false
+    }
+
     /// What solving a SOC makes known: every node and link rotation of it.
     fn makes_known(&self) -> MadeKnown {
         MadeKnown {
@@ -433,6 +472,7 @@ pub fn choose(shape: &SocShape) -> Option<ModuleChoice> {
     let module = MODULES
         .iter()
         .filter(|m| m.slides() == (shape.ends_at_slider || shape.pivot_slides))
+        .filter(|m| m.ends_at_actuator() == shape.ends_at_actuator)
         .find(|m| m.solves(shape))?;
     let chosen = module.chooses(shape);
     let multiplicity = module.multiplicity();
@@ -440,6 +480,7 @@ pub fn choose(shape: &SocShape) -> Option<ModuleChoice> {
         module: module.id(),
         chosen_rotations: chosen.rotations,
         chosen_pivot: chosen.pivot,
+        chosen_pin: chosen.pin,
         multiplicity,
         usable: multiplicity - module.trivial_roots(),
     })
@@ -473,6 +514,7 @@ mod tests {
             unknown_rotation: vec![false; links],
             ends_at_slider: false,
             pivot_slides: false,
+            ends_at_actuator: false,
         };
         assert!(Linear.solves(&shape(2, false)));
         assert!(Linear.solves(&shape(3, true)));

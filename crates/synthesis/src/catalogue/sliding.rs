@@ -57,6 +57,7 @@ impl<T: Sliding> PrecisionModule for T {
             Chosen {
                 rotations: vec![1],
                 pivot: false,
+                pin: false,
             }
         } else {
             Chosen::default()

@@ -76,6 +76,8 @@ pub(super) struct Topology<'a> {
     pub(super) slides: Vec<bool>,
     /// The pairs of vertices (links) joined by a prismatic joint.
     sliding_pairs: Vec<(usize, usize)>,
+    /// The linear actuator in the supported shape, when the problem has one.
+    actuator: Option<Actuator>,
 }
 
 impl<'a> Topology<'a> {
@@ -120,6 +122,7 @@ impl<'a> Topology<'a> {
             numeric: None,
             slides,
             sliding_pairs,
+            actuator: Actuator::of(problem, model).ok().flatten(),
         }
     }
 
@@ -135,6 +138,13 @@ impl<'a> Topology<'a> {
     /// the end a slider module takes.
     pub(super) fn ends_on_guide(&self, k: &Knowledge, x: usize) -> bool {
         self.slides[x] && self.links_of[x].contains(&self.ground) && !k.position[x]
+    }
+
+    /// Whether node `x` is a linear actuator's pin whose strokes are still to be found (four
+    /// and five positions, `crate::actuator`): a chain may end there, the actuator rod's
+    /// module taking it (`catalogue::actuators`).
+    pub(super) fn ends_at_actuator(&self, k: &Knowledge, x: usize) -> bool {
+        self.actuator.as_ref().is_some_and(|a| a.pin == x) && !k.motion[x]
     }
 
     /// Whether the dyad `nodes` over `links` is the inverted slider-crank's: from a known
@@ -232,11 +242,13 @@ impl<'a> Topology<'a> {
                 .collect();
             k.component.push(comps);
         }
-        // A linear actuator's node S and pin C are known once its strokes are chosen
-        // (design variables), and they coincide on the block.
-        if let Ok(Some(a)) = Actuator::of(self.problem, self.model) {
+        // A linear actuator's node S and pin C coincide on the block, at the prescribed
+        // location at the reference. At three positions they are known once the strokes
+        // are chosen (design variables); at four and five their motion is found by the
+        // SOC ending at C (`ends_at_actuator`).
+        if let Some(a) = &self.actuator {
             for x in [a.slider, a.pin] {
-                k.motion[x] = true;
+                k.motion[x] = Actuator::strokes_are_chosen(self.positions);
                 k.position[x] = true;
             }
             let block = self
@@ -263,6 +275,15 @@ impl<'a> Topology<'a> {
         }
         let a = nodes[0];
         let slider_end = self.ends_on_guide(k, nodes[m]);
+        let actuator_end = self.ends_at_actuator(k, nodes[m]);
+        if self.ends_at_actuator(k, a) {
+            return Err(format!(
+                "the {} {} starts at the linear actuator's pin {}, whose strokes only a rod from a link of known motion finds",
+                chain_kind(m),
+                self.names_nodes(&nodes),
+                self.model.nodes[a].name
+            ));
+        }
         let pivot_slides = self.pivot_slides(k, &nodes, &links);
         if let Some(&x) = nodes[..m]
             .iter()
@@ -301,10 +322,11 @@ impl<'a> Topology<'a> {
             unknown_rotation: links.iter().map(|&l| !k.rotation[l]).collect(),
             ends_at_slider: slider_end,
             pivot_slides,
+            ends_at_actuator: actuator_end,
         };
         // The dyad modules expect the unknown rotation on the A side when both ends are
         // known; the equations are symmetric, so reverse to match.
-        if closure && m == 2 && shape.unknown_rotation == [false, true] {
+        if closure && !actuator_end && m == 2 && shape.unknown_rotation == [false, true] {
             nodes.reverse();
             links.reverse();
             shape.unknown_rotation.reverse();
@@ -315,7 +337,9 @@ impl<'a> Topology<'a> {
                 "the {} {} ({}, {} unknown rotation set(s)) {}",
                 chain_kind(m),
                 self.names_nodes(&nodes),
-                if closure {
+                if actuator_end {
+                    "ending at the linear actuator's pin on its track"
+                } else if closure {
                     "both end positions known"
                 } else if slider_end {
                     "ending at a slider on a ground guide"
@@ -334,7 +358,12 @@ impl<'a> Topology<'a> {
                 }
             )
         })?;
-        Ok(self.solved(k, nodes, &links, shape, choice, None))
+        let soc = self.solved(k, nodes, &links, shape, choice, None);
+        // The actuator's node S moves with its pin C, found now.
+        if let Some(a) = self.actuator.as_ref().filter(|_| actuator_end) {
+            k.motion[a.slider] = true;
+        }
+        Ok(soc)
     }
 
     /// The SOC through `nodes` and `links` solved by `choice`, with its effect on the

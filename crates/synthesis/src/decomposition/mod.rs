@@ -150,7 +150,7 @@ pub fn decompose_with(
         let reason = match &search.furthest {
             // The equation counts of a stuck state take every joint for a pin: not told.
             _ if !sliders.is_empty() => format!(
-                "no order of chains determines it with its prismatic joint(s) {}: the slider modules take only a block on a ground guide pinned to a link of known motion, or a block on a link of known motion in the guide of a link pinned to a new ground pivot (and a linear actuator's block pinned to a link a dyad reaches, three positions)",
+                "no order of chains determines it with its prismatic joint(s) {}: the slider modules take only a block on a ground guide pinned to a link of known motion, or a block on a link of known motion in the guide of a link pinned to a new ground pivot (and a linear actuator's block pinned to a link a dyad reaches; at four and five positions, that dyad's first link of known motion)",
                 sliders.join(", ")
             ),
             Some(stuck) => stuck.reason(topo.model.nodes.len(), topo.positions),

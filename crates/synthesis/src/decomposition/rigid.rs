@@ -193,12 +193,14 @@ impl Topology<'_> {
             ends_at_new_pivot: !closure,
             unknown_rotation: links.iter().map(|&v| !k.rotation[v]).collect(),
             ends_at_slider: false,
+            ends_at_actuator: false,
             pivot_slides: false,
         };
         let choice = ModuleChoice {
             module: Module::RigidTernary,
             chosen_rotations: Vec::new(),
             chosen_pivot: false,
+            chosen_pin: false,
             multiplicity,
             usable,
         };

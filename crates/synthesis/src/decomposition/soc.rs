@@ -143,6 +143,7 @@ impl Soc {
     /// Number of design variables this SOC adds (see [`crate::decomposition::variables_of`]).
     pub fn variable_count(&self) -> usize {
         2 * usize::from(self.choice.chosen_pivot)
+            + 2 * usize::from(self.choice.chosen_pin)
             + self
                 .choice
                 .chosen_rotations
@@ -170,6 +171,7 @@ mod tests {
             unknown_rotation: unknown.to_vec(),
             ends_at_slider: false,
             pivot_slides: false,
+            ends_at_actuator: false,
         }
     }
 

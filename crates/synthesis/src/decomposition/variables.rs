@@ -10,6 +10,9 @@
 //!   holding its disc (the disc itself is enforced by q_A);
 //! * a chosen rotation at a precision position: [−180°, 180°] relative to the reference
 //!   position, the whole circle once;
+//! * a linear actuator's rod pin on the link it pushes (four and five positions, `P.x`,
+//!   `P.y` of its node): the pivot box, as a new pivot's (the pin at the reference lies
+//!   among the pivots it is built with);
 //! * a slider's guide direction (`gamma<block>`, three positions; `gamma<guide link>` for
 //!   the inverted slider-crank's guide on a link pinned to a new ground pivot): [−90°, 90°],
 //!   every line once.
@@ -19,6 +22,7 @@
 
 use std::f64::consts::FRAC_PI_2;
 
+use crate::actuator::Actuator;
 use crate::decomposition::{Decomposition, Module};
 use crate::problem::Problem;
 
@@ -41,8 +45,13 @@ pub enum VariableKind {
     /// id), radians in [−90°, 90°] (a line's direction is defined modulo 180°): of a slider
     /// the synthesis adds, or of a linear actuator whose `direction_deg` is not given.
     Guide(u32),
+    /// x coordinate at the reference position of a moving pin the module chooses (node
+    /// name): a linear actuator's rod pin on the link it pushes, four and five positions.
+    PinX(String),
+    /// y coordinate of that pin (node name).
+    PinY(String),
     /// A linear actuator's stroke: its block's travel along the guide from position 0 to a
-    /// precision position (problem units).
+    /// precision position (problem units), three positions.
     Stroke {
         /// The block's body id.
         block: u32,
@@ -102,7 +111,8 @@ fn floating_box(problem: &Problem, node: &str) -> Option<(f64, f64, f64, f64)> {
 }
 
 /// A linear actuator's variables, for the SOC `soc` that takes its pin: its guide's
-/// direction unless prescribed, then its strokes at positions 1 … n − 1.
+/// direction unless prescribed, then (three positions) its strokes at positions 1 … n − 1;
+/// at four and five the strokes are found (`catalogue::actuators`).
 fn actuator_variables(problem: &Problem, soc: usize) -> Vec<Variable> {
     let Some((joint, block)) = problem.linear_actuator_block() else {
         return Vec::new();
@@ -116,6 +126,9 @@ fn actuator_variables(problem: &Problem, soc: usize) -> Vec<Variable> {
             lower: -FRAC_PI_2,
             upper: FRAC_PI_2,
         });
+    }
+    if !Actuator::strokes_are_chosen(problem.precision_positions) {
+        return out;
     }
     let (x0, y0, x1, y1) = pivot_box(problem);
     let reach = (x1 - x0).hypot(y1 - y0);
@@ -151,6 +164,23 @@ pub fn variables_of(problem: &Problem, d: &Decomposition) -> Vec<Variable> {
             out.push(Variable {
                 name: format!("{p}.y"),
                 kind: VariableKind::PivotY(p),
+                soc: si,
+                lower: y0,
+                upper: y1,
+            });
+        }
+        if s.choice.chosen_pin {
+            let p = s.node_names[1].clone();
+            out.push(Variable {
+                name: format!("{p}.x"),
+                kind: VariableKind::PinX(p.clone()),
+                soc: si,
+                lower: x0,
+                upper: x1,
+            });
+            out.push(Variable {
+                name: format!("{p}.y"),
+                kind: VariableKind::PinY(p),
                 soc: si,
                 lower: y0,
                 upper: y1,

@@ -5,8 +5,8 @@
 //! modules take (a block on a ground guide pinned to a link of known motion; any other slider
 //! leaves its occurrence not decomposable, with the reason: docs/prismatic.md). A joint the
 //! problem **prescribes** as prismatic is sized in one shape, the linear actuator (a
-//! prismatic input of the ground on an actuator body, the problem's one input, three
-//! positions: `crate::actuator`); any other (a prescribed track, a slider between moving
+//! prismatic input of the ground on an actuator body, the problem's one input:
+//! `crate::actuator`); any other (a prescribed track, a slider between moving
 //! bodies, a second input) is refused by `decompose` and `synth` with the reason, and on
 //! every other path into the library (`Alternative::decompose`) its occurrences are left
 //! unsized with [`unsized_joint`]. Flexible hinges and clamped joints are refused the same
@@ -18,8 +18,8 @@ use super::error::{ErrorDetails, ErrorKind, ProblemError};
 use super::model::Problem;
 
 /// Why the problem's prescribed joints cannot be sized (the first that is neither revolute
-/// nor the supported linear actuator, `Problem::linear_actuator` in three positions as the
-/// one input), or `None` when they can.
+/// nor the supported linear actuator, `Problem::linear_actuator` as the one input), or
+/// `None` when they can.
 pub fn unsized_joint(problem: &Problem) -> Option<String> {
     first_unsized(problem).map(|(_, why)| why)
 }
@@ -38,9 +38,9 @@ fn first_unsized(problem: &Problem) -> Option<(usize, String)> {
 
 /// Why a prescribed prismatic joint is not the linear actuator the sizing takes, or `None`
 /// when it is: a prismatic **input** joint of the ground whose other body is an actuator
-/// (its block), the only input, with three precision positions (the actuator's dyad with a
-/// moving end, `crate::actuator`). A prescribed track (not an input), a slider between two
-/// moving bodies, a block with a task, a second input or other positions are refused.
+/// (its block), the only input (`crate::actuator`; three to five precision positions, the
+/// problem's range). A prescribed track (not an input), a slider between two moving bodies,
+/// a block with a task or a second input are refused.
 fn linear_actuator_refusal(problem: &Problem, j: &super::Joint) -> Option<String> {
     let name = &j.name;
     let why = if !j.is_input {
@@ -49,8 +49,6 @@ fn linear_actuator_refusal(problem: &Problem, j: &super::Joint) -> Option<String
         "only a linear actuator is sized: a prismatic input joining the ground to a body of role \"actuator\" (its block)"
     } else if problem.input_joints().len() > 1 {
         "a linear actuator is sized only as the problem's one input"
-    } else if problem.precision_positions != 3 {
-        "a linear actuator is sized for three precision positions only (its dyad with a moving end)"
     } else {
         return None;
     };
