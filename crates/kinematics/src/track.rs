@@ -53,7 +53,10 @@ pub fn rod_on_track(
             "one rotation per displacement is needed".into(),
         ));
     }
-    if ![pin, origin, direction, motion.p0].into_iter().all(is_finite) {
+    if ![pin, origin, direction, motion.p0]
+        .into_iter()
+        .all(is_finite)
+    {
         return Err(ModuleError::InvalidInput("non-finite input".into()));
     }
     let u = direction / direction.norm();

@@ -35,6 +35,9 @@ pub struct Actuator {
     pub origin: Complex,
     /// The guide's direction at the reference position, radians, when prescribed.
     pub direction: Option<f64>,
+    /// The strokes at every precision position (the first 0), when prescribed (a timing):
+    /// then they are no design variables (three positions only, `problem::check_sizable`).
+    pub strokes: Option<Vec<f64>>,
 }
 
 impl Actuator {
@@ -82,6 +85,7 @@ impl Actuator {
                 block,
                 origin: Complex::new(joint.location[0], joint.location[1]),
                 direction: joint.direction,
+                strokes: joint.strokes.clone(),
             })),
         }
     }

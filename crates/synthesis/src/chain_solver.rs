@@ -49,8 +49,11 @@ struct ActuatorSlots {
     actuator: Actuator,
     /// Index of the guide direction, when it is a variable.
     gamma: Option<usize>,
-    /// Indices of the strokes at positions 1 … n − 1.
+    /// Indices of the strokes at positions 1 … n − 1, when they are variables.
     strokes: Vec<usize>,
+    /// Whether the strokes are known before any SOC (chosen or prescribed: three positions),
+    /// so that the node and pin are placed first.
+    placed_first: bool,
 }
 
 impl ActuatorSlots {
@@ -63,13 +66,17 @@ impl ActuatorSlots {
     }
 
     /// The actuator's node and pin placed for the variable `values`, when its strokes are
-    /// among them (three positions; at four and five the SOC ending at the pin finds them).
+    /// known first (among them, or prescribed: three positions; at four and five the SOC
+    /// ending at the pin finds them).
     fn place(&self, values: &[f64], pos: &mut [Option<Vec<Complex>>]) {
-        if self.strokes.is_empty() {
+        if !self.placed_first {
             return;
         }
         let a = &self.actuator;
-        let strokes: Vec<f64> = self.strokes.iter().map(|&i| values[i]).collect();
+        let strokes: Vec<f64> = match &a.strokes {
+            Some(prescribed) => prescribed[1..].to_vec(),
+            None => self.strokes.iter().map(|&i| values[i]).collect(),
+        };
         let p = a.positions(self.gamma(values), &strokes);
         pos[a.slider] = Some(p.clone());
         pos[a.pin] = Some(p);
@@ -124,6 +131,7 @@ impl ChainSolver {
             actuator,
             gamma: None,
             strokes: Vec::new(),
+            placed_first: Actuator::strokes_are_chosen(positions),
         });
         for (idx, var) in vars.iter().enumerate() {
             let s = &decomposition.socs[var.soc];
@@ -304,7 +312,11 @@ impl ChainSolver {
             let pa = pos[a].clone().expect("a SOC starts at a known node");
             self.place(si, &pa, &solved, &mut pos, &mut rot)?;
             // The actuator's node S sits at its pin C, found by this SOC.
-            if let Some(act) = self.actuator.as_ref().filter(|_| soc.shape.ends_at_actuator) {
+            if let Some(act) = self
+                .actuator
+                .as_ref()
+                .filter(|_| soc.shape.ends_at_actuator)
+            {
                 pos[act.actuator.slider] = pos[b].clone();
             }
         }
@@ -346,7 +358,9 @@ impl ChainSolver {
                 // A new pivot does not move; a slider's motion is what its module finds
                 // (its right-hand side is not used).
                 debug_assert!(
-                    self.fixed_unplaced[b] || soc.shape.ends_at_slider || soc.shape.ends_at_actuator
+                    self.fixed_unplaced[b]
+                        || soc.shape.ends_at_slider
+                        || soc.shape.ends_at_actuator
                 );
                 vec![Complex::new(0.0, 0.0); n - 1]
             }

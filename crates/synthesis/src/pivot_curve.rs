@@ -9,6 +9,7 @@
 //! turn and the nearest sample refined by bisection of the step.
 
 use linksyn_kinematics::{Complex, Motion, Tolerance, dyad4, dyad5};
+use linksyn_topology::JointType;
 
 use crate::problem::{BodyRole, Point, Problem};
 
@@ -31,8 +32,10 @@ pub struct PivotReport {
     pub distance: f64,
 }
 
-/// Every prescribed ground joint of an actuator against every rigid-body-guided body, at
-/// four or five precision positions (empty otherwise: at three any pivot has a dyad).
+/// Every prescribed revolute ground joint of an actuator against every rigid-body-guided
+/// body, at four or five precision positions (empty otherwise: at three any pivot has a
+/// dyad). A linear actuator's prismatic joint is no pivot: its block slides, and its rod's
+/// pin is sized to reach the body (`catalogue::actuators`).
 pub fn prescribed_pivot_reports(problem: &Problem) -> Vec<PivotReport> {
     let n = problem.precision_positions;
     if !(4..=5).contains(&n) {
@@ -41,6 +44,7 @@ pub fn prescribed_pivot_reports(problem: &Problem) -> Vec<PivotReport> {
     let ground = problem.ground().id;
     let pivots = problem.joints.iter().filter(|j| {
         j.bodies.contains(&ground)
+            && j.kind == JointType::Revolute
             && j.bodies.iter().any(|&b| {
                 matches!(
                     problem.body(b).map(|b| &b.role),

@@ -960,6 +960,47 @@ fn linear_actuator_fields() {
         assert_eq!(e.kind, ErrorKind::InvalidValue, "{bad}: {e}");
         assert!(e.field.starts_with("sizing.bounds"), "{bad}: {e}");
     }
+    // Prescribed strokes: one per position, the first 0, only on the linear actuator; then
+    // they are no variables, and neither are they at four and five positions, where the rod's
+    // pin is.
+    let (p, _) = parse(&actuator("strokes = [0.0, 0.1, 0.25]\n"), "t.toml").unwrap();
+    assert_eq!(p.joints[0].strokes, Some(vec![0.0, 0.1, 0.25]));
+    let e = err(&actuator("strokes = [0.0, 0.1]\n"));
+    assert_eq!(
+        (e.kind, e.field.as_str()),
+        (ErrorKind::WrongLength, "joints[0].strokes"),
+        "{e}"
+    );
+    let e = err(&actuator("strokes = [0.05, 0.1, 0.25]\n"));
+    assert_eq!(
+        (e.kind, e.field.as_str()),
+        (ErrorKind::Contradiction, "joints[0].strokes[0]"),
+        "{e}"
+    );
+    assert!(e.message.contains("not 0"), "{e}");
+    let e = err(&actuator("strokes = [0.0, \"far\", 0.25]\n"));
+    assert_eq!(e.field, "joints[0].strokes[1]", "{e}");
+    let e = err(&edit(29, "input = true\nstrokes = [0.0, 0.1, 0.25]"));
+    assert_eq!(
+        (e.kind, e.field.as_str()),
+        (ErrorKind::Contradiction, "joints[0].strokes"),
+        "{e}"
+    );
+    assert!(e.message.contains("no linear actuator"), "{e}");
+    let e = err(&format!(
+        "{}\n[sizing.bounds]\n\"stroke2@1\" = [0.0, 1.0]\n",
+        actuator("strokes = [0.0, 0.1, 0.25]\n")
+    ));
+    assert_eq!(e.kind, ErrorKind::InvalidValue, "{e}");
+    let e = err(&format!(
+        "{}\n[sizing.bounds]\n\"J1_5.x\" = [0.0, 1.0]\n",
+        actuator("")
+    ));
+    assert_eq!(
+        e.kind,
+        ErrorKind::InvalidValue,
+        "a pin is no variable at three positions: {e}"
+    );
     // Without a linear actuator no stroke variable exists.
     let e = err(&format!(
         "{BASE}\n[sizing.bounds]\n\"stroke2@1\" = [0.0, 1.0]\n"

@@ -93,6 +93,11 @@ fn hinged_flap(turns_deg: &[f64]) -> Built {
 /// poses, driven by the linear actuator E3 of block 2 (its direction given or not), with
 /// `more` (further joints, d_min) over the RP atlas of `max_links` links.
 fn task(b: &Built, direction: bool, more: &str, max_links: usize) -> Problem {
+    task_with(b, direction, false, more, max_links)
+}
+
+/// [`task`], the built strokes prescribed (`strokes`) when `strokes`.
+fn task_with(b: &Built, direction: bool, strokes: bool, more: &str, max_links: usize) -> Problem {
     let n1 = b.node("N1");
     let n = b.positions();
     let turns = &b.rotations.iter().find(|r| r.0 == 1).unwrap().1;
@@ -104,7 +109,7 @@ fn task(b: &Built, direction: bool, more: &str, max_links: usize) -> Problem {
          reference = [{:?}, {:?}]\ndisplacements = [{}]\nrotations_deg = [{}]\n{more}\n\
          [[bodies]]\nid = 2\nname = \"carriage\"\nrole = \"actuator\"\n\n\
          [[joints]]\nid = 3\nkind = \"prismatic\"\nbodies = [0, 2]\nlocation = [{:?}, {:?}]\n\
-         input = true\n{}\n\
+         input = true\n{}{}\n\
          [atlas]\nname = \"RigidOneDofRP\"\nmax_links = {max_links}\n",
         n1[0].re,
         n1[0].im,
@@ -117,6 +122,11 @@ fn task(b: &Built, direction: bool, more: &str, max_links: usize) -> Problem {
         } else {
             String::new()
         },
+        if strokes {
+            format!("strokes = {:?}\n", b.strokes)
+        } else {
+            String::new()
+        },
     );
     parse(&text, "actuated.toml")
         .unwrap_or_else(|e| panic!("{e}\n{text}"))
@@ -125,13 +135,18 @@ fn task(b: &Built, direction: bool, more: &str, max_links: usize) -> Problem {
 
 /// The flap's task: on its hinge E4, over the RP four-links.
 fn flap_problem(b: &Built, direction: bool) -> Problem {
+    flap_problem_with(b, direction, false)
+}
+
+/// [`flap_problem`], the built strokes prescribed when `strokes`.
+fn flap_problem_with(b: &Built, direction: bool, strokes: bool) -> Problem {
     let h = b.node("E4")[0];
     let hinge = format!(
         "d_min = 1\n\n[[joints]]\nid = 4\nkind = \"revolute\"\nbodies = [0, 1]\n\
          location = [{:?}, {:?}]\n",
         h.re, h.im
     );
-    task(b, direction, &hinge, 4)
+    task_with(b, direction, strokes, &hinge, 4)
 }
 
 /// The occurrences whose only prismatic joint is the prescribed actuator.
@@ -268,10 +283,7 @@ fn along_the_motion(
 /// and five: the rod's pin on the flap is, the strokes found by `actuator-rod`.
 #[test]
 fn a_hinged_flap_driven_by_a_carriage_is_recovered_exactly() {
-    for (turns, direction) in FLAP_TURNS
-        .iter()
-        .flat_map(|t| [(t, true), (t, false)])
-    {
+    for (turns, direction) in FLAP_TURNS.iter().flat_map(|t| [(t, true), (t, false)]) {
         let b = hinged_flap(turns);
         let problem = flap_problem(&b, direction);
         let occurrence = all_revolute_but_the_actuator(&problem).remove(0);
@@ -301,6 +313,44 @@ fn a_hinged_flap_driven_by_a_carriage_is_recovered_exactly() {
                 ("J1_5", "J2_5"),
             ],
         );
+    }
+}
+
+/// Prescribed strokes (a timing) at three positions: no stroke variables (none at all with
+/// the direction given), the rod a dyad with a moving end whose ends are now both known;
+/// one branch recovers the built flap exactly, and it is driven defect-free. At four and five
+/// positions they are refused with the reason (the rod would be over-determined).
+#[test]
+fn a_hinged_flap_with_prescribed_strokes_is_recovered_exactly() {
+    use linksyn_synthesis::problem::check_sizable;
+    for direction in [true, false] {
+        let b = hinged_flap(FLAP_TURNS[0]);
+        let problem = flap_problem_with(&b, direction, true);
+        assert!(check_sizable(&problem, "f.toml").is_ok());
+        let occurrence = all_revolute_but_the_actuator(&problem).remove(0);
+        let model = NodeModel::new(&problem, &occurrence);
+        let d = decompose(&problem, &occurrence).best.expect("decomposable");
+        assert_eq!(d.socs[0].choice.module, Module::DyadKnownEnds);
+        let alternative = Alternative::new(&problem, &occurrence, model, d);
+        let expected: &[&str] = if direction { &[] } else { &["gamma2"] };
+        assert_eq!(alternative.variable_names(), expected);
+        let m = recovered(&b, &alternative);
+        along_the_motion(
+            &b,
+            &alternative,
+            &m,
+            &[
+                ("E4", "J1_5"),
+                ("E4", "N1"),
+                ("N1", "J1_5"),
+                ("J1_5", "J2_5"),
+            ],
+        );
+    }
+    for turns in &FLAP_TURNS[1..] {
+        let problem = flap_problem_with(&hinged_flap(turns), true, true);
+        let e = check_sizable(&problem, "f.toml").expect_err("over-determined");
+        assert!(e.message.contains("three precision positions only"), "{e}");
     }
 }
 
@@ -469,6 +519,9 @@ fn only_the_supported_linear_actuator_is_sizable() {
         let problem = flap_problem(&hinged_flap(turns), true);
         assert!(check_sizable(&problem, "f.toml").is_ok());
         assert_eq!(unsized_joint(&problem), None);
+        // The actuator's prismatic joint is no pivot to put on a centre-point curve.
+        let pivots = linksyn_synthesis::pivot_curve::prescribed_pivot_reports(&problem);
+        assert!(pivots.iter().all(|r| r.joint != "E3"), "{:?}", pivots.len());
     }
     let problem = flap_problem(&hinged_flap(FLAP_TURNS[0]), true);
     let (e3, e4) = if problem.joints[0].name == "E3" {

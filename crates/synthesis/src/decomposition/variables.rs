@@ -111,8 +111,8 @@ fn floating_box(problem: &Problem, node: &str) -> Option<(f64, f64, f64, f64)> {
 }
 
 /// A linear actuator's variables, for the SOC `soc` that takes its pin: its guide's
-/// direction unless prescribed, then (three positions) its strokes at positions 1 … n − 1;
-/// at four and five the strokes are found (`catalogue::actuators`).
+/// direction unless prescribed, then (three positions) its strokes at positions 1 … n − 1
+/// unless prescribed; at four and five the strokes are found (`catalogue::actuators`).
 fn actuator_variables(problem: &Problem, soc: usize) -> Vec<Variable> {
     let Some((joint, block)) = problem.linear_actuator_block() else {
         return Vec::new();
@@ -127,7 +127,7 @@ fn actuator_variables(problem: &Problem, soc: usize) -> Vec<Variable> {
             upper: FRAC_PI_2,
         });
     }
-    if !Actuator::strokes_are_chosen(problem.precision_positions) {
+    if !Actuator::strokes_are_chosen(problem.precision_positions) || joint.strokes.is_some() {
         return out;
     }
     let (x0, y0, x1, y1) = pivot_box(problem);

@@ -225,6 +225,11 @@ pub struct Joint {
     /// then the design variable `gamma<block>`). Checked: only on a prismatic joint of the
     /// ground.
     pub direction: Option<f64>,
+    /// A linear actuator's prescribed strokes (`strokes` in the file): the block's travel
+    /// along the guide from the reference at every precision position, problem units, the
+    /// first 0 (its timing, as `rotations_deg` is a crank's). `None`: the strokes are
+    /// sized. Checked: only on a linear actuator, one per position, the first 0.
+    pub strokes: Option<Vec<f64>>,
 }
 
 impl Joint {

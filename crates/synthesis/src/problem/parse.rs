@@ -50,6 +50,7 @@ const JOINT_FIELDS: &[&str] = &[
     "input",
     "float_radius",
     "direction_deg",
+    "strokes",
 ];
 const JOINT_KINDS: &[&str] = &["revolute", "prismatic", "flexible_hinge", "clamped"];
 const SPACE_FIELDS: &[&str] = &["polygon"];
@@ -408,6 +409,16 @@ fn read_joint(t: &TableView<'_, '_>) -> Result<Joint, ProblemError> {
             Ok(d.to_radians())
         })
         .transpose()?;
+    // Their count and meaning are checked with the problem (`validate::prescribed_strokes`).
+    let strokes = t
+        .get("strokes")
+        .map(|f| {
+            f.elements("the block's strokes, one per precision position (problem units)")?
+                .iter()
+                .map(Field::number)
+                .collect::<Result<Vec<f64>, _>>()
+        })
+        .transpose()?;
     Ok(Joint {
         id,
         name,
@@ -417,6 +428,7 @@ fn read_joint(t: &TableView<'_, '_>) -> Result<Joint, ProblemError> {
         is_input,
         float_radius,
         direction,
+        strokes,
     })
 }
 

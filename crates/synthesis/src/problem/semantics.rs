@@ -146,7 +146,9 @@ fn reachable_distance(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
 
 /// A design variable is named `P<link>.x`, `P<link>.y` (a chosen pivot) or
 /// `theta<link>@<position>` (a chosen rotation) or `gamma<link>` (a slider's guide direction,
-/// in radians, `<link>` its block), with `<link>` a body of the problem other
+/// in radians, `<link>` its block), `stroke<block>@<position>` (a linear actuator's stroke,
+/// three positions, not prescribed) or `J<link>_<link>.x`, `.y` (a linear actuator's rod pin,
+/// four and five positions), with `<link>` a body of the problem other
 /// than the ground or a link the synthesis adds (numbered from the largest id + 1), and
 /// `<position>` in 1..precision_positions. A name outside that set can never match, so it is
 /// a typo, not a bound to ignore.
@@ -177,9 +179,26 @@ fn bound_names(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
             let Some((id, j)) = rest.split_once('@') else {
                 return false;
             };
-            let block = p.linear_actuator_block().map(|(_, b)| b);
+            // Strokes are variables at three positions, unless prescribed.
+            let block = p
+                .linear_actuator_block()
+                .filter(|(j, _)| j.strokes.is_none() && p.precision_positions == 3)
+                .map(|(_, b)| b);
             return block.is_some_and(|b| parse_id(id) == Some(b as u64))
                 && parse_id(j).is_some_and(|j| j >= 1 && j < p.precision_positions as u64);
+        }
+        if let Some(rest) = name.strip_prefix('J') {
+            // A linear actuator's rod pin, chosen at four and five positions.
+            let Some(((a, b), axis)) = rest
+                .split_once('.')
+                .and_then(|(pair, axis)| Some((pair.split_once('_')?, axis)))
+            else {
+                return false;
+            };
+            return p.linear_actuator().is_some()
+                && p.precision_positions > 3
+                && matches!(axis, "x" | "y")
+                && [a, b].iter().all(|id| parse_id(id).is_some_and(is_link));
         }
         if let Some(rest) = name.strip_prefix("theta") {
             let Some((id, j)) = rest.split_once('@') else {
@@ -199,7 +218,8 @@ fn bound_names(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
                     format!(
                         "no design variable can be named {name:?}: variables are P<link>.x, \
                          P<link>.y, theta<link>@<position>, (with sliders) gamma<link> and (with a linear \
-                         actuator) stroke<block>@<position>, with <link> a non-ground body or a synthesised link ({first_new} to {}) and <position> from 1 to {}",
+                         actuator) stroke<block>@<position> at three positions or its rod's pin \
+                         J<link>_<link>.x, J<link>_<link>.y at four and five, with <link> a non-ground body or a synthesised link ({first_new} to {}) and <position> from 1 to {}",
                         last_new.saturating_sub(1).max(first_new),
                         p.precision_positions - 1
                     ),

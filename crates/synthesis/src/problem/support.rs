@@ -49,6 +49,8 @@ fn linear_actuator_refusal(problem: &Problem, j: &super::Joint) -> Option<String
         "only a linear actuator is sized: a prismatic input joining the ground to a body of role \"actuator\" (its block)"
     } else if problem.input_joints().len() > 1 {
         "a linear actuator is sized only as the problem's one input"
+    } else if j.strokes.is_some() && problem.precision_positions > 3 {
+        "prescribed strokes are sized at three precision positions only (at four and five the drive link from the link it pushes to the block's pin would be over-determined; leave `strokes` out and they are sized)"
     } else {
         return None;
     };

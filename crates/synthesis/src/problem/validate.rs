@@ -192,6 +192,7 @@ fn joints(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
     for (i, j) in p.joints.iter().enumerate() {
         floating(ctx, p, i, j)?;
         guide_direction(ctx, p, i, j)?;
+        prescribed_strokes(ctx, p, i, j)?;
     }
     actuator_body(ctx, p)?;
     let inputs: Vec<usize> = (0..p.joints.len())
@@ -289,6 +290,48 @@ fn guide_direction(ctx: &Ctx<'_>, p: &Problem, i: usize, j: &Joint) -> Result<()
                 "joint {:?} does not join the ground: only a guide on the ground has a fixed \
                  direction",
                 j.name
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// Prescribed strokes (`strokes`) belong to a linear actuator (`Problem::linear_actuator`),
+/// one per precision position, counted from the reference (where the block's pin is at
+/// `location`), so the first is 0.
+fn prescribed_strokes(ctx: &Ctx<'_>, p: &Problem, i: usize, j: &Joint) -> Result<(), ProblemError> {
+    let Some(strokes) = &j.strokes else {
+        return Ok(());
+    };
+    let at = format!("joints[{i}].strokes");
+    if p.linear_actuator().map(|a| a.id) != Some(j.id) {
+        return Err(ctx.err_at(
+            &at,
+            ErrorKind::Contradiction,
+            format!(
+                "joint {:?} is no linear actuator: only a prismatic input joining the ground to                  a body of role \"actuator\" has strokes",
+                j.name
+            ),
+        ));
+    }
+    let n = p.precision_positions;
+    if strokes.len() != n {
+        return Err(ctx.err_at(
+            &at,
+            ErrorKind::WrongLength,
+            format!(
+                "expected {n} strokes (precision_positions = {n}), found {}",
+                strokes.len()
+            ),
+        ));
+    }
+    if strokes[0] != 0.0 {
+        return Err(ctx.err_at(
+            &format!("{at}[0]"),
+            ErrorKind::Contradiction,
+            format!(
+                "the first stroke is {}, not 0: strokes count from the reference position,                  where the block's pin is at the joint's location",
+                strokes[0]
             ),
         ));
     }
