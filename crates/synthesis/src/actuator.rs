@@ -38,31 +38,37 @@ pub struct Actuator {
     /// The strokes at every precision position (the first 0), when prescribed (a timing):
     /// then they are no design variables (three positions only, `problem::check_sizable`).
     pub strokes: Option<Vec<f64>>,
+    /// Whether the block is driven (the linear actuator, the problem's input), rather than
+    /// moved by the mechanism (a prescribed track, `Problem::prescribed_track`).
+    pub driven: bool,
 }
 
 impl Actuator {
-    /// The actuator of `problem` in the occurrence of `model`: `Ok(None)` without a linear
-    /// actuator, `Err(reason)` when its block is not the supported shape.
+    /// The actuator of `problem` in the occurrence of `model` (or its prescribed track:
+    /// `Problem::ground_track_block`): `Ok(None)` without one, `Err(reason)` when its block is
+    /// not the supported shape.
     pub fn of(problem: &Problem, model: &NodeModel) -> Result<Option<Actuator>, String> {
-        let Some((joint, block)) = problem.linear_actuator_block() else {
+        let Some((joint, block)) = problem.ground_track_block() else {
             return Ok(None);
         };
+        let what = if joint.is_input {
+            "linear actuator"
+        } else {
+            "prescribed track"
+        };
         let ground = problem.ground().id;
-        let slider = model.index(&joint.name).ok_or_else(|| {
-            format!(
-                "the linear actuator {} is not a joint of the occurrence",
-                joint.name
-            )
-        })?;
+        let slider = model
+            .index(&joint.name)
+            .ok_or_else(|| format!("the {what} {} is not a joint of the occurrence", joint.name))?;
         let others: Vec<usize> = model
             .nodes_of(block)
             .iter()
             .copied()
             .filter(|&x| x != slider)
             .collect();
-        let unsupported = |what: String| {
+        let unsupported = |why: String| {
             Err(format!(
-                "the block {block} of the linear actuator {} {what}: a stroke input is sized only for a block pinned at its rod end to one moving link",
+                "the block {block} of the {what} {} {why}: a block on a prescribed guide of the ground is sized only pinned at its rod end to one moving link",
                 joint.name
             ))
         };
@@ -86,17 +92,25 @@ impl Actuator {
                 origin: Complex::new(joint.location[0], joint.location[1]),
                 direction: joint.direction,
                 strokes: joint.strokes.clone(),
+                driven: joint.is_input,
             })),
         }
     }
 
-    /// Whether the strokes are design variables at `positions` precision positions: at
-    /// three, where the rod from the link it pushes is then a dyad with a moving end; at
-    /// four and five that dyad would be over-determined, so the rod's pin on that link is
-    /// chosen instead and the strokes are found (`catalogue::actuators`, the module
-    /// `actuator-rod`).
-    pub fn strokes_are_chosen(positions: usize) -> bool {
-        positions == 3
+    /// Whether the strokes are known before any SOC, design variables (or prescribed), for a
+    /// block `driven` or not at `positions` precision positions: a driven one's at three,
+    /// where the rod from the link it pushes is then a dyad with a moving end. At four and
+    /// five that dyad would be over-determined, so the rod's pin on that link is chosen
+    /// instead and the strokes are found (`catalogue::actuators`, the module
+    /// `actuator-rod`); and so they are for a prescribed track at any number of positions
+    /// (the mechanism moves its block: its strokes are no free choice).
+    pub fn strokes_known_first(driven: bool, positions: usize) -> bool {
+        driven && positions == 3
+    }
+
+    /// [`Self::strokes_known_first`] for this block.
+    pub fn strokes_first(&self, positions: usize) -> bool {
+        Self::strokes_known_first(self.driven, positions)
     }
 
     /// The track: through S_0 along the guide direction `gamma`.

@@ -128,10 +128,10 @@ impl ChainSolver {
             })
             .collect();
         let mut actuator = initial.actuator.clone().map(|actuator| ActuatorSlots {
+            placed_first: actuator.strokes_first(positions),
             actuator,
             gamma: None,
             strokes: Vec::new(),
-            placed_first: Actuator::strokes_are_chosen(positions),
         });
         for (idx, var) in vars.iter().enumerate() {
             let s = &decomposition.socs[var.soc];

@@ -98,11 +98,19 @@ fn task(b: &Built, direction: bool, more: &str, max_links: usize) -> Problem {
 
 /// [`task`], the built strokes prescribed (`strokes`) when `strokes`.
 fn task_with(b: &Built, direction: bool, strokes: bool, more: &str, max_links: usize) -> Problem {
+    let text = task_text(b, direction, strokes, more, max_links);
+    parse(&text, "actuated.toml")
+        .unwrap_or_else(|e| panic!("{e}\n{text}"))
+        .0
+}
+
+/// The text of [`task_with`]'s problem file.
+fn task_text(b: &Built, direction: bool, strokes: bool, more: &str, max_links: usize) -> String {
     let n1 = b.node("N1");
     let n = b.positions();
     let turns = &b.rotations.iter().find(|r| r.0 == 1).unwrap().1;
     let list = |f: &dyn Fn(usize) -> String| (0..n).map(f).collect::<Vec<_>>().join(", ");
-    let text = format!(
+    format!(
         "[problem]\nname = \"actuated\"\nprecision_positions = {n}\n\n\
          [[bodies]]\nid = 0\nname = \"ground\"\nrole = \"ground\"\n\n\
          [[bodies]]\nid = 1\nname = \"guided\"\nrole = \"guided\"\nnode = \"N1\"\n\
@@ -127,10 +135,7 @@ fn task_with(b: &Built, direction: bool, strokes: bool, more: &str, max_links: u
         } else {
             String::new()
         },
-    );
-    parse(&text, "actuated.toml")
-        .unwrap_or_else(|e| panic!("{e}\n{text}"))
-        .0
+    )
 }
 
 /// The flap's task: on its hinge E4, over the RP four-links.
@@ -545,4 +550,67 @@ fn only_the_supported_linear_actuator_is_sizable() {
         },
         "one input",
     );
+}
+
+/// Issue 16: a prescribed track (a prismatic joint of the ground that is no input, its
+/// carriage a body of role "part"): the pushed rocker's carriage is moved by the mechanism,
+/// driven at a crank. At three, four and five positions the rod's pin on the rocker is chosen
+/// and the strokes found (`actuator-rod`); one branch recovers every joint at every position
+/// with the built strokes; driven, the mechanism is defect-free with the carriage on its
+/// track and every link rigid at every sample.
+#[test]
+fn a_carriage_on_a_prescribed_track_is_recovered_exactly() {
+    use linksyn_synthesis::problem::check_sizable;
+    let crank_deg: [&[f64]; 3] = [
+        &[-100.0, -80.0, -60.0],
+        &[-100.0, -85.0, -70.0, -55.0],
+        &[-100.0, -88.0, -76.0, -64.0, -52.0],
+    ];
+    for crank_deg in crank_deg {
+        let text = task_text(&pushed_rocker(4, 5, 6, crank_deg), true, false, "", 6)
+            .replace("role = \"actuator\"", "role = \"part\"")
+            .replace("input = true\n", "");
+        let problem = parse(&text, "track.toml").unwrap().0;
+        assert!(problem.linear_actuator().is_none() && problem.prescribed_track().is_some());
+        assert!(check_sizable(&problem, "track.toml").is_ok());
+        let (occurrence, (crank, rocker, rod)) = all_revolute_but_the_actuator(&problem)
+            .into_iter()
+            .find_map(|o| Some((pushed_rocker_ids(&o)?, o)).map(|(ids, o)| (o, ids)))
+            .expect("the pushed rocker's topology");
+        let b = pushed_rocker(crank, rocker, rod, crank_deg);
+        let model = NodeModel::new(&problem, &occurrence);
+        let d = decompose(&problem, &occurrence).best.expect("decomposable");
+        let soc = &d.socs[d.actuator_soc.expect("the track's SOC")];
+        assert_eq!(soc.choice.module, Module::ActuatorRod);
+        let j = |a: u32, c: u32| format!("J{}_{}", a.min(c), a.max(c));
+        assert_eq!(soc.node_names[1..], [j(rocker, rod), j(2, rod)]);
+        let alternative = Alternative::new(&problem, &occurrence, model, d);
+        let names = alternative.variable_names();
+        assert!(!names.iter().any(|n| n.starts_with("stroke")), "{names:?}");
+        let m = recovered(&b, &alternative);
+        let linkage = alternative.linkage.as_ref().expect("a linkage");
+        assert!(linkage.input_slider().is_none(), "driven at a crank");
+        let findings = alternative.drive(&m).expect("the motion is analysed");
+        assert!(findings.defects.is_empty(), "{:?}", findings.defects);
+        let t = &findings.trajectories;
+        let at = |name: &str, i: usize| {
+            let p = t.positions[alternative.model.index(name).unwrap()][i];
+            Complex::new(p[0], p[1])
+        };
+        let u = cis(b.guide_deg.to_radians());
+        let (pr, dd, cc) = (format!("P{rocker}"), j(rocker, rod), j(2, rod));
+        let samples = t.positions[0].len();
+        assert!(samples >= 5, "{samples}");
+        for i in 0..samples {
+            assert!((u.conj() * (at("E3", i) - b.origin)).im.abs() < 1e-8, "{i}");
+            assert!((at("E3", i) - at(&cc, i)).norm() < 1e-8);
+            for (p, q) in [(&pr, &dd), (&dd, &cc)] {
+                let built = (b.node(p)[0] - b.node(q)[0]).norm();
+                assert!(
+                    ((at(p, i) - at(q, i)).norm() - built).abs() < 1e-8,
+                    "{p}-{q}"
+                );
+            }
+        }
+    }
 }

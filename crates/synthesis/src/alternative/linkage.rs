@@ -154,7 +154,9 @@ pub fn with_guides(
 /// prescribed direction (`direction_deg`), else +x (the sized γ lies in [−90°, 90°]).
 /// `None` for a node that is no linear actuator (any orientation of its line will do).
 pub fn guide_reference(problem: &Problem, node: &crate::nodes::Node) -> Option<Complex> {
-    let joint = problem.linear_actuator().filter(|j| j.name == node.name)?;
+    let (joint, _) = problem
+        .ground_track_block()
+        .filter(|(j, _)| j.name == node.name)?;
     Some(linksyn_kinematics::cis(joint.direction.unwrap_or(0.0)))
 }
 

@@ -24,7 +24,7 @@ impl PrecisionModule for ActuatorRod {
         "actuator-rod"
     }
     fn solves(&self, s: &SocShape) -> bool {
-        (4..=5).contains(&s.positions)
+        (3..=5).contains(&s.positions)
             && s.links == 2
             && s.ends_at_actuator
             && s.unknown_rotation == [false, true]

@@ -248,7 +248,7 @@ impl<'a> Topology<'a> {
         // SOC ending at C (`ends_at_actuator`).
         if let Some(a) = &self.actuator {
             for x in [a.slider, a.pin] {
-                k.motion[x] = Actuator::strokes_are_chosen(self.positions);
+                k.motion[x] = a.strokes_first(self.positions);
                 k.position[x] = true;
             }
             let block = self

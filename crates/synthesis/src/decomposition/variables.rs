@@ -114,7 +114,7 @@ fn floating_box(problem: &Problem, node: &str) -> Option<(f64, f64, f64, f64)> {
 /// direction unless prescribed, then (three positions) its strokes at positions 1 … n − 1
 /// unless prescribed; at four and five the strokes are found (`catalogue::actuators`).
 fn actuator_variables(problem: &Problem, soc: usize) -> Vec<Variable> {
-    let Some((joint, block)) = problem.linear_actuator_block() else {
+    let Some((joint, block)) = problem.ground_track_block() else {
         return Vec::new();
     };
     let mut out = Vec::new();
@@ -127,7 +127,9 @@ fn actuator_variables(problem: &Problem, soc: usize) -> Vec<Variable> {
             upper: FRAC_PI_2,
         });
     }
-    if !Actuator::strokes_are_chosen(problem.precision_positions) || joint.strokes.is_some() {
+    if !Actuator::strokes_known_first(joint.is_input, problem.precision_positions)
+        || joint.strokes.is_some()
+    {
         return out;
     }
     let (x0, y0, x1, y1) = pivot_box(problem);

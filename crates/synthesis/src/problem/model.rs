@@ -508,6 +508,32 @@ impl Problem {
         Some((joint, block))
     }
 
+    /// The prismatic joint of the ground whose block the sizing takes as a linear actuator's
+    /// (`crate::actuator`), with its block's id: the linear actuator's
+    /// ([`Problem::linear_actuator`]), else the prescribed track's
+    /// ([`Problem::prescribed_track`]).
+    pub fn ground_track_block(&self) -> Option<(&Joint, u32)> {
+        let joint = self.linear_actuator().or_else(|| self.prescribed_track())?;
+        let ground = self.ground().id;
+        let block = *joint.bodies.iter().find(|&&b| b != ground)?;
+        Some((joint, block))
+    }
+
+    /// The prescribed track, when the problem has one: a prismatic joint that is no input,
+    /// joining the ground to a body of role `part` (a carriage running on a fixed track,
+    /// which the mechanism moves: its strokes are found, `crate::actuator`).
+    pub fn prescribed_track(&self) -> Option<&Joint> {
+        let ground = self.ground().id;
+        self.joints.iter().find(|j| {
+            !j.is_input
+                && j.kind == JointType::Prismatic
+                && j.bodies.contains(&ground)
+                && j.bodies.iter().any(|&b| {
+                    b != ground && matches!(self.body(b).map(|b| &b.role), Some(BodyRole::Part))
+                })
+        })
+    }
+
     /// The linear actuator, when the problem has one: its input joint is prismatic and
     /// joins the ground to an actuator body (a grounded cylinder, the input its stroke).
     pub fn linear_actuator(&self) -> Option<&Joint> {

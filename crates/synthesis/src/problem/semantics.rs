@@ -8,6 +8,8 @@
 
 use linksyn_topology::JointType;
 
+use crate::actuator::Actuator;
+
 use super::error::{ErrorKind, ProblemError, WithHelp};
 use super::model::{BodyRole, Problem};
 use super::reader::Ctx;
@@ -188,15 +190,18 @@ fn bound_names(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
                 && parse_id(j).is_some_and(|j| j >= 1 && j < p.precision_positions as u64);
         }
         if let Some(rest) = name.strip_prefix('J') {
-            // A linear actuator's rod pin, chosen at four and five positions.
+            // A linear actuator's rod pin, chosen at four and five positions, or
             let Some(((a, b), axis)) = rest
                 .split_once('.')
                 .and_then(|(pair, axis)| Some((pair.split_once('_')?, axis)))
             else {
                 return false;
             };
-            return p.linear_actuator().is_some()
-                && p.precision_positions > 3
+            // A prescribed track's rod pin at any number of positions.
+            let chosen = p.ground_track_block().is_some_and(|(j, _)| {
+                !Actuator::strokes_known_first(j.is_input, p.precision_positions)
+            });
+            return chosen
                 && matches!(axis, "x" | "y")
                 && [a, b].iter().all(|id| parse_id(id).is_some_and(is_link));
         }

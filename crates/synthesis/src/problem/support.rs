@@ -4,10 +4,12 @@
 //! code 2). A prismatic joint the synthesis types is sized end to end in the shape the slider
 //! modules take (a block on a ground guide pinned to a link of known motion; any other slider
 //! leaves its occurrence not decomposable, with the reason: docs/prismatic.md). A joint the
-//! problem **prescribes** as prismatic is sized in one shape, the linear actuator (a
-//! prismatic input of the ground on an actuator body, the problem's one input:
-//! `crate::actuator`); any other (a prescribed track, a slider between moving
-//! bodies, a second input) is refused by `decompose` and `synth` with the reason, and on
+//! problem **prescribes** as prismatic is sized in one shape, a block on a ground guide
+//! pinned to one moving link (`crate::actuator`): the linear actuator (a prismatic input of
+//! the ground on an actuator body, the problem's one input) or a prescribed track (a
+//! prismatic joint that is no input, of the ground on a carriage of role "part"); any other
+//! (a second one, a slider between moving bodies, a linear actuator among several inputs) is
+//! refused by `decompose` and `synth` with the reason, and on
 //! every other path into the library (`Alternative::decompose`) its occurrences are left
 //! unsized with [`unsized_joint`]. Flexible hinges and clamped joints are refused the same
 //! way. `atlas` and `topologies`, which only enumerate, accept them all.
@@ -18,8 +20,8 @@ use super::error::{ErrorDetails, ErrorKind, ProblemError};
 use super::model::Problem;
 
 /// Why the problem's prescribed joints cannot be sized (the first that is neither revolute
-/// nor the supported linear actuator, `Problem::linear_actuator` as the one input), or
-/// `None` when they can.
+/// nor the supported linear actuator, `Problem::linear_actuator` as the one input, or
+/// prescribed track, `Problem::prescribed_track`), or `None` when they can.
 pub fn unsized_joint(problem: &Problem) -> Option<String> {
     first_unsized(problem).map(|(_, why)| why)
 }
@@ -29,25 +31,30 @@ fn first_unsized(problem: &Problem) -> Option<(usize, String)> {
     problem.joints.iter().enumerate().find_map(|(i, j)| {
         let why = match j.kind {
             JointType::Revolute => return None,
-            JointType::Prismatic => linear_actuator_refusal(problem, j)?,
+            JointType::Prismatic => ground_track_refusal(problem, j)?,
             kind => prescribed_reason(&j.name, kind),
         };
         Some((i, why))
     })
 }
 
-/// Why a prescribed prismatic joint is not the linear actuator the sizing takes, or `None`
-/// when it is: a prismatic **input** joint of the ground whose other body is an actuator
-/// (its block), the only input (`crate::actuator`; three to five precision positions, the
-/// problem's range). A prescribed track (not an input), a slider between two moving bodies,
-/// a block with a task or a second input are refused.
-fn linear_actuator_refusal(problem: &Problem, j: &super::Joint) -> Option<String> {
+/// Why a prescribed prismatic joint is not the one block on a ground guide the sizing takes,
+/// or `None` when it is (`crate::actuator`; three to five precision positions, the problem's
+/// range): the linear actuator, a prismatic **input** joint of the ground whose other body is
+/// an actuator, the only input; or, without one, a prescribed track, a prismatic joint that
+/// is no input joining the ground to a body of role "part" (its carriage). A second one, a
+/// slider between two moving bodies, a block with a task, a linear actuator among several
+/// inputs or prescribed strokes at four and five positions are refused.
+fn ground_track_refusal(problem: &Problem, j: &super::Joint) -> Option<String> {
     let name = &j.name;
-    let why = if !j.is_input {
-        "it is not an input (a prescribed track): only a linear actuator (input = true) is sized"
-    } else if problem.linear_actuator().map(|a| a.id) != Some(j.id) {
+    let track = problem.ground_track_block().map(|(t, _)| t.id);
+    let why = if track.is_some() && track != Some(j.id) {
+        "only one prescribed prismatic joint of the ground (a linear actuator or a prescribed track) is sized"
+    } else if !j.is_input && track != Some(j.id) {
+        "a prescribed track is sized only as a prismatic joint joining the ground to a body of role \"part\" (its carriage)"
+    } else if problem.linear_actuator().map(|a| a.id) != Some(j.id) && j.is_input {
         "only a linear actuator is sized: a prismatic input joining the ground to a body of role \"actuator\" (its block)"
-    } else if problem.input_joints().len() > 1 {
+    } else if j.is_input && problem.input_joints().len() > 1 {
         "a linear actuator is sized only as the problem's one input"
     } else if j.strokes.is_some() && problem.precision_positions > 3 {
         "prescribed strokes are sized at three precision positions only (at four and five the drive link from the link it pushes to the block's pin would be over-determined; leave `strokes` out and they are sized)"
