@@ -284,6 +284,23 @@ fn along_the_motion(
     }
 }
 
+/// The hinged flap recovered by one branch with its built values, then driven by its
+/// strokes with its hinge, flap and rod rigid.
+fn the_flap_is_recovered_and_driven(b: &Built, alternative: &Alternative<'_>) {
+    let m = recovered(b, alternative);
+    along_the_motion(
+        b,
+        alternative,
+        &m,
+        &[
+            ("E4", "J1_5"),
+            ("E4", "N1"),
+            ("N1", "J1_5"),
+            ("J1_5", "J2_5"),
+        ],
+    );
+}
+
 /// Three positions: the strokes are the variables, the rod a dyad with a moving end; four
 /// and five: the rod's pin on the flap is, the strokes found by `actuator-rod`.
 #[test]
@@ -306,18 +323,7 @@ fn a_hinged_flap_driven_by_a_carriage_is_recovered_exactly() {
         }
         let alternative = Alternative::new(&problem, &occurrence, model, d);
         assert_eq!(alternative.variable_names(), expected);
-        let m = recovered(&b, &alternative);
-        along_the_motion(
-            &b,
-            &alternative,
-            &m,
-            &[
-                ("E4", "J1_5"),
-                ("E4", "N1"),
-                ("N1", "J1_5"),
-                ("J1_5", "J2_5"),
-            ],
-        );
+        the_flap_is_recovered_and_driven(&b, &alternative);
     }
 }
 
@@ -339,18 +345,7 @@ fn a_hinged_flap_with_prescribed_strokes_is_recovered_exactly() {
         let alternative = Alternative::new(&problem, &occurrence, model, d);
         let expected: &[&str] = if direction { &[] } else { &["gamma2"] };
         assert_eq!(alternative.variable_names(), expected);
-        let m = recovered(&b, &alternative);
-        along_the_motion(
-            &b,
-            &alternative,
-            &m,
-            &[
-                ("E4", "J1_5"),
-                ("E4", "N1"),
-                ("N1", "J1_5"),
-                ("J1_5", "J2_5"),
-            ],
-        );
+        the_flap_is_recovered_and_driven(&b, &alternative);
     }
     for turns in &FLAP_TURNS[1..] {
         let problem = flap_problem_with(&hinged_flap(turns), true, true);
@@ -452,14 +447,16 @@ fn pushed_rocker_ids(o: &Occurrence) -> Option<(u32, u32, u32)> {
     (on(crank, 0) && on(crank, 1)).then_some((crank, rocker, rod))
 }
 
+/// The pushed rocker's crank angles at three, four and five positions (degrees).
+const ROCKER_CRANK_DEG: [&[f64]; 3] = [
+    &[-100.0, -80.0, -60.0],
+    &[-100.0, -85.0, -70.0, -55.0],
+    &[-100.0, -88.0, -76.0, -64.0, -52.0],
+];
+
 #[test]
 fn a_four_bar_whose_rocker_a_carriage_pushes_is_recovered_exactly() {
-    let crank_deg: [&[f64]; 3] = [
-        &[-100.0, -80.0, -60.0],
-        &[-100.0, -85.0, -70.0, -55.0],
-        &[-100.0, -88.0, -76.0, -64.0, -52.0],
-    ];
-    for crank_deg in crank_deg {
+    for crank_deg in ROCKER_CRANK_DEG {
         a_pushed_rocker_is_recovered(crank_deg);
     }
 }
@@ -561,12 +558,7 @@ fn only_the_supported_linear_actuator_is_sizable() {
 #[test]
 fn a_carriage_on_a_prescribed_track_is_recovered_exactly() {
     use linksyn_synthesis::problem::check_sizable;
-    let crank_deg: [&[f64]; 3] = [
-        &[-100.0, -80.0, -60.0],
-        &[-100.0, -85.0, -70.0, -55.0],
-        &[-100.0, -88.0, -76.0, -64.0, -52.0],
-    ];
-    for crank_deg in crank_deg {
+    for crank_deg in ROCKER_CRANK_DEG {
         let text = task_text(&pushed_rocker(4, 5, 6, crank_deg), true, false, "", 6)
             .replace("role = \"actuator\"", "role = \"part\"")
             .replace("input = true\n", "");

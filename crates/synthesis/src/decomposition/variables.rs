@@ -144,6 +144,33 @@ fn actuator_variables(problem: &Problem, soc: usize) -> Vec<Variable> {
     out
 }
 
+/// A chosen point's two variables `<node>.x` and `<node>.y` for SOC `soc`, bounded by the box
+/// `(x0, y0, x1, y1)`, of the kinds `x` and `y` (a new pivot's or a moving pin's).
+fn point_variables(
+    node: &str,
+    soc: usize,
+    (x0, y0, x1, y1): (f64, f64, f64, f64),
+    x: fn(String) -> VariableKind,
+    y: fn(String) -> VariableKind,
+) -> [Variable; 2] {
+    [
+        Variable {
+            name: format!("{node}.x"),
+            kind: x(node.to_string()),
+            soc,
+            lower: x0,
+            upper: x1,
+        },
+        Variable {
+            name: format!("{node}.y"),
+            kind: y(node.to_string()),
+            soc,
+            lower: y0,
+            upper: y1,
+        },
+    ]
+}
+
 /// The variables of a decomposition, SOC by SOC, in solving order.
 pub fn variables_of(problem: &Problem, d: &Decomposition) -> Vec<Variable> {
     let (x0, y0, x1, y1) = pivot_box(problem);
@@ -155,38 +182,24 @@ pub fn variables_of(problem: &Problem, d: &Decomposition) -> Vec<Variable> {
         }
         if s.choice.chosen_pivot {
             let p = s.node_names.last().expect("a SOC has nodes").clone();
-            let (x0, y0, x1, y1) = floating_box(problem, &p).unwrap_or((x0, y0, x1, y1));
-            out.push(Variable {
-                name: format!("{p}.x"),
-                kind: VariableKind::PivotX(p.clone()),
-                soc: si,
-                lower: x0,
-                upper: x1,
-            });
-            out.push(Variable {
-                name: format!("{p}.y"),
-                kind: VariableKind::PivotY(p),
-                soc: si,
-                lower: y0,
-                upper: y1,
-            });
+            let area = floating_box(problem, &p).unwrap_or((x0, y0, x1, y1));
+            out.extend(point_variables(
+                &p,
+                si,
+                area,
+                VariableKind::PivotX,
+                VariableKind::PivotY,
+            ));
         }
         if s.choice.chosen_pin {
             let p = s.node_names[1].clone();
-            out.push(Variable {
-                name: format!("{p}.x"),
-                kind: VariableKind::PinX(p.clone()),
-                soc: si,
-                lower: x0,
-                upper: x1,
-            });
-            out.push(Variable {
-                name: format!("{p}.y"),
-                kind: VariableKind::PinY(p),
-                soc: si,
-                lower: y0,
-                upper: y1,
-            });
+            out.extend(point_variables(
+                &p,
+                si,
+                (x0, y0, x1, y1),
+                VariableKind::PinX,
+                VariableKind::PinY,
+            ));
         }
         if matches!(
             s.choice.module,
