@@ -3,8 +3,9 @@
 
 use std::path::PathBuf;
 
-use linksyn_synthesis::decomposition::{decompose, variables_of};
+use linksyn_synthesis::decomposition::decompose;
 use linksyn_synthesis::number_synthesis::{SearchSettings, check_size, search};
+use linksyn_synthesis::summary;
 use linksyn_synthesis::{InitialGraph, Warning};
 use pyo3::prelude::*;
 use rayon::prelude::*;
@@ -196,23 +197,15 @@ impl Problem {
             .occurrences
             .iter()
             .map(|o| {
-                let item = json!({
-                    "id": o.id,
-                    "links": o.links(),
-                    "joints": o.joints(),
-                    "edges": o.edges().iter().map(|&(a, b)| [a, b]).collect::<Vec<_>>(),
-                    "joint_types": o.typed_edges().iter().map(|e| e.2.name()).collect::<Vec<_>>(),
-                    "link_ids": o.link_ids,
-                    "s_code": o.synthesis_code.to_hex(),
-                });
+                let item = summary::occurrence(o);
                 to_py(py, &item)
             })
             .collect()
     }
 
     /// Decomposition of every topology into single open chains, as dicts: `id`, `links`,
-    /// `decomposable`, and either `reason` or `socs` (type, links, nodes,
-    /// module) and `variables` (name, lower, upper) of the best decomposition.
+    /// `decomposable`, and either `reason` or `socs` (type, links, nodes, module, closure,
+    /// multiplicity) and `variables` (name, soc, lower, upper) of the best decomposition.
     #[pyo3(signature = (limit = None))]
     fn decompose<'py>(
         &self,
@@ -244,15 +237,8 @@ impl Problem {
                     "variables": [],
                 });
                 if let Some(best) = &d.best {
-                    item["socs"] = best
-                        .socs
-                        .iter()
-                        .map(|s| json!({"type": s.kind(), "links": s.links, "nodes": s.node_names, "module": s.choice.module.name()}))
-                        .collect();
-                    item["variables"] = variables_of(problem, best)
-                        .iter()
-                        .map(|v| json!({"name": v.name, "lower": v.lower, "upper": v.upper}))
-                        .collect();
+                    item["socs"] = summary::socs(best);
+                    item["variables"] = summary::variables(problem, best);
                 }
                 to_py(py, &item)
             })

@@ -12,6 +12,7 @@ use linksyn_synthesis::decomposition::{
 };
 use linksyn_synthesis::nodes::NodeModel;
 use linksyn_synthesis::number_synthesis::{Occurrence, search};
+use linksyn_synthesis::summary;
 use rayon::prelude::*;
 use serde_json::json;
 
@@ -209,24 +210,8 @@ fn json_item(problem: &Problem, o: &Occurrence, a: &Analysed) -> serde_json::Val
     });
     match &d.best {
         Some(best) => {
-            item["socs"] = best
-                .socs
-                .iter()
-                .map(|s| {
-                    json!({
-                        "type": s.kind(),
-                        "links": s.links,
-                        "nodes": s.node_names,
-                        "module": s.choice.module.name(),
-                        "closure": s.shape.closure,
-                        "multiplicity": s.choice.multiplicity,
-                    })
-                })
-                .collect();
-            item["variables"] = variables_of(problem, best)
-                .iter()
-                .map(|v| json!({"name": v.name, "soc": v.soc, "lower": v.lower, "upper": v.upper}))
-                .collect();
+            item["socs"] = summary::socs(best);
+            item["variables"] = summary::variables(problem, best);
             item["combinations"] = json!(best.combinations);
             item["tabulated_combinations"] = json!(best.tabulated_combinations);
             item["motion_constraints"] = json!(best.motion_constraints);

@@ -129,17 +129,10 @@ fn to_json(
         .occurrences
         .iter()
         .map(|o| {
-            json!({
-                "id": o.id,
-                "links": o.links(),
-                "joints": o.joints(),
-                "edges": o.edges().iter().map(|&(a, b)| [a, b]).collect::<Vec<_>>(),
-                "joint_types": o.typed_edges().iter().map(|e| e.2.name()).collect::<Vec<_>>(),
-                "link_ids": o.link_ids,
-                "ground_degree": o.degree(ground),
-                "actuator_joined_to": actuator_links(o, actuators, ground),
-                "s_code": o.synthesis_code.to_hex(),
-            })
+            let mut item = linksyn_synthesis::summary::occurrence(o);
+            item["ground_degree"] = json!(o.degree(ground));
+            item["actuator_joined_to"] = json!(actuator_links(o, actuators, ground));
+            item
         })
         .collect();
     let mut out = json!({

@@ -31,6 +31,7 @@ pub mod readback;
 pub mod results;
 pub mod shard;
 pub mod sizing;
+pub mod summary;
 
 pub use initial_graph::InitialGraph;
 pub use problem::{Problem, ProblemError, Warning, load, parse};
