@@ -13,15 +13,17 @@
 //! s_j = −b_j + σ √(b_j² − c_j).
 //! ```
 //!
-//! Of the two roots (the dyad's two assembly modes) the one kept is the one whose rod has the
-//! same sense along the track as at the reference, `σ = sign Re(ū (S_0 − A_0))`: the rod end
-//! changes sides of the foot of the perpendicular from `A` only through the rod standing
-//! normal to the track, where a stroke moves nothing to first order (the stroke-driven
-//! mechanism's dead point). The other root is therefore never reached from the reference
-//! without a branch defect, and one solution is given (Sandor & Erdman, *Advanced Mechanism
-//! Design* vol. 2, 1984, the RRP dyad's two closures; the motion check confirms every
-//! sized mechanism along its whole motion anyway). A rod standing normal to the track at the
-//! reference is refused as degenerate: the actuator would start at its dead point.
+//! Of the two roots (the rod end on either side of the foot of the perpendicular from `A_j`:
+//! the RRP dyad's two closures, Sandor & Erdman, *Advanced Mechanism Design* vol. 2, 1984)
+//! the one kept has the rod pointing along the track the same way as at the reference,
+//! `σ = sign Re(ū (S_0 − A_0))`. The rod end crosses to the other side only with the rod
+//! normal to the track, where K, driven by the stroke, stands still and turns back (its limit
+//! position: `ṡ ū·(C − A) = ω (A − H)^⊥·(C − A)` forces `ω = 0` there). So the root kept is the
+//! one reached from the reference while K turns one way between the positions, as a task
+//! whose positions follow one another in one sense asks; the other root would have K turn
+//! back in between, and a task that needs it is not sized by this module (one solution; the
+//! motion check confirms every sized mechanism along its whole motion). A rod normal to the
+//! track at the reference (K at its limit there) is refused as degenerate: `σ` is undefined.
 
 use crate::complex::{Complex, is_finite};
 use crate::dyad::Motion;
