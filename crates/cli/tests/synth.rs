@@ -338,29 +338,88 @@ fn in_guide_frame(
         .collect()
 }
 
-/// A watched angle's guide normal: `(the slider's node, the unit normal)`, which must be
-/// normal to that slider's direction and one of the angle's `through`; `None` without one.
-fn guide_normal<'a>(w: &'a Value, sliders: &[SliderOut]) -> Result<Option<(&'a str, P)>, String> {
-    if w.get("guide_normal").is_none() {
-        return Ok(None);
+/// A watched angle's guide normals: `(the slider's node, the unit normal)` per line that is
+/// one, each normal to that slider's direction and at one of the angle's `through`. A line
+/// runs along a normal exactly when its `through` is a slider's node and the joint a node of
+/// that slider's block (the block carries the force across its guide), on either side or
+/// both (`guide_normals`, in the order of `through`); the file must say so for each.
+fn guide_normals<'a>(
+    w: &'a Value,
+    s: &Value,
+    sliders: &[SliderOut],
+) -> Result<Vec<(&'a str, P)>, String> {
+    let through = |i: usize| w["through"][i].as_str().unwrap();
+    let slider_at = |t: &str| sliders.iter().find(|x| x.node == t);
+    let normals: Vec<(&str, P)> = if w.get("guide_normals").is_some() {
+        let pair: Vec<(&str, P)> = (0..2)
+            .map(|i| (through(i), pt(&w["guide_normals"][i])))
+            .collect();
+        let given = w.get("guide_normal").map(pt);
+        if !given.is_some_and(|g| pair.iter().any(|(_, n)| *n == g)) {
+            return Err(format!("{w}: guide_normal is not one of guide_normals"));
+        }
+        pair
+    } else if w.get("guide_normal").is_some() {
+        let n = pt(&w["guide_normal"]);
+        // The `through` whose slider's guide it is normal to (both may be sliders' nodes).
+        let (t, _) = (0..2)
+            .filter_map(|i| slider_at(through(i)).map(|x| (through(i), x)))
+            .min_by(|a, b| {
+                let along = |x: &SliderOut| (n.0 * x.direction.0 + n.1 * x.direction.1).abs();
+                along(a.1).total_cmp(&along(b.1))
+            })
+            .ok_or_else(|| format!("{w}: a guide normal through no slider"))?;
+        vec![(t, n)]
+    } else {
+        Vec::new()
+    };
+    for &(t, n) in &normals {
+        let x = slider_at(t).ok_or_else(|| format!("{w}: a guide normal at {t}, no slider"))?;
+        let along = n.0 * x.direction.0 + n.1 * x.direction.1;
+        if along.abs() > 1e-12 || (norm(n) - 1.0).abs() > 1e-12 {
+            return Err(format!("{w}: not the unit normal of {t}'s guide"));
+        }
     }
-    let n = pt(&w["guide_normal"]);
-    // The `through` whose slider's guide it is normal to (both may be sliders' nodes).
-    let (slider, x) = (0..2)
-        .filter_map(|i| {
-            let t = w["through"][i].as_str().unwrap();
-            sliders.iter().find(|x| x.node == t).map(|x| (t, x))
-        })
-        .min_by(|a, b| {
-            let along = |x: &SliderOut| (n.0 * x.direction.0 + n.1 * x.direction.1).abs();
-            along(a.1).total_cmp(&along(b.1))
-        })
-        .ok_or_else(|| format!("{w}: a guide normal through no slider"))?;
-    let along = n.0 * x.direction.0 + n.1 * x.direction.1;
-    if along.abs() > 1e-12 || (norm(n) - 1.0).abs() > 1e-12 {
-        return Err(format!("{w}: not the unit normal of {slider}'s guide"));
+    // Which lines must be normals, from the bodies alone.
+    let joint = w["joint"].as_str().unwrap();
+    let block_has = |x: &SliderOut| {
+        s["bodies"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|b| b["id"].as_u64() == Some(u64::from(x.block)))
+            .is_some_and(|b| strs(&b["nodes"]).contains(&joint))
+    };
+    for i in 0..2 {
+        let expected = slider_at(through(i)).is_some_and(block_has);
+        if expected != normals.iter().any(|(t, _)| *t == through(i)) {
+            return Err(format!(
+                "{w}: the line to {} is {}a guide normal in the file",
+                through(i),
+                if expected { "not " } else { "" }
+            ));
+        }
     }
-    Ok(Some((slider, n)))
+    Ok(normals)
+}
+
+/// A watched angle's signed angle at `o` from the line to `a` to the line to `b`, a line
+/// being a guide normal (`normals`, each turned by its guide's rotation `turns`) where one
+/// stands in for it.
+fn watched_angle(
+    (o, a, b): (P, (&str, P), (&str, P)),
+    normals: &[(&str, P)],
+    turns: &[f64],
+) -> f64 {
+    let end = |(name, p): (&str, P)| match normals.iter().position(|(t, _)| *t == name) {
+        Some(k) => {
+            let (n, t) = (normals[k].1, turns[k]);
+            (o.0 + n.0 * t.cos() - n.1 * t.sin(), o.1 + n.0 * t.sin() + n.1 * t.cos())
+        }
+        None => p,
+    };
+    let (pa, pb) = (end(a), end(b));
+    wrap(angle(sub(pb, o)) - angle(sub(pa, o)))
 }
 
 /// Checks one solution; returns a description of the first failure.
@@ -583,27 +642,22 @@ fn check_solution(task: &Task, alt: &Value, s: &Value, l_min: f64) -> Result<(),
             w["through"][0].as_str().unwrap(),
             w["through"][1].as_str().unwrap(),
         );
-        let normal = guide_normal(w, &sliders)?;
-        // The guide's rotation at a position and at a sample (0 on the ground).
-        let turn = normal.map(|(slider, _)| guide_turn(s, &sliders, slider));
-        let turned = |n: P, t: f64| (n.0 * t.cos() - n.1 * t.sin(), n.0 * t.sin() + n.1 * t.cos());
+        let normals = guide_normals(w, s, &sliders)?;
+        // Each guide's rotation at a position and at a sample (0 on the ground).
+        let turns: Vec<_> = normals
+            .iter()
+            .map(|(slider, _)| guide_turn(s, &sliders, slider))
+            .collect();
+        let turns_at = |at: &dyn Fn(&str) -> P| turns.iter().map(|f| f(at)).collect::<Vec<_>>();
         // The signed angle from o → a to o → b; at a block's pin, the line to the slider's
         // node is the guide's normal, turned with the guide.
-        let psi = |po: P, pa: P, pb: P, t: f64| {
-            let end = |name: &str, p: P| match normal {
-                Some((slider, n)) if slider == name => {
-                    let n = turned(n, t);
-                    (po.0 + n.0, po.1 + n.1)
-                }
-                _ => p,
-            };
-            let (pa, pb) = (end(a, pa), end(b, pb));
-            wrap(angle(sub(pb, po)) - angle(sub(pa, po)))
-        };
-        let turn_at = |at: &dyn Fn(&str) -> P| turn.as_ref().map_or(0.0, |f| f(at));
         let at_position = |j: usize| {
-            let t = turn_at(&|n| nodes[n][j]);
-            psi(nodes[o][j], nodes[a][j], nodes[b][j], t)
+            let t = turns_at(&|n| nodes[n][j]);
+            watched_angle(
+                (nodes[o][j], (a, nodes[a][j]), (b, nodes[b][j])),
+                &normals,
+                &t,
+            )
         };
         let sign = if at_position(0) < 0.0 { -1.0 } else { 1.0 };
         let outside = |p: f64| {
@@ -611,8 +665,12 @@ fn check_solution(task: &Task, alt: &Value, s: &Value, l_min: f64) -> Result<(),
             (task.delta - s).max(0.0) + (s - (pi - task.delta)).max(0.0)
         };
         let along = (0..samples).map(|k| {
-            let t = turn_at(&|n| sample(n, k));
-            outside(psi(sample(o, k), sample(a, k), sample(b, k), t))
+            let t = turns_at(&|n| sample(n, k));
+            outside(watched_angle(
+                (sample(o, k), (a, sample(a, k)), (b, sample(b, k))),
+                &normals,
+                &t,
+            ))
         });
         let worst = (0..npos)
             .map(|j| outside(at_position(j)))
@@ -637,23 +695,24 @@ fn check_solution(task: &Task, alt: &Value, s: &Value, l_min: f64) -> Result<(),
             if w["counted"] != true {
                 continue;
             }
-            let normal = guide_normal(w, &sliders)?;
-            let turn = normal.map(|(slider, _)| guide_turn(s, &sliders, slider));
+            let normals = guide_normals(w, s, &sliders)?;
+            let turns: Vec<_> = normals
+                .iter()
+                .map(|(slider, _)| guide_turn(s, &sliders, slider))
+                .collect();
+            let (o, a, b) = (
+                w["joint"].as_str().unwrap(),
+                w["through"][0].as_str().unwrap(),
+                w["through"][1].as_str().unwrap(),
+            );
             for k in 0..samples {
-                let o = sample(w["joint"].as_str().unwrap(), k);
-                let t = turn.as_ref().map_or(0.0, |f| f(&|n| sample(n, k)));
-                let end = |i: usize| {
-                    let name = w["through"][i].as_str().unwrap();
-                    match normal {
-                        Some((slider, n)) if slider == name => {
-                            let (c, sn) = (t.cos(), t.sin());
-                            (o.0 + n.0 * c - n.1 * sn, o.1 + n.0 * sn + n.1 * c)
-                        }
-                        _ => sample(name, k),
-                    }
-                };
-                let (a, b) = (end(0), end(1));
-                let m = wrap(angle(sub(b, o)) - angle(sub(a, o))).abs();
+                let t: Vec<f64> = turns.iter().map(|f| f(&|n| sample(n, k))).collect();
+                let m = watched_angle(
+                    (sample(o, k), (a, sample(a, k)), (b, sample(b, k))),
+                    &normals,
+                    &t,
+                )
+                .abs();
                 smallest = smallest.min(m.min(pi - m).to_degrees());
             }
         }
@@ -2175,11 +2234,14 @@ fn rp_atlases_over_the_v1_task_keep_every_slider_on_its_guide() {
             }
             let at = s["min_transmission_at"]["joint"].as_str();
             let moving = on_moving_guides(s);
+            let all = sliders_of(s);
             s["transmission_joints"].as_array().is_some_and(|ws| {
                 ws.iter().any(|w| {
                     w["joint"].as_str() == at
                         && w["counted"] == true
-                        && guide_normal(w, &moving).ok().flatten().is_some()
+                        && guide_normals(w, s, &all).is_ok_and(|ns| {
+                            ns.iter().any(|(t, _)| moving.iter().any(|x| x.node == *t))
+                        })
                 })
             })
         });

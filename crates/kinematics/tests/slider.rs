@@ -462,3 +462,88 @@ fn the_angle_at_the_block_does_not_depend_on_the_body_order() {
         assert!((t.folded_angle(&p) - u.folded_angle(&p)).abs() < 1e-12);
     }
 }
+
+/// Two blocks pinned together, both lines at their pin guide normals: block 1 slides on a
+/// horizontal ground guide (y = h), block 2 in a guide on a crank turning about the origin
+/// (the line at distance d from the pivot, at angle θ), the two blocks pinned at C, where
+/// both slider nodes sit. Each block carries the force across its guide, so the watched
+/// angle at C is between the two guides' normals ([`TransmissionJoint::across_other`]): the
+/// angle between the guides, folded `min(θ, π − θ)` (a line to a node at C would have no
+/// length and give 0).
+#[test]
+fn a_pin_between_two_blocks_watches_the_angle_between_their_guides() {
+    use linksyn_kinematics::position::{loops, transmission_joints};
+    let (h, d, theta0) = (1.0, 0.3, deg(40.0));
+    // C on both lines: Im(e^{iθ}(t + i d)) = h.
+    let pin = |theta: f64| {
+        let t = (h - d * theta.cos()) / theta.sin();
+        cis(theta) * c(t, d)
+    };
+    let reference = |theta: f64| {
+        let cp = pin(theta);
+        vec![c(0.0, 0.0), cis(theta) * 1.5, cp, cp, cp]
+    };
+    // Nodes: 0 the crank's pivot, 1 a point of the crank, 2 the pin C, 3 and 4 the slider
+    // nodes of blocks 1 (ground guide) and 2 (the crank's guide).
+    let linkage = Linkage {
+        bodies: vec![
+            BodyDef::new(&[0]),
+            BodyDef::new(&[2, 3]),
+            BodyDef::new(&[2, 4]),
+            BodyDef::new(&[0, 1]),
+        ],
+        nodes: 5,
+        ground: 0,
+        input: InputJoint {
+            node: 0,
+            body_a: 0,
+            body_b: 3,
+        },
+        coupled: Vec::new(),
+        sliders: vec![
+            SliderJoint {
+                node: 3,
+                block: 1,
+                guide: 0,
+                direction: c(1.0, 0.0),
+            },
+            SliderJoint {
+                node: 4,
+                block: 2,
+                guide: 3,
+                direction: cis(theta0),
+            },
+        ],
+    };
+    assert_eq!(linkage.mobility(), 1);
+    let watched = transmission_joints(&linkage, &loops(&linkage));
+    assert_eq!(watched.len(), 1, "{watched:?}");
+    // The normals at the precision positions' guides (as a sized mechanism has them).
+    let positions: Vec<Vec<Complex>> = {
+        let at: Vec<Vec<Complex>> = [40.0, 70.0, 110.0]
+            .iter()
+            .map(|&a| reference(deg(a)))
+            .collect();
+        (0..5).map(|n| at.iter().map(|p| p[n]).collect()).collect()
+    };
+    let t = watched[0].oriented(&positions);
+    assert!(t.node == 2 && !t.on_input && t.through == (3, 4), "{t:?}");
+    let [Some(n1), Some(n2)] = t.normals() else {
+        panic!("both lines are guide normals: {t:?}");
+    };
+    assert!(n1.turn.is_none() && n2.turn.is_some());
+    assert!(n1.normal.re.abs() < 1e-12 && (n2.normal / cis(theta0)).re.abs() < 1e-12);
+    let solver =
+        PositionSolver::new(&linkage, &reference(theta0), SolverOptions::default()).unwrap();
+    let mut cfg = solver.reference_configuration();
+    for step in 1..=40 {
+        let input = deg(2.5 * f64::from(step));
+        cfg = solver.drive(&cfg, input).unwrap();
+        let at = solver.node_positions(&cfg);
+        let theta = theta0 + input;
+        assert!((at[2] - pin(theta)).norm() < 1e-9, "C on both guides, step {step}");
+        let mu = t.folded_angle(&at);
+        let expected = theta.min(std::f64::consts::PI - theta);
+        assert!((mu - expected).abs() < 1e-9, "step {step}: {mu} for {expected}");
+    }
+}

@@ -65,7 +65,8 @@ fn four_bar_watches_the_coupler_rocker_joint_with_the_classical_angle() {
                 bodies: (1, 2),
                 through: (0, 2),
                 on_input: true,
-                across: None
+                across: None,
+                across_other: None
             },
             // B: coupler (through A) – rocker (through O4).
             TransmissionJoint {
@@ -73,7 +74,8 @@ fn four_bar_watches_the_coupler_rocker_joint_with_the_classical_angle() {
                 bodies: (2, 3),
                 through: (1, 3),
                 on_input: false,
-                across: None
+                across: None,
+                across_other: None
             },
         ]
     );

@@ -143,14 +143,41 @@ pub fn motion_input(
             .map(|w| {
                 let n = node(&w.joint)?;
                 let (t0, t1) = (node(&w.through[0])?, node(&w.through[1])?);
-                let across = match w.guide_normal {
-                    Some(g) => {
-                        let bad = || ReadbackError::Slider(w.joint.clone());
+                let bad = || ReadbackError::Slider(w.joint.clone());
+                // The normal `g` of slider `slider`'s guide; on a moving guide it turns with
+                // the guide, from its reference.
+                let normal_of = |slider: &SliderJoint, g: [f64; 2]| {
+                    let mut normal = GuideNormal::on(&linkage, slider).ok_or_else(bad)?;
+                    normal.normal = Complex::new(g[0], g[1]);
+                    if let Some(turn) = &mut normal.turn {
+                        let at = |x: usize| {
+                            let p = sol.nodes[x].positions.first().ok_or_else(bad)?;
+                            Ok::<_, ReadbackError>(Complex::new(p[0], p[1]))
+                        };
+                        turn.reference = at(turn.pair.1)? - at(turn.pair.0)?;
+                    }
+                    Ok::<_, ReadbackError>(normal)
+                };
+                let slider_at = |t: usize| linkage.sliders.iter().find(|s| s.node == t);
+                let (across, across_other) = match (w.guide_normal, w.guide_normals) {
+                    // Both sides' normals, in the order of `through`: `across` the one
+                    // `guide_normal` names.
+                    (Some(g), Some([g0, g1])) => {
+                        let n0 = normal_of(slider_at(t0).ok_or_else(bad)?, g0)?;
+                        let n1 = normal_of(slider_at(t1).ok_or_else(bad)?, g1)?;
+                        if g == g1 && g != g0 {
+                            (Some(n1), Some(n0))
+                        } else {
+                            (Some(n0), Some(n1))
+                        }
+                    }
+                    (None, Some(_)) => return Err(bad()),
+                    (Some(g), None) => {
                         // The `through` whose slider's guide the normal is normal to.
                         let n = Complex::new(g[0], g[1]);
                         let slider = [t0, t1]
                             .into_iter()
-                            .filter_map(|t| linkage.sliders.iter().find(|s| s.node == t))
+                            .filter_map(slider_at)
                             .min_by(|a, b| {
                                 let along = |s: &SliderJoint| {
                                     (s.direction.conj() * n).re.abs() / s.direction.norm()
@@ -158,19 +185,9 @@ pub fn motion_input(
                                 along(a).total_cmp(&along(b))
                             })
                             .ok_or_else(bad)?;
-                        // On a moving guide the normal turns with it, from its reference.
-                        let mut normal = GuideNormal::on(&linkage, slider).ok_or_else(bad)?;
-                        normal.normal = Complex::new(g[0], g[1]);
-                        if let Some(turn) = &mut normal.turn {
-                            let at = |x: usize| {
-                                let p = sol.nodes[x].positions.first().ok_or_else(bad)?;
-                                Ok::<_, ReadbackError>(Complex::new(p[0], p[1]))
-                            };
-                            turn.reference = at(turn.pair.1)? - at(turn.pair.0)?;
-                        }
-                        Some(normal)
+                        (Some(normal_of(slider, g)?), None)
                     }
-                    None => None,
+                    (None, None) => (None, None),
                 };
                 Ok(TransmissionJoint {
                     node: n,
@@ -178,6 +195,7 @@ pub fn motion_input(
                     through: (t0, t1),
                     on_input: !w.counted,
                     across,
+                    across_other,
                 })
             })
             .collect::<Result<Vec<_>, ReadbackError>>()?

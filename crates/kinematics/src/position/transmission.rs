@@ -49,7 +49,10 @@
 //! 0 when the link stands normal to the guide (the block's dead point), 90° when it pushes
 //! along it. On a **moving** guide the normal turns with the guide ([`GuideTurn`]); the
 //! slider's own node between two moving links is not watched (its block's line has no
-//! length, and in the inverted slider-crank its guide's line runs along the guide).
+//! length, and in the inverted slider-crank its guide's line runs along the guide). At a
+//! pin where **both** lines run to sliders' nodes (a link that is the block of one slider
+//! pinned to the block of another), both are guide normals
+//! ([`TransmissionJoint::across_other`]): the angle between the two guides' normals.
 
 use super::model::Linkage;
 use crate::complex::{Complex, is_finite};
@@ -70,6 +73,11 @@ pub struct TransmissionJoint {
     /// At the pin of a block on a ground guide: the line on the block's side (whose
     /// `through` is the slider's node) is the guide's normal (module documentation).
     pub across: Option<GuideNormal>,
+    /// When the lines on **both** sides run to sliders' nodes (a block pinned to another
+    /// block, as a coupler that is the block of one slider pinned to the block of another):
+    /// the other side's guide normal, `across` being the first (module documentation).
+    /// Without it that line would run to a node at the pin and have no length.
+    pub across_other: Option<GuideNormal>,
 }
 
 /// The guide's normal standing in for a block's force line (see the module
@@ -179,11 +187,24 @@ impl TransmissionJoint {
         at: impl Fn(usize) -> Option<Complex>,
     ) -> Option<(Complex, Complex, Complex)> {
         let o = at(self.node)?;
-        let end = |k: usize| match self.across {
-            Some(g) if g.slider == k => Some(o + g.normal_at(&at)?),
-            _ => at(k),
+        let end = |k: usize| match self.normal_of(k) {
+            Some(g) => Some(o + g.normal_at(&at)?),
+            None => at(k),
         };
         Some((o, end(self.through.0)?, end(self.through.1)?))
+    }
+
+    /// The guide normal standing in for the line to `through` node `k`, if any.
+    pub fn normal_of(&self, k: usize) -> Option<&GuideNormal> {
+        [&self.across, &self.across_other]
+            .into_iter()
+            .flatten()
+            .find(|g| g.slider == k)
+    }
+
+    /// The normals in the order of `through` (`None` on a side whose line is not a normal).
+    pub fn normals(&self) -> [Option<&GuideNormal>; 2] {
+        [self.normal_of(self.through.0), self.normal_of(self.through.1)]
     }
 
     /// This angle in a mechanism whose nodes are at `positions[node][j]` (precision
@@ -192,17 +213,17 @@ impl TransmissionJoint {
     /// does not move).
     pub fn oriented(&self, positions: &[Vec<Complex>]) -> Self {
         let mut t = *self;
-        if let Some(g) = &mut t.across
-            && let Some(u) = guide_travel(g, positions).and_then(|p| super::guide_direction(&p))
-        {
-            let turn = g.turn.map(|mut turn| {
-                turn.reference = positions[turn.pair.1][0] - positions[turn.pair.0][0];
-                turn
-            });
-            *g = GuideNormal {
-                turn,
-                ..GuideNormal::of(g.slider, u)
-            };
+        for g in [&mut t.across, &mut t.across_other].into_iter().flatten() {
+            if let Some(u) = guide_travel(g, positions).and_then(|p| super::guide_direction(&p)) {
+                let turn = g.turn.map(|mut turn| {
+                    turn.reference = positions[turn.pair.1][0] - positions[turn.pair.0][0];
+                    turn
+                });
+                *g = GuideNormal {
+                    turn,
+                    ..GuideNormal::of(g.slider, u)
+                };
+            }
         }
         t
     }
@@ -501,6 +522,21 @@ pub fn transmission_joints(linkage: &Linkage, loops: &[Vec<usize>]) -> Vec<Trans
                 guide_normal(linkage, b2, next, j2, ground)
                     .or(guide_normal(linkage, b1, prev, j1, ground))
             });
+            // The other side's normal when its line runs to a slider's node too.
+            let across_other = across.and_then(|g| {
+                let (block, guide, node) = if g.slider == j2 {
+                    (b1, prev, j1)
+                } else {
+                    (b2, next, j2)
+                };
+                (node != g.slider)
+                    .then(|| {
+                        [true, false]
+                            .into_iter()
+                            .find_map(|ground| guide_normal(linkage, block, guide, node, ground))
+                    })
+                    .flatten()
+            });
             let (bodies, through) = if b1 < b2 {
                 ((b1, b2), (j1, j2))
             } else {
@@ -514,6 +550,7 @@ pub fn transmission_joints(linkage: &Linkage, loops: &[Vec<usize>]) -> Vec<Trans
                     || on_input_link(b1)
                     || on_input_link(b2),
                 across,
+                across_other,
             });
         }
     }

@@ -182,6 +182,12 @@ impl Alternative<'_> {
                 ],
                 counted: !t.on_input,
                 guide_normal: t.across.map(|g| [g.normal.re, g.normal.im]),
+                guide_normals: match (t.across_other, t.normals()) {
+                    (Some(_), [Some(a), Some(b)]) => {
+                        Some([[a.normal.re, a.normal.im], [b.normal.re, b.normal.im]])
+                    }
+                    _ => None,
+                },
             })
             .collect();
         apply_motion(&mut out, s.motion.clone());

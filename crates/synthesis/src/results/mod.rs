@@ -438,6 +438,11 @@ pub struct WatchedOut {
     /// node (the block carries the force across its guide; docs/prismatic.md).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub guide_normal: Option<[f64; 2]>,
+    /// *Extension* (at a pin where the lines on both sides run to sliders' nodes, a block
+    /// pinned to another block): the two guides' unit normals in the order of `through`,
+    /// each the line on its side; `guide_normal` is one of them (docs/prismatic.md).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub guide_normals: Option<[[f64; 2]; 2]>,
 }
 
 /// *Extension*: where along the motion a transmission angle is smallest.

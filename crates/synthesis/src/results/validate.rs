@@ -11,7 +11,9 @@
 //! and a finite unit direction, and its node lies on the guide's line at every position
 //! (seen from the guide on a moving one; docs/prismatic.md); a linear actuator (a prismatic input joint) has
 //! one stroke per position, its node's travel along the guide, zero angles, and one stroke
-//! per trajectory sample; no other input has strokes. Across the file: alternative ids unique, and the
+//! per trajectory sample; no other input has strokes; a watched angle's two guide normals
+//! (`guide_normals`) are unit normals of the sliders at its `through`, `guide_normal` one of
+//! them. Across the file: alternative ids unique, and the
 //! number of precision positions in 2..=5.
 
 use std::collections::HashSet;
@@ -179,6 +181,9 @@ fn solution(sol: &Solution, n: usize) -> Result<(), String> {
         }
     }
     strokes(sol, n)?;
+    for w in &sol.transmission_joints {
+        guide_normals(sol, w)?;
+    }
     if let Some(t) = &sol.trajectories {
         let samples = t.input_deg.len();
         let stroked = !sol.input.strokes.is_empty();
@@ -295,6 +300,40 @@ fn on_moving_guide(sol: &Solution, j: &super::JointOut, u: [f64; 2]) -> Result<(
         if !off.is_finite() || off.abs() > ON_GUIDE * scale {
             return Err(err(&format!(
                 "{off:e} off its moving guide's line at position {pos}"
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// A watched angle's two guide normals (`guide_normals`, where both lines at a pin are
+/// normals): each a finite unit vector normal to the direction of the prismatic joint at
+/// its `through`, and `guide_normal` present and one of them.
+fn guide_normals(sol: &Solution, w: &super::WatchedOut) -> Result<(), String> {
+    let Some(normals) = w.guide_normals else {
+        return Ok(());
+    };
+    let err = |why: String| format!("watched angle at {}: {why}", w.joint);
+    if !w.guide_normal.is_some_and(|g| normals.contains(&g)) {
+        return Err(err(
+            "guide_normals without a guide_normal that is one of them".into(),
+        ));
+    }
+    for (through, g) in w.through.iter().zip(normals) {
+        let Some(u) = sol
+            .joints
+            .iter()
+            .find(|j| &j.node == through && j.kind == super::JointKind::Prismatic)
+            .and_then(|j| j.direction)
+        else {
+            return Err(err(format!(
+                "guide_normals given for {through}, which is no slider's node"
+            )));
+        };
+        let unit = ((g[0] * g[0] + g[1] * g[1]).sqrt() - 1.0).abs() <= 1e-9;
+        if !finite(&g) || !unit || (g[0] * u[0] + g[1] * u[1]).abs() > 1e-9 {
+            return Err(err(format!(
+                "{g:?} is not the unit normal of {through}'s guide"
             )));
         }
     }
