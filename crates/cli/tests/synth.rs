@@ -414,7 +414,10 @@ fn watched_angle(
     let end = |(name, p): (&str, P)| match normals.iter().position(|(t, _)| *t == name) {
         Some(k) => {
             let (n, t) = (normals[k].1, turns[k]);
-            (o.0 + n.0 * t.cos() - n.1 * t.sin(), o.1 + n.0 * t.sin() + n.1 * t.cos())
+            (
+                o.0 + n.0 * t.cos() - n.1 * t.sin(),
+                o.1 + n.0 * t.sin() + n.1 * t.cos(),
+            )
         }
         None => p,
     };
@@ -1850,16 +1853,11 @@ fn check_sliders(s: &Value) -> Result<usize, String> {
                 return Err(format!("slider {} is {off:e} off its guide at {i}", x.node));
             }
         }
-        let block = s["bodies"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .find(|b| b["id"].as_u64() == Some(u64::from(x.block)))
-            .unwrap();
         // The block turns with its guide: each pair of its nodes keeps its vector seen
         // from the guide (when the guide's turn is the guide's own, this is the equal
-        // rotation; for a sleeve of one node it is the block's rigidity).
-        let block_nodes = strs(&block["nodes"]);
+        // rotation; for a sleeve of one node it is the block's rigidity). Not the nodes of
+        // sliders the block is the guide of (they slide on it).
+        let block_nodes = own_nodes(s, &sliders, x.block);
         for (i, a) in block_nodes.iter().enumerate() {
             for b in &block_nodes[i + 1..] {
                 let (pa, pb) = (track(index(a)), track(index(b)));

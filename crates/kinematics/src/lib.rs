@@ -44,7 +44,8 @@ pub use dyad::{Dyad, Motion, dyad3_chosen, dyad3_circle_point, dyad3_pivot, dyad
 pub use error::{ModuleError, Outcome, RejectedRoot, Rejection, Tolerance};
 pub use linear::{soc_residual, solve_soc};
 pub use slider::{
-    Slider, guide_pivot, guide_pivot3, inverse_motion, slider_circle3, slider_point, slider3,
+    Slider, guide_pivot, guide_pivot3, inverse_motion, relative_motion, slider_circle3,
+    slider_point, slider3,
 };
 pub use tasks::{FunctionGenerator, function_generation3, path_with_timing3};
 pub use triad::{Triad, triad3};

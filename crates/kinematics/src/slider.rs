@@ -209,6 +209,30 @@ pub fn inverse_motion(motion: &Motion) -> Motion {
     }
 }
 
+/// A body's motion seen from a moving guide frozen at position 0: the body's node at
+/// `O_0 + e^{−iβ_j}(A_j − O_j)`, its rotations `α_j − β_j` (`A`, `α` the body's node and
+/// rotations, `O`, `β` the guide's). A point of the body slides on a line fixed in the guide
+/// exactly when its positions in this motion are collinear, so the slider point of this
+/// motion is a block's pin on a moving guide (the ground guide: the motion itself).
+pub fn relative_motion(body: &Motion, guide: &Motion) -> Motion {
+    Motion {
+        p0: body.p0,
+        delta: body
+            .delta
+            .iter()
+            .zip(&guide.delta)
+            .zip(&guide.alpha)
+            .map(|((a, o), &b)| guide.p0 + cis(-b) * (body.p0 + a - guide.p0 - o) - body.p0)
+            .collect(),
+        alpha: body
+            .alpha
+            .iter()
+            .zip(&guide.alpha)
+            .map(|(a, b)| a - b)
+            .collect(),
+    }
+}
+
 /// Guide pivot, three positions: a ground pivot `G` sliding in a guide fixed on the body,
 /// of direction `γ` in the body at position 0. The returned [`Slider`] is in the body's
 /// frame at position 0: `point` is `G`, `strokes` its travel along the guide.

@@ -541,9 +541,15 @@ fn a_pin_between_two_blocks_watches_the_angle_between_their_guides() {
         cfg = solver.drive(&cfg, input).unwrap();
         let at = solver.node_positions(&cfg);
         let theta = theta0 + input;
-        assert!((at[2] - pin(theta)).norm() < 1e-9, "C on both guides, step {step}");
+        assert!(
+            (at[2] - pin(theta)).norm() < 1e-9,
+            "C on both guides, step {step}"
+        );
         let mu = t.folded_angle(&at);
         let expected = theta.min(std::f64::consts::PI - theta);
-        assert!((mu - expected).abs() < 1e-9, "step {step}: {mu} for {expected}");
+        assert!(
+            (mu - expected).abs() < 1e-9,
+            "step {step}: {mu} for {expected}"
+        );
     }
 }

@@ -85,6 +85,9 @@ pub struct ChainSolver {
     joints: Vec<(usize, String)>,
     /// The linear actuator's variables, when there is one.
     actuator: Option<ActuatorSlots>,
+    /// Per SOC ending at a slider on a moving guide: the guide's vertex and its nodes that
+    /// are points of it (the guide's motion handed to the module, [`SocInput::guide`]).
+    guides: Vec<Option<(usize, Vec<usize>)>>,
 }
 
 impl ChainSolver {
@@ -153,7 +156,13 @@ impl ChainSolver {
                     .collect()
             })
             .collect();
+        let guides = decomposition
+            .socs
+            .iter()
+            .map(|s| moving_guide(occurrence, model, s))
+            .collect();
         ChainSolver {
+            guides,
             decomposition: decomposition.clone(),
             soc_vertices,
             slots,
@@ -365,6 +374,14 @@ impl ChainSolver {
             branch: branches.get(branch_of).copied().unwrap_or(0),
             tol: &self.tol,
             rigid: soc.rigid.as_ref().map(|part| rigid_input(part, pos, rot)),
+            guide: self.guides[si].as_ref().and_then(|(v, origins)| {
+                let o = origins.iter().find_map(|&o| pos[o].as_deref())?;
+                Some(linksyn_kinematics::Motion {
+                    p0: o[0],
+                    delta: disp(o),
+                    alpha: rot[*v].as_ref()?[1..].to_vec(),
+                })
+            }),
         }
     }
 
@@ -440,6 +457,43 @@ impl ChainSolver {
         }
         Ok(())
     }
+}
+
+/// For a SOC ending at a slider on a moving guide: the guide's vertex and its nodes other
+/// than prismatic joints (points of it); `None` on the ground and for other SOCs.
+fn moving_guide(
+    occurrence: &Occurrence,
+    model: &NodeModel,
+    soc: &crate::decomposition::Soc,
+) -> Option<(usize, Vec<usize>)> {
+    if !soc.shape.ends_at_slider {
+        return None;
+    }
+    let s = *soc.nodes.last()?;
+    let block = *soc.links.last()?;
+    let NodeKind::Joint { bodies, .. } = model.nodes[s].kind else {
+        return None;
+    };
+    let guide = *bodies.iter().find(|&&b| b != block)?;
+    let v = occurrence.vertex(guide)?;
+    if occurrence.matrix.link(v) == linksyn_topology::LinkType::Ground {
+        return None;
+    }
+    let points = model
+        .nodes_of(guide)
+        .iter()
+        .copied()
+        .filter(|&x| {
+            !matches!(
+                model.nodes[x].kind,
+                NodeKind::Joint {
+                    kind: JointType::Prismatic,
+                    ..
+                }
+            )
+        })
+        .collect();
+    Some((v, points))
 }
 
 /// A rigid link's anchors at solving time: each anchor's motion from its node's positions

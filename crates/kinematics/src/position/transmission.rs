@@ -204,7 +204,10 @@ impl TransmissionJoint {
 
     /// The normals in the order of `through` (`None` on a side whose line is not a normal).
     pub fn normals(&self) -> [Option<&GuideNormal>; 2] {
-        [self.normal_of(self.through.0), self.normal_of(self.through.1)]
+        [
+            self.normal_of(self.through.0),
+            self.normal_of(self.through.1),
+        ]
     }
 
     /// This angle in a mechanism whose nodes are at `positions[node][j]` (precision

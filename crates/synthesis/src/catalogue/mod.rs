@@ -191,8 +191,9 @@ pub struct SocShape {
     pub ends_at_new_pivot: bool,
     /// Per link: is its rotation unknown?
     pub unknown_rotation: Vec<bool>,
-    /// Whether the B end is a prismatic joint of a block on a ground guide (its position
-    /// and motion unknown: it slides).
+    /// Whether the B end is a prismatic joint of a block on a guide of known motion (the
+    /// ground, or a link whose rotation and one node are known; its position and motion
+    /// unknown: it slides).
     pub ends_at_slider: bool,
     /// Whether the middle node of a dyad is a prismatic joint and its B end the new ground
     /// pivot of the guide link (the inverted slider-crank: the A-side link carries the
@@ -314,6 +315,9 @@ pub struct SocInput<'a> {
     pub tol: &'a Tolerance,
     /// For a part of a rigid link ([`RigidTernary`]): its anchors; `None` for other SOCs.
     pub rigid: Option<RigidInput>,
+    /// For a SOC ending at a slider on a moving guide: the guide's motion (one of its nodes
+    /// and its rotations); `None` on the ground and for other SOCs.
+    pub guide: Option<linksyn_kinematics::Motion>,
 }
 
 impl SocInput<'_> {

@@ -6,7 +6,7 @@
 //! A module says only which SOCs it takes, how the point is found and how the SOC's links
 //! follow from it ([`Sliding`]); the [`PrecisionModule`] is written once, here.
 
-use linksyn_kinematics::{ModuleError, Motion, Slider, Tolerance};
+use linksyn_kinematics::{ModuleError, Motion, Slider, Tolerance, relative_motion};
 
 use super::{Chosen, Module, PrecisionModule, SocInput, SocShape, SocSolution, SolveError};
 
@@ -26,12 +26,19 @@ pub(super) trait Sliding: Sync {
     fn solution(input: &SocInput<'_>, slider: Slider) -> SocSolution;
 }
 
-/// L's motion: the SOC's first node's positions and L's rotations.
+/// L's motion: the SOC's first node's positions and L's rotations, seen from the guide
+/// frozen at position 0 when a slider's guide moves ([`SocInput::guide`],
+/// `linksyn_kinematics::relative_motion`): a point of L slides on a line fixed in the guide
+/// exactly when its positions in that motion are collinear.
 fn motion_of(input: &SocInput<'_>) -> Motion {
-    Motion {
+    let motion = Motion {
         p0: input.a[0],
         delta: input.delta_a.clone(),
         alpha: input.rotations[0].clone().expect("L's rotation known"),
+    };
+    match &input.guide {
+        None => motion,
+        Some(guide) => relative_motion(&motion, guide),
     }
 }
 

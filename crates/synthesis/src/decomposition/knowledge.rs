@@ -54,6 +54,13 @@ impl Knowledge {
             }
         }
     }
+    /// Whether no enforced vector joins `node` to another node of `body`.
+    pub(super) fn alone(&self, body: usize, node: usize) -> bool {
+        let c = self.comp(body, node);
+        self.component[body]
+            .iter()
+            .all(|&(n, other)| n == node || other != c)
+    }
     /// Whether the node's displacements and reference position are both known.
     pub(super) fn determined(&self, node: usize) -> bool {
         self.motion[node] && self.position[node]
@@ -131,10 +138,27 @@ impl<'a> Topology<'a> {
             .collect()
     }
 
-    /// Whether node `x` is a prismatic joint on a ground guide, placed by no prescription:
-    /// the end a slider module takes.
-    pub(super) fn ends_on_guide(&self, k: &Knowledge, x: usize) -> bool {
-        self.slides[x] && self.links_of[x].contains(&self.ground) && !k.position[x]
+    /// Whether node `x`, reached through link `block`, is a prismatic joint placed by no
+    /// prescription on a guide of known motion: the ground, or a link whose rotation and one
+    /// of its points are known and which has two points of its own (a reader sees it turn,
+    /// `build_data::GuideFrame`). The end a slider module takes.
+    pub(super) fn ends_on_guide(&self, k: &Knowledge, x: usize, block: usize) -> bool {
+        if !self.slides[x] || k.position[x] {
+            return false;
+        }
+        let Some(&guide) = self.links_of[x].iter().find(|&&v| v != block) else {
+            return false;
+        };
+        if guide == self.ground {
+            return true;
+        }
+        let points: Vec<usize> = self.model.bodies[guide]
+            .1
+            .iter()
+            .copied()
+            .filter(|&y| !self.slides[y])
+            .collect();
+        k.rotation[guide] && points.len() >= 2 && points.iter().any(|&y| k.determined(y))
     }
 
     /// Whether the dyad `nodes` over `links` is the inverted slider-crank's: from a known
@@ -262,7 +286,7 @@ impl<'a> Topology<'a> {
             links.reverse();
         }
         let a = nodes[0];
-        let slider_end = self.ends_on_guide(k, nodes[m]);
+        let slider_end = self.ends_on_guide(k, nodes[m], links[m - 1]);
         let pivot_slides = self.pivot_slides(k, &nodes, &links);
         if let Some(&x) = nodes[..m]
             .iter()
@@ -406,11 +430,13 @@ impl<'a> Topology<'a> {
     /// rigidity between them would never be imposed.
     pub(super) fn broken_link(&self, k: &Knowledge) -> Option<String> {
         for (v, (id, nodes)) in self.model.bodies.iter().enumerate() {
-            // A slider's node is rigid with its block, not with its guide (the ground).
+            // A slider's node is rigid with its block, not with its guide (the ground, or a
+            // moving link the slider module never joins it on): left out where no SOC
+            // joined it to another node of the body.
             let determined: Vec<usize> = nodes
                 .iter()
                 .copied()
-                .filter(|&x| k.determined(x) && !(self.slides[x] && v == self.ground))
+                .filter(|&x| k.determined(x) && !(self.slides[x] && k.alone(v, x)))
                 .collect();
             if let Some(&b) = determined
                 .iter()

@@ -307,7 +307,7 @@ impl Topology<'_> {
                 }
                 chain.nodes.push(y);
                 chain.links.push(l);
-                if k.motion[y] || self.ends_on_guide(k, y) {
+                if k.motion[y] || self.ends_on_guide(k, y, l) {
                     out.push(Chain {
                         nodes: chain.nodes.clone(),
                         links: chain.links.clone(),

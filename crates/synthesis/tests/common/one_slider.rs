@@ -37,6 +37,11 @@ pub fn one_slider_occurrence(
 /// The coupler's body-guidance task through `poses` (its point P and its angle, degrees),
 /// atlas RP four-bars, no actuator (the crank's pivot is found by the sizing).
 pub fn guidance_problem(name: &str, poses: &[(Complex, f64)]) -> Problem {
+    guidance_problem_links(name, poses, 4)
+}
+
+/// [`guidance_problem`] over the RP atlas of mechanisms of up to `max_links` links.
+pub fn guidance_problem_links(name: &str, poses: &[(Complex, f64)], max_links: usize) -> Problem {
     let (p0, a0) = poses[0];
     let list =
         |f: &dyn Fn(&(Complex, f64)) -> String| poses.iter().map(f).collect::<Vec<_>>().join(", ");
@@ -45,7 +50,7 @@ pub fn guidance_problem(name: &str, poses: &[(Complex, f64)]) -> Problem {
          [[bodies]]\nid = 0\nname = \"ground\"\nrole = \"ground\"\n\n\
          [[bodies]]\nid = 1\nname = \"coupler\"\nrole = \"guided\"\nnode = \"P\"\n\
          reference = [{:?}, {:?}]\ndisplacements = [{}]\nrotations_deg = [{}]\n\n\
-         [atlas]\nname = \"RigidOneDofRP\"\nmax_links = 4\n",
+         [atlas]\nname = \"RigidOneDofRP\"\nmax_links = {max_links}\n",
         poses.len(),
         p0.re,
         p0.im,
