@@ -2205,6 +2205,50 @@ fn rp_atlases_over_the_v1_task_keep_every_slider_on_its_guide() {
             moving >= 1,
             "{links} links: no slider on a moving guide sized"
         );
+        // Issue 16e: over six-bars, blocks pinned to one moving link sliding in a guide on
+        // another (a slider module's SOC ending on a moving guide), and pins whose two lines
+        // are both guide normals, all checked above.
+        let general = r["alternatives"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|a| {
+                let Some(s) = a["solutions"].as_array().and_then(|s| s.first()) else {
+                    return false;
+                };
+                let moving = on_moving_guides(s);
+                a["socs"].as_array().unwrap().iter().any(|soc| {
+                    soc["module"].as_str().unwrap().starts_with("slider-")
+                        && moving.iter().any(|x| {
+                            soc["nodes"].as_array().unwrap().last().unwrap() == x.node.as_str()
+                        })
+                })
+            })
+            .count();
+        let two_normals: Vec<(u64, &Value)> = r["alternatives"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .flat_map(|a| {
+                a["solutions"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .flat_map(move |s| {
+                        s["transmission_joints"]
+                            .as_array()
+                            .unwrap()
+                            .iter()
+                            .filter(|w| w.get("guide_normals").is_some())
+                            .map(move |w| (a["id"].as_u64().unwrap(), w))
+                    })
+            })
+            .collect();
+        assert!(
+            links == 4 || (general >= 1 && !two_normals.is_empty()),
+            "{links} links: {general} blocks on moving guides, {} pins between two blocks",
+            two_normals.len()
+        );
         // The checker is not blind in the guide's frame: the node moved by 1e-4 at one
         // sample, across its (turning) guide, is off it.
         let (s, x) = solutions
@@ -2309,6 +2353,37 @@ fn rp_atlases_over_the_v1_task_keep_every_slider_on_its_guide() {
         let err = String::from_utf8_lossy(&o.stderr);
         assert_eq!(o.status.code(), Some(2), "{err}");
         assert!(err.contains("off its moving guide"), "{err}");
+        // And one whose pin between two blocks has a normal that is not its slider's.
+        if let Some(&(id, _)) = two_normals.first() {
+            let mut damaged = r.clone();
+            let a = damaged["alternatives"]
+                .as_array_mut()
+                .unwrap()
+                .iter_mut()
+                .find(|a| a["id"].as_u64() == Some(id))
+                .unwrap();
+            let w = a["solutions"][0]["transmission_joints"]
+                .as_array_mut()
+                .unwrap()
+                .iter_mut()
+                .find(|w| w.get("guide_normals").is_some())
+                .unwrap();
+            // The normal that is not `guide_normal`, turned off its guide's normal.
+            let k = usize::from(w["guide_normals"][0] == w["guide_normal"]);
+            let n = w["guide_normals"][k].clone();
+            w["guide_normals"][k] = serde_json::json!([n[1], n[0]]);
+            let file = dir.join(format!("damaged-normals{links}.json"));
+            std::fs::write(&file, damaged.to_string()).unwrap();
+            let o = Command::new(env!("CARGO_BIN_EXE_linksyn"))
+                .arg("simulate")
+                .arg(&file)
+                .args(["--alternative", &id.to_string()])
+                .output()
+                .unwrap();
+            let err = String::from_utf8_lossy(&o.stderr);
+            assert_eq!(o.status.code(), Some(2), "{err}");
+            assert!(err.contains("is not the unit normal of"), "{err}");
+        }
         let fitness = |with: bool| -> Vec<f64> {
             r["alternatives"]
                 .as_array()

@@ -161,6 +161,11 @@ impl<'a> Topology<'a> {
         k.rotation[guide] && points.len() >= 2 && points.iter().any(|&y| k.determined(y))
     }
 
+    /// Whether node `x` is a prismatic joint on a ground guide, placed by no prescription.
+    pub(super) fn ends_on_ground_guide(&self, k: &Knowledge, x: usize) -> bool {
+        self.slides[x] && self.links_of[x].contains(&self.ground) && !k.position[x]
+    }
+
     /// Whether the dyad `nodes` over `links` is the inverted slider-crank's: from a known
     /// node of a link of known rotation (the block) through a prismatic joint not yet
     /// placed to a new ground pivot of the other link (the guide), the shape the

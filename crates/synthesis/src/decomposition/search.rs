@@ -312,7 +312,11 @@ impl Topology<'_> {
                         nodes: chain.nodes.clone(),
                         links: chain.links.clone(),
                     });
-                } else {
+                }
+                // A slider's node on a moving guide of known motion ends a chain (the slider
+                // modules take it) and may also be passed through (the guide-pivot modules
+                // take a chain through a slider to its guide's new ground pivot).
+                if !k.motion[y] && !self.ends_on_ground_guide(k, y) {
                     self.extend(k, chain, out);
                 }
                 chain.nodes.pop();
