@@ -320,10 +320,9 @@ fn recovers(turns_deg: &[f64], module: Module) {
             .vertex(built_of.iter().position(|&x| x == b).unwrap() as u32)
             .unwrap()
     };
-    let guide_rot = rot_of(5);
-    for j in 0..turns_deg.len() {
-        assert!((cis(m.rotations[vertex(4)][j]) - cis(guide_rot[j])).norm() < 1e-9);
-        assert!((cis(m.rotations[vertex(5)][j]) - cis(guide_rot[j])).norm() < 1e-9);
+    for (j, &r) in rot_of(5).iter().enumerate() {
+        assert!((cis(m.rotations[vertex(4)][j]) - cis(r)).norm() < 1e-9);
+        assert!((cis(m.rotations[vertex(5)][j]) - cis(r)).norm() < 1e-9);
     }
     along_the_motion(&problem, &occurrence, model, d, &m, &built_of);
 }

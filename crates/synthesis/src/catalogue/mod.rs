@@ -28,12 +28,13 @@
 //! | `Dyad4ChosenCoupler` (path following) | 4 | 2 | no (new pivot) | both | the A-side rotations and β1 | 2 |
 //! | `Burmester5ChosenCoupler` (path following) | 5 | 2 | no (new pivot) | both | the A-side (path body's) rotations | up to 4 |
 //! | `RigidTernary` (numeric, [`rigid`]) | 3 | a ternary link and its anchors | – | the link's | – | the real roots found, up to 8 |
-//! | `SliderChosenGuide` | 3 | 2 | no (ends at a grounded slider) | none | the guide's direction | 1 |
-//! | `SliderPoint` | 4, 5 | 2 | no (ends at a grounded slider) | none | – | 1 |
+//! | `SliderChosenGuide` | 3 | 2 | no (ends at a slider on a guide of known motion) | none | the guide's direction | 1 |
+//! | `SliderPoint` | 4, 5 | 2 | no (ends at a slider on a guide of known motion) | none | – | 1 |
 //! | `GuidePivotChosenGuide` | 3 | 2 | no (through a slider to a new pivot) | none | the guide's direction | 1 |
 //! | `GuidePivot` | 4, 5 | 2 | no (through a slider to a new pivot) | none | – | 1 |
 //!
-//! A SOC ending at a grounded slider (a block on a ground guide, `SocShape::ends_at_slider`)
+//! A SOC ending at a slider (a block on a ground guide, or on a moving link of known motion:
+//! the same problem in the guide's frame, [`SocInput::guide`]; `SocShape::ends_at_slider`)
 //! is taken only by the slider modules (`sliders.rs`), and they take nothing else; so is a SOC
 //! through a slider to the new ground pivot of its guide link (the inverted slider-crank,
 //! `SocShape::pivot_slides`, `guide_pivots.rs`).

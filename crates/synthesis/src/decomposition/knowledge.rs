@@ -6,9 +6,11 @@
 //! link's rotation is known, so is the other's (the same), and a link sliding on the ground
 //! does not turn. Its node is a point of the block that slides along a line of the guide, so
 //! it is never fixed by lying on the ground, nor rigid with its guide. The slider modules
-//! (`catalogue::sliders`) take a chain that ends at a slider on a ground guide through its
-//! block; a chain through any other slider fails with that reason, so a topology needing
-//! one is not decomposable (never sized as if its slider were a pin).
+//! (`catalogue::sliders`) take a chain that ends at a slider through its block, on a ground
+//! guide or on a moving link of known motion ([`Topology::ends_on_guide`]); the guide-pivot
+//! modules a chain through a slider to its guide's new ground pivot; a chain through any
+//! other slider fails with that reason, so a topology needing one is not decomposable
+//! (never sized as if its slider were a pin).
 
 use linksyn_topology::{JointType, LinkType};
 
@@ -300,7 +302,7 @@ impl<'a> Topology<'a> {
             .find(|&&x| self.slides[x])
         {
             return Err(format!(
-                "the {} {} passes through the prismatic joint {}, which no module takes (a slider module takes a chain ending at a block on a ground guide, or through a block on a link of known motion to its guide's new ground pivot)",
+                "the {} {} passes through the prismatic joint {}, which no module takes (a slider module takes a chain ending at a block on a guide of known motion, the ground or a moving link, or through a block on a link of known motion to its guide's new ground pivot)",
                 chain_kind(m),
                 self.names_nodes(&nodes),
                 self.model.nodes[x].name
