@@ -289,13 +289,7 @@ fn recovers(turns_deg: &[f64], module: Module) {
         .collect();
     let initial = InitialState::new(&problem, &occurrence, &model);
     let solver = ChainSolver::new(&occurrence, &model, &d, &vars, &initial, turns_deg.len());
-    let mut combos: Vec<Vec<usize>> = vec![Vec::new()];
-    for &c in &solver.branch_counts() {
-        combos = combos
-            .into_iter()
-            .flat_map(|p| (0..c).map(move |b| [p.clone(), vec![b]].concat()))
-            .collect();
-    }
+    let combos = linksyn_synthesis::sizing::branch_combinations(&solver.branch_counts(), None);
     // Every joint of the model at its built positions (the slider's node at the pin C).
     let matches = |m: &SizedMechanism| {
         (0..model.nodes.len()).all(|n| {
