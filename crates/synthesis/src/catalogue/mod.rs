@@ -28,13 +28,14 @@
 //! | `Dyad4ChosenCoupler` (path following) | 4 | 2 | no (new pivot) | both | the A-side rotations and β1 | 2 |
 //! | `Burmester5ChosenCoupler` (path following) | 5 | 2 | no (new pivot) | both | the A-side (path body's) rotations | up to 4 |
 //! | `RigidTernary` (numeric, [`rigid`]) | 3 | a ternary link and its anchors | – | the link's | – | the real roots found, up to 8 |
-//! | `SliderChosenGuide` | 3 | 2 | no (ends at a grounded slider) | none | the guide's direction | 1 |
-//! | `SliderPoint` | 4, 5 | 2 | no (ends at a grounded slider) | none | – | 1 |
+//! | `SliderChosenGuide` | 3 | 2 | no (ends at a slider on a guide of known motion) | none | the guide's direction | 1 |
+//! | `SliderPoint` | 4, 5 | 2 | no (ends at a slider on a guide of known motion) | none | – | 1 |
 //! | `GuidePivotChosenGuide` | 3 | 2 | no (through a slider to a new pivot) | none | the guide's direction | 1 |
 //! | `GuidePivot` | 4, 5 | 2 | no (through a slider to a new pivot) | none | – | 1 |
-//! | `ActuatorRod` | 4, 5 | 2 | yes (ends at a linear actuator's pin on its track) | the rod's | the pin on the known link | 1 |
+//! | `ActuatorRod` | 3 (a prescribed track), 4, 5 | 2 | yes (ends at a prescribed ground track's pin) | the rod's | the pin on the known link | 1 |
 //!
-//! A SOC ending at a grounded slider (a block on a ground guide, `SocShape::ends_at_slider`)
+//! A SOC ending at a slider (a block on a ground guide, or on a moving link of known motion:
+//! the same problem in the guide's frame, [`SocInput::guide`]; `SocShape::ends_at_slider`)
 //! is taken only by the slider modules (`sliders.rs`), and they take nothing else; so is a SOC
 //! through a slider to the new ground pivot of its guide link (the inverted slider-crank,
 //! `SocShape::pivot_slides`, `guide_pivots.rs`).
@@ -199,8 +200,9 @@ pub struct SocShape {
     pub ends_at_new_pivot: bool,
     /// Per link: is its rotation unknown?
     pub unknown_rotation: Vec<bool>,
-    /// Whether the B end is a prismatic joint of a block on a ground guide (its position
-    /// and motion unknown: it slides).
+    /// Whether the B end is a prismatic joint of a block on a guide of known motion (the
+    /// ground, or a link whose rotation and one node are known; its position and motion
+    /// unknown: it slides).
     pub ends_at_slider: bool,
     /// Whether the middle node of a dyad is a prismatic joint and its B end the new ground
     /// pivot of the guide link (the inverted slider-crank: the A-side link carries the
@@ -332,6 +334,9 @@ pub struct SocInput<'a> {
     pub tol: &'a Tolerance,
     /// For a part of a rigid link ([`RigidTernary`]): its anchors; `None` for other SOCs.
     pub rigid: Option<RigidInput>,
+    /// For a SOC ending at a slider on a moving guide: the guide's motion (one of its nodes
+    /// and its rotations); `None` on the ground and for other SOCs.
+    pub guide: Option<linksyn_kinematics::Motion>,
     /// The chosen position at the reference of the SOC's middle node, when its module
     /// chooses it ([`Chosen::pin`]).
     pub pin: Option<Complex>,

@@ -6,9 +6,11 @@
 //! link's rotation is known, so is the other's (the same), and a link sliding on the ground
 //! does not turn. Its node is a point of the block that slides along a line of the guide, so
 //! it is never fixed by lying on the ground, nor rigid with its guide. The slider modules
-//! (`catalogue::sliders`) take a chain that ends at a slider on a ground guide through its
-//! block; a chain through any other slider fails with that reason, so a topology needing
-//! one is not decomposable (never sized as if its slider were a pin).
+//! (`catalogue::sliders`) take a chain that ends at a slider through its block, on a ground
+//! guide or on a moving link of known motion ([`Topology::ends_on_guide`]); the guide-pivot
+//! modules a chain through a slider to its guide's new ground pivot; a chain through any
+//! other slider fails with that reason, so a topology needing one is not decomposable
+//! (never sized as if its slider were a pin).
 
 use linksyn_topology::{JointType, LinkType};
 
@@ -53,6 +55,13 @@ impl Knowledge {
                 *c = label;
             }
         }
+    }
+    /// Whether no enforced vector joins `node` to another node of `body`.
+    pub(super) fn alone(&self, body: usize, node: usize) -> bool {
+        let c = self.comp(body, node);
+        self.component[body]
+            .iter()
+            .all(|&(n, other)| n == node || other != c)
     }
     /// Whether the node's displacements and reference position are both known.
     pub(super) fn determined(&self, node: usize) -> bool {
@@ -134,9 +143,31 @@ impl<'a> Topology<'a> {
             .collect()
     }
 
-    /// Whether node `x` is a prismatic joint on a ground guide, placed by no prescription:
-    /// the end a slider module takes.
-    pub(super) fn ends_on_guide(&self, k: &Knowledge, x: usize) -> bool {
+    /// Whether node `x`, reached through link `block`, is a prismatic joint placed by no
+    /// prescription on a guide of known motion: the ground, or a link whose rotation and one
+    /// of its points are known and which has two points of its own (a reader sees it turn,
+    /// `build_data::GuideFrame`). The end a slider module takes.
+    pub(super) fn ends_on_guide(&self, k: &Knowledge, x: usize, block: usize) -> bool {
+        if !self.slides[x] || k.position[x] {
+            return false;
+        }
+        let Some(&guide) = self.links_of[x].iter().find(|&&v| v != block) else {
+            return false;
+        };
+        if guide == self.ground {
+            return true;
+        }
+        let points: Vec<usize> = self.model.bodies[guide]
+            .1
+            .iter()
+            .copied()
+            .filter(|&y| !self.slides[y])
+            .collect();
+        k.rotation[guide] && points.len() >= 2 && points.iter().any(|&y| k.determined(y))
+    }
+
+    /// Whether node `x` is a prismatic joint on a ground guide, placed by no prescription.
+    pub(super) fn ends_on_ground_guide(&self, k: &Knowledge, x: usize) -> bool {
         self.slides[x] && self.links_of[x].contains(&self.ground) && !k.position[x]
     }
 
@@ -274,7 +305,7 @@ impl<'a> Topology<'a> {
             links.reverse();
         }
         let a = nodes[0];
-        let slider_end = self.ends_on_guide(k, nodes[m]);
+        let slider_end = self.ends_on_guide(k, nodes[m], links[m - 1]);
         let actuator_end = self.ends_at_actuator(k, nodes[m]);
         if self.ends_at_actuator(k, a) {
             return Err(format!(
@@ -292,7 +323,7 @@ impl<'a> Topology<'a> {
             .find(|&&x| self.slides[x])
         {
             return Err(format!(
-                "the {} {} passes through the prismatic joint {}, which no module takes (a slider module takes a chain ending at a block on a ground guide, or through a block on a link of known motion to its guide's new ground pivot)",
+                "the {} {} passes through the prismatic joint {}, which no module takes (a slider module takes a chain ending at a block on a guide of known motion, the ground or a moving link, or through a block on a link of known motion to its guide's new ground pivot)",
                 chain_kind(m),
                 self.names_nodes(&nodes),
                 self.model.nodes[x].name
@@ -435,11 +466,13 @@ impl<'a> Topology<'a> {
     /// rigidity between them would never be imposed.
     pub(super) fn broken_link(&self, k: &Knowledge) -> Option<String> {
         for (v, (id, nodes)) in self.model.bodies.iter().enumerate() {
-            // A slider's node is rigid with its block, not with its guide (the ground).
+            // A slider's node is rigid with its block, not with its guide (the ground, or a
+            // moving link the slider module never joins it on): left out where no SOC
+            // joined it to another node of the body.
             let determined: Vec<usize> = nodes
                 .iter()
                 .copied()
-                .filter(|&x| k.determined(x) && !(self.slides[x] && v == self.ground))
+                .filter(|&x| k.determined(x) && !(self.slides[x] && k.alone(v, x)))
                 .collect();
             if let Some(&b) = determined
                 .iter()

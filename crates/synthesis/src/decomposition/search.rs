@@ -307,12 +307,18 @@ impl Topology<'_> {
                 }
                 chain.nodes.push(y);
                 chain.links.push(l);
-                if k.motion[y] || self.ends_on_guide(k, y) || self.ends_at_actuator(k, y) {
+                let actuator_end = self.ends_at_actuator(k, y);
+                if k.motion[y] || self.ends_on_guide(k, y, l) || actuator_end {
                     out.push(Chain {
                         nodes: chain.nodes.clone(),
                         links: chain.links.clone(),
                     });
-                } else {
+                }
+                // A slider's node on a moving guide of known motion ends a chain (the slider
+                // modules take it) and may also be passed through (the guide-pivot modules
+                // take a chain through a slider to its guide's new ground pivot).
+                // A linear actuator's pin whose strokes are still to be found only ends one.
+                if !k.motion[y] && !self.ends_on_ground_guide(k, y) && !actuator_end {
                     self.extend(k, chain, out);
                 }
                 chain.nodes.pop();
