@@ -84,7 +84,8 @@ td.ids{max-width:60em;word-wrap:break-word}
 const SCRIPT_HEAD: &str = r#"
 (function () {
   'use strict';
-  // As mechanism::label_point: beside a bar, above a polygon's centroid.
+  // As mechanism::label_point: beside a bar (below a bar of no length), above a polygon's
+  // centroid.
   function labelPoint(pts) {
     if (pts.length === 2) {
       var dx = pts[1][0] - pts[0][0], dy = pts[1][1] - pts[0][1];
@@ -95,7 +96,7 @@ const SCRIPT_HEAD: &str = r#"
         if (ny > 0 || (ny === 0 && nx < 0)) { nx = -nx; ny = -ny; }
         return [mx + 12 * nx, my + 12 * ny + 4];
       }
-      return [mx, my - 8];
+      return [mx, my + 18];
     }
     var x = 0, y = 0;
     for (var i = 0; i < pts.length; i++) { x += pts[i][0]; y += pts[i][1]; }

@@ -524,10 +524,14 @@ pub(crate) fn draw_state(
             ));
         }
         if paint.labels && (geo.joint[k] || geo.guided[k]) {
+            let Some(text) = node_label(geo, k) else {
+                continue;
+            };
             svg.raw(&format!(
-                r#"<text class="node-label" data-k="{k}" x="{}" y="{}" font-size="10" font-family="sans-serif">{name}</text>"#,
+                r#"<text class="node-label" data-k="{k}" x="{}" y="{}" font-size="10" font-family="sans-serif">{}</text>"#,
                 num(x + 7.0),
                 num(y - 6.0),
+                escape(&text),
             ));
         }
     }
@@ -623,13 +627,36 @@ fn moving_guide(
     ))
 }
 
+/// The label of node `k`: its name; a slider's node that sits at another joint (its block's
+/// pin, where linksyn places it, docs/prismatic.md) has none, and that joint's label names
+/// both (`J2_6 · E3`), so the two names are not printed over each other.
+fn node_label(geo: &Geo, k: usize) -> Option<String> {
+    let nodes = &geo.solution.nodes;
+    let at = |i: usize| nodes[i].positions.first().copied();
+    let together = |i: usize, j: usize| match (at(i), at(j)) {
+        (Some(a), Some(b)) => i != j && geo.joint[i] && (a[0] - b[0]).hypot(a[1] - b[1]) < 1e-9,
+        _ => false,
+    };
+    let slider = |i: usize| geo.sliders.iter().any(|s| s.k == i);
+    if slider(k) && (0..nodes.len()).any(|i| !slider(i) && together(i, k)) {
+        return None;
+    }
+    let mut text = nodes[k].name.clone();
+    for i in (0..nodes.len()).filter(|&i| slider(i) && together(i, k)) {
+        text.push_str(" · ");
+        text.push_str(&nodes[i].name);
+    }
+    Some(text)
+}
+
 /// The vertices of the diamond marking a guided point.
 pub(crate) fn diamond(x: f64, y: f64) -> [(f64, f64); 4] {
     [(x, y - 5.0), (x + 5.0, y), (x, y + 5.0), (x - 5.0, y)]
 }
 
 /// Where a link's label goes (picture coordinates): beside a bar's midpoint, 12 units
-/// along the normal that points up; above the centroid of a polygon. The animation's script
+/// along the normal that points up (below the point for a bar of no length); above the
+/// centroid of a polygon. The animation's script
 /// repeats this rule.
 pub(crate) fn label_point(pts: &[(f64, f64)]) -> (f64, f64) {
     if pts.len() == 2 {
@@ -643,7 +670,9 @@ pub(crate) fn label_point(pts: &[(f64, f64)]) -> (f64, f64) {
             }
             return (mx + 12.0 * nx, my + 12.0 * ny + 4.0);
         }
-        return (mx, my - 8.0);
+        // A bar of no length (a slider's block, its node at its pin): below the node, clear
+        // of the node's label above it.
+        return (mx, my + 18.0);
     }
     let c = pts.iter().fold((0.0, 0.0), |a, p| (a.0 + p.0, a.1 + p.1));
     (c.0 / pts.len() as f64, c.1 / pts.len() as f64 - 8.0)
