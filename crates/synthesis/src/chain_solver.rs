@@ -14,6 +14,7 @@ use crate::actuator::Actuator;
 pub use crate::catalogue::SolveError;
 use crate::catalogue::rigid::anchor_motion;
 use crate::catalogue::{PrecisionModule, RigidInput, SocInput, SocSolution};
+use crate::cylinder::Cylinder;
 use crate::decomposition::{Decomposition, RigidPart, Variable, VariableKind};
 use crate::initial_state::InitialState;
 use crate::nodes::{NodeKind, NodeModel};
@@ -102,6 +103,9 @@ pub struct ChainSolver {
     joints: Vec<(usize, String)>,
     /// The linear actuator's variables, when there is one.
     actuator: Option<ActuatorSlots>,
+    /// The pivoted cylinder, when there is one: placed after its rod end
+    /// ([`follow_cylinder`]).
+    cylinder: Option<(Cylinder, usize, usize)>,
     /// Per SOC ending at a slider on a moving guide: the guide's vertex and its nodes that
     /// are points of it (the guide's motion handed to the module, [`SocInput::guide`]).
     guides: Vec<Option<(usize, Vec<usize>)>>,
@@ -202,6 +206,11 @@ impl ChainSolver {
                 .map(|(i, nd)| (i, nd.name.clone()))
                 .collect(),
             actuator,
+            cylinder: initial.cylinder.clone().map(|c| {
+                let vertex = |id: u32| occurrence.vertex(id).expect("a cylinder body is a link");
+                let (barrel, rod) = (vertex(c.barrel), vertex(c.rod));
+                (c, barrel, rod)
+            }),
         }
     }
 
@@ -282,6 +291,7 @@ impl ChainSolver {
                 .expect("a forced SOC starts at a forced node");
             self.place(si, &pa, &solved, &mut pos, &mut rot)?;
         }
+        self.follow_cylinder(&mut pos, &mut rot);
         Ok(pos)
     }
 
@@ -303,6 +313,7 @@ impl ChainSolver {
         if let Some(a) = &self.actuator {
             a.place(values, &mut pos);
         }
+        self.follow_cylinder(&mut pos, &mut rot);
         for (si, soc) in self.decomposition.socs.iter().enumerate() {
             let m = soc.links.len();
             let (a, b) = (soc.nodes[0], soc.nodes[m]);
@@ -328,6 +339,7 @@ impl ChainSolver {
             {
                 pos[act.actuator.slider] = pos[b].clone();
             }
+            self.follow_cylinder(&mut pos, &mut rot);
         }
         let positions: Vec<Vec<Complex>> = pos
             .into_iter()
@@ -341,6 +353,25 @@ impl ChainSolver {
                 .map(|r| r.expect("a feasible decomposition determines every rotation"))
                 .collect(),
         })
+    }
+
+    /// Places a pivoted cylinder once its rod end is placed (`crate::cylinder`): S at C,
+    /// the barrel and rod turning with C about the trunnion. Nothing before that, or without
+    /// a cylinder.
+    fn follow_cylinder(&self, pos: &mut [Option<Vec<Complex>>], rot: &mut [Option<Vec<f64>>]) {
+        let Some((c, barrel, rod)) = &self.cylinder else {
+            return;
+        };
+        if pos[c.slider].is_some() {
+            return;
+        }
+        let (Some(rod_end), Some(g)) = (&pos[c.rod_end], &pos[c.trunnion]) else {
+            return;
+        };
+        let motion = Cylinder::follow(g[0], rod_end);
+        pos[c.slider] = Some(motion.slider);
+        rot[*barrel] = Some(motion.rotations.clone());
+        rot[*rod] = Some(motion.rotations);
     }
 
     /// What SOC `si`'s module needs: its ends' motion, the known or chosen rotations of

@@ -6,6 +6,7 @@ use linksyn_kinematics::{Complex, cis};
 use linksyn_topology::JointType;
 
 use crate::actuator::Actuator;
+use crate::cylinder::Cylinder;
 use crate::nodes::{NodeKind, NodeModel};
 use crate::number_synthesis::Occurrence;
 use crate::problem::{BodyRole, Problem};
@@ -28,6 +29,10 @@ pub struct InitialState {
     /// and pin C have no positions here (they follow the chosen strokes, set by the chain
     /// solver).
     pub actuator: Option<Actuator>,
+    /// The pivoted cylinder, when the problem has one in the supported shape: its node S and
+    /// its bodies' rotations follow its rod end, set by the chain solver
+    /// (`crate::cylinder`).
+    pub cylinder: Option<Cylinder>,
 }
 
 impl InitialState {
@@ -86,11 +91,16 @@ impl InitialState {
             rotations[occurrence.vertex(a.block).expect("the block is a link")] =
                 Some(vec![0.0; n]);
         }
+        let cylinder = Cylinder::of(problem, model).ok().flatten();
+        if let Some(c) = &cylinder {
+            positions[c.slider] = None;
+        }
         InitialState {
             positions,
             fixed_unplaced,
             rotations,
             actuator,
+            cylinder,
         }
     }
 }

@@ -15,6 +15,7 @@ pub mod build_data;
 pub mod cancel;
 pub mod catalogue;
 pub mod chain_solver;
+pub mod cylinder;
 pub mod decomposition;
 pub mod digest;
 pub mod initial_graph;

@@ -149,9 +149,10 @@ pub(crate) fn input_values(
     rotations: &[Vec<f64>],
 ) -> Vec<f64> {
     match linkage.input_slider() {
+        // Along the guide in its frame: a pivoted cylinder's barrel turns.
         Some(s) => {
             let u = s.direction / s.direction.norm();
-            let at = &positions[s.node];
+            let at = crate::alternative::linkage::guide_travel(linkage, s, positions, rotations);
             at.iter().map(|p| ((p - at[0]) * u.conj()).re).collect()
         }
         None => joint_rotation(linkage.input, rotations),

@@ -53,6 +53,16 @@
 //! pin where **both** lines run to sliders' nodes (a link that is the block of one slider
 //! pinned to the block of another), both are guide normals
 //! ([`TransmissionJoint::across_other`]): the angle between the two guides' normals.
+//!
+//! ## At a pivoted cylinder's rod end
+//!
+//! When the input is a slider on a moving guide with one node of its own (a cylinder's
+//! barrel pivoted on its trunnion G) and its block has one joint besides the slider (the
+//! rod, pinned at C to the link it pushes), barrel and rod together are a two-force member
+//! along G–C (the cylinder pushes along its axis). At C the rod's line is C → G (not the
+//! guide's normal), and the angle **is counted**, although the rod is an input body: it is
+//! what the cylinder delivers to the link it pushes (0 when the axis is along that link's
+//! force line, the cylinder's dead point). The slider's own node is not watched.
 
 use super::model::Linkage;
 use crate::complex::{Complex, is_finite};
@@ -493,6 +503,7 @@ pub fn transmission_joints(linkage: &Linkage, loops: &[Vec<usize>]) -> Vec<Trans
             .iter()
             .any(|i| b == i.body_b || (b == i.body_a && b != linkage.ground))
     };
+    let cylinder = Cylinder::of(linkage);
     let mut out = Vec::new();
     for cycle in loops {
         let k = cycle.len();
@@ -516,6 +527,9 @@ pub fn transmission_joints(linkage: &Linkage, loops: &[Vec<usize>]) -> Vec<Trans
             ) else {
                 continue;
             };
+            // A pivoted cylinder's rod carries its force along the line to the trunnion.
+            let (j1, rod1) = cylinder.map_or((j1, false), |c| c.through(b1, prev, j1));
+            let (j2, rod2) = cylinder.map_or((j2, false), |c| c.through(b2, next, j2));
             if moving_slider(linkage, n) {
                 continue;
             }
@@ -550,8 +564,8 @@ pub fn transmission_joints(linkage: &Linkage, loops: &[Vec<usize>]) -> Vec<Trans
                 bodies,
                 through,
                 on_input: inputs.iter().any(|i| i.node == n)
-                    || on_input_link(b1)
-                    || on_input_link(b2),
+                    || (on_input_link(b1) && !rod1)
+                    || (on_input_link(b2) && !rod2),
                 across,
                 across_other,
             });
@@ -560,6 +574,55 @@ pub fn transmission_joints(linkage: &Linkage, loops: &[Vec<usize>]) -> Vec<Trans
     out.sort();
     out.dedup();
     out
+}
+
+/// A pivoted cylinder (module documentation): the input slider on a moving guide (the
+/// barrel) whose guide has one node of its own (the trunnion) and whose block (the rod) one
+/// besides the slider's (the rod end). Barrel and rod together are a two-force member along
+/// trunnion–rod end, the cylinder's force.
+#[derive(Debug, Clone, Copy)]
+struct Cylinder {
+    slider: usize,
+    rod: usize,
+    barrel: usize,
+    trunnion: usize,
+}
+
+impl Cylinder {
+    fn of(linkage: &Linkage) -> Option<Cylinder> {
+        let s = linkage.input_slider()?;
+        if s.guide == linkage.ground {
+            return None;
+        }
+        let own = |b: usize| -> Vec<usize> {
+            linkage.bodies[b]
+                .nodes
+                .iter()
+                .copied()
+                .filter(|&x| x != s.node)
+                .collect()
+        };
+        let (&[trunnion], 1) = (own(s.guide).as_slice(), own(s.block).len()) else {
+            return None;
+        };
+        Some(Cylinder {
+            slider: s.node,
+            rod: s.block,
+            barrel: s.guide,
+            trunnion,
+        })
+    }
+
+    /// The joint `through` which body `b` carries the loop's force, entered from `prev` at
+    /// `j`: the trunnion for the rod entered from the barrel at the slider (with `true`),
+    /// else `j` unchanged.
+    fn through(&self, b: usize, prev: usize, j: usize) -> (usize, bool) {
+        if b == self.rod && prev == self.barrel && j == self.slider {
+            (self.trunnion, true)
+        } else {
+            (j, false)
+        }
+    }
 }
 
 /// The range of one watched angle along a motion, accumulated sample by sample.

@@ -89,9 +89,16 @@ pub fn sliders_of(
 }
 
 /// The ids of a prismatic joint's `[guide, block]`: the guide is the ground when the joint
-/// is on it, else its first body. `None` for a node that is no prismatic joint.
+/// is on it, a pivoted cylinder's barrel (`Problem::pivoted_cylinder`), else its first
+/// body. `None` for a node that is no prismatic joint.
 pub fn guide_and_block(problem: &Problem, node: &crate::nodes::Node) -> Option<[u32; 2]> {
     let ground = problem.ground().id;
+    if let Some(c) = problem
+        .pivoted_cylinder()
+        .filter(|c| c.joint.name == node.name)
+    {
+        return Some([c.barrel, c.rod]);
+    }
     match node.kind {
         NodeKind::Joint {
             bodies: [a, b],
@@ -151,9 +158,19 @@ pub fn with_guides(
 }
 
 /// The orientation of a linear actuator's guide direction, by which its strokes count: the
-/// prescribed direction (`direction_deg`), else +x (the sized γ lies in [−90°, 90°]).
-/// `None` for a node that is no linear actuator (any orientation of its line will do).
+/// prescribed direction (`direction_deg`), else +x (the sized γ lies in [−90°, 90°]); a
+/// pivoted cylinder's from its trunnion to the rod end's location (S_0 − G), so that its
+/// strokes count positive as it extends. `None` for a node that is no linear actuator (any
+/// orientation of its line will do).
 pub fn guide_reference(problem: &Problem, node: &crate::nodes::Node) -> Option<Complex> {
+    if let Some(c) = problem
+        .pivoted_cylinder()
+        .filter(|c| c.joint.name == node.name)
+    {
+        let [s, g] = [c.joint.location, c.trunnion.location];
+        let axis = Complex::new(s[0] - g[0], s[1] - g[1]);
+        return Some(axis / axis.norm());
+    }
     let (joint, _) = problem
         .ground_track_block()
         .filter(|(j, _)| j.name == node.name)?;

@@ -16,6 +16,7 @@ use linksyn_topology::{JointType, LinkType};
 
 use super::soc::{ModuleChoice, RigidPart, Soc, SocShape, choose_module};
 use crate::actuator::Actuator;
+use crate::cylinder::Cylinder;
 use crate::initial_state::InitialState;
 use crate::nodes::{NodeKind, NodeModel};
 use crate::number_synthesis::Occurrence;
@@ -87,6 +88,8 @@ pub(super) struct Topology<'a> {
     sliding_pairs: Vec<(usize, usize)>,
     /// The linear actuator in the supported shape, when the problem has one.
     actuator: Option<Actuator>,
+    /// The pivoted cylinder in the supported shape, when the problem has one.
+    cylinder: Option<Cylinder>,
 }
 
 impl<'a> Topology<'a> {
@@ -132,6 +135,7 @@ impl<'a> Topology<'a> {
             slides,
             sliding_pairs,
             actuator: Actuator::of(problem, model).ok().flatten(),
+            cylinder: Cylinder::of(problem, model).ok().flatten(),
         }
     }
 
@@ -208,6 +212,28 @@ impl<'a> Topology<'a> {
                 }
             }
         }
+    }
+
+    /// A pivoted cylinder follows its rod end (`crate::cylinder`): once C is determined, S
+    /// (at C) is, and the barrel's and rod's rotations are known (about the trunnion, a
+    /// ground node). S is joined to C on the rod; on the barrel it stays alone (it slides
+    /// there), so the rigidity bookkeeping never asks it rigid with the trunnion.
+    pub(super) fn follow_cylinder(&self, k: &mut Knowledge) {
+        let Some(c) = &self.cylinder else { return };
+        if !k.determined(c.rod_end) || k.motion[c.slider] {
+            return;
+        }
+        k.motion[c.slider] = true;
+        k.position[c.slider] = true;
+        let vertex = |id: u32| {
+            self.occurrence
+                .vertex(id)
+                .expect("a cylinder body is a link")
+        };
+        let (barrel, rod) = (vertex(c.barrel), vertex(c.rod));
+        k.rotation[barrel] = true;
+        k.rotation[rod] = true;
+        k.join(rod, c.slider, c.rod_end);
     }
 
     /// The same topology with the numeric module for rigid links enabled.
@@ -288,6 +314,7 @@ impl<'a> Topology<'a> {
                 .expect("the block is a link");
             k.join(block, a.slider, a.pin);
         }
+        self.follow_cylinder(&mut k);
         k
     }
 
@@ -419,6 +446,7 @@ impl<'a> Topology<'a> {
             k.join(l, nodes[t], nodes[t + 1]);
         }
         self.share_rotations(k);
+        self.follow_cylinder(k);
         Soc {
             links: links.iter().map(|&l| self.occurrence.link_ids[l]).collect(),
             node_names: nodes

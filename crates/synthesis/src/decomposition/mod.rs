@@ -127,7 +127,9 @@ pub fn decompose_with(
     model: &NodeModel,
     numeric: bool,
 ) -> DecompositionOutcome {
-    let actuator = match Actuator::of(problem, model) {
+    let actuator = match Actuator::of(problem, model)
+        .and_then(|a| crate::cylinder::Cylinder::of(problem, model).map(|_| a))
+    {
         Ok(a) => a,
         Err(reason) => {
             return DecompositionOutcome {

@@ -112,6 +112,7 @@
 //! outside the allowed space; a first displacement or rotation that is not zero; no guided
 //! body; no input joint.
 
+mod cylinder;
 mod error;
 mod function;
 mod geometry;
@@ -124,6 +125,7 @@ mod validate;
 
 use std::path::Path;
 
+pub use cylinder::PivotedCylinder;
 pub use error::{ErrorDetails, ErrorKind, Location, ProblemError, Warning};
 pub use function::chebyshev_points;
 pub use geometry::{

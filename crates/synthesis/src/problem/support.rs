@@ -31,6 +31,9 @@ fn first_unsized(problem: &Problem) -> Option<(usize, String)> {
     problem.joints.iter().enumerate().find_map(|(i, j)| {
         let why = match j.kind {
             JointType::Revolute => return None,
+            JointType::Prismatic if !j.bodies.contains(&problem.ground().id) && j.is_input => {
+                cylinder_refusal(problem, j)?
+            }
             JointType::Prismatic => ground_track_refusal(problem, j)?,
             kind => prescribed_reason(&j.name, kind),
         };
@@ -63,6 +66,33 @@ fn ground_track_refusal(problem: &Problem, j: &super::Joint) -> Option<String> {
     };
     Some(format!(
         "joint {name} is a prescribed prismatic joint: {why}"
+    ))
+}
+
+/// Why a prescribed prismatic input between two moving bodies is not the pivoted cylinder
+/// the sizing takes (`Problem::pivoted_cylinder`, `crate::cylinder`), or `None` when it is:
+/// the problem's one input and its one prescribed prismatic joint, its barrel pinned to the
+/// ground at a prescribed trunnion.
+fn cylinder_refusal(problem: &Problem, j: &super::Joint) -> Option<String> {
+    let why = if let Some(shape) = problem.cylinder_shape_refusal(j) {
+        format!(
+            "a prismatic input between two moving bodies is sized only as a pivoted cylinder (barrel and rod of role \"actuator\" or \"part\", the barrel pinned to the ground at a prescribed trunnion): {shape}"
+        )
+    } else if problem.input_joints().len() > 1 {
+        "a pivoted cylinder is sized only as the problem's one input".to_string()
+    } else if problem
+        .joints
+        .iter()
+        .any(|o| o.id != j.id && o.kind == JointType::Prismatic)
+    {
+        "a pivoted cylinder is sized only as the problem's one prescribed prismatic joint"
+            .to_string()
+    } else {
+        return None;
+    };
+    Some(format!(
+        "joint {} is a prescribed prismatic joint: {why}",
+        j.name
     ))
 }
 

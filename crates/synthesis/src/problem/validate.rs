@@ -282,6 +282,17 @@ fn guide_direction(ctx: &Ctx<'_>, p: &Problem, i: usize, j: &Joint) -> Result<()
             ),
         ));
     }
+    if p.pivoted_cylinder().is_some_and(|c| c.joint.id == j.id) {
+        return Err(ctx.err_at(
+            &at,
+            ErrorKind::Contradiction,
+            format!(
+                "joint {:?} is a pivoted cylinder: its axis runs from the trunnion to the rod \
+                 end's location and turns with the barrel, so it has no prescribed direction",
+                j.name
+            ),
+        ));
+    }
     if !j.bodies.contains(&p.ground().id) {
         return Err(ctx.err_at(
             &at,
@@ -304,6 +315,17 @@ fn prescribed_strokes(ctx: &Ctx<'_>, p: &Problem, i: usize, j: &Joint) -> Result
         return Ok(());
     };
     let at = format!("joints[{i}].strokes");
+    if p.pivoted_cylinder().is_some_and(|c| c.joint.id == j.id) {
+        return Err(ctx.err_at(
+            &at,
+            ErrorKind::Unsupported,
+            format!(
+                "joint {:?} is a pivoted cylinder: its strokes follow the rod end's motion \
+                 and are not prescribed (leave `strokes` out)",
+                j.name
+            ),
+        ));
+    }
     if p.linear_actuator().map(|a| a.id) != Some(j.id) {
         return Err(ctx.err_at(
             &at,
@@ -342,6 +364,7 @@ fn prescribed_strokes(ctx: &Ctx<'_>, p: &Problem, i: usize, j: &Joint) -> Result
 /// ground and does not turn: prescribed rotations (`rotations_deg`, or a function's
 /// `x_range`) contradict it.
 fn actuator_body(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
+    cylinder_bodies(ctx, p)?;
     let Some(joint) = p.linear_actuator() else {
         return Ok(());
     };
@@ -364,6 +387,38 @@ fn actuator_body(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
                      joint of the ground): it slides without turning, so it has no rotations; \
                      its strokes are sized",
                     b.name, joint.name
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The barrel and rod of a pivoted cylinder turn with the rod end (`crate::cylinder`):
+/// prescribed rotations (`rotations_deg`, or a function's `x_range`) contradict it.
+fn cylinder_bodies(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
+    let Some(c) = p.pivoted_cylinder() else {
+        return Ok(());
+    };
+    for (i, b) in p.bodies.iter().enumerate() {
+        if b.id != c.barrel && b.id != c.rod {
+            continue;
+        }
+        if let BodyRole::Actuator { rotations: Some(_) } = &b.role {
+            let field = if ctx.spans.contains(&format!("bodies[{i}].x_range")) {
+                "x_range"
+            } else {
+                "rotations_deg"
+            };
+            let what = if b.id == c.barrel { "barrel" } else { "rod" };
+            return Err(ctx.err_at(
+                &format!("bodies[{i}].{field}"),
+                ErrorKind::Contradiction,
+                format!(
+                    "body {:?} is the {what} of the pivoted cylinder {:?}: it turns with the \
+                     rod end about the trunnion, so it has no prescribed rotations; the \
+                     cylinder's input is its stroke",
+                    b.name, c.joint.name
                 ),
             ));
         }
