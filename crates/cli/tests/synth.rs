@@ -303,10 +303,36 @@ fn guide_turn<'a>(
                     .find(|c| norm(sub(p0(c), p0(a))) > 1e-9)
                     .map(|c| (a.to_string(), c.to_string()))
             })
-        });
+        })
+        .or_else(|| cylinder_axis(s, sliders, x, &p0));
     move |at: &dyn Fn(&str) -> P| match &pair {
         None => 0.0,
         Some((a, c)) => wrap(angle(sub(at(c), at(a))) - angle(sub(p0(c), p0(a)))),
+    }
+}
+
+/// A pivoted cylinder's axis `(trunnion, slider node)`: a moving guide (the barrel) whose
+/// one node of its own is its trunnion, its block (the rod) with no two nodes apart. The
+/// cylinder pushes along its axis, which runs through the trunnion, so the barrel turns
+/// with the line from the trunnion to the slider's node (`None` for any other slider).
+fn cylinder_axis(
+    s: &Value,
+    sliders: &[SliderOut],
+    x: &SliderOut,
+    p0: &dyn Fn(&str) -> P,
+) -> Option<(String, String)> {
+    let (barrel, rod) = (
+        own_nodes(s, sliders, x.guide),
+        own_nodes(s, sliders, x.block),
+    );
+    let apart = rod
+        .iter()
+        .any(|a| rod.iter().any(|c| norm(sub(p0(c), p0(a))) > 1e-9));
+    match barrel.as_slice() {
+        [g] if !apart && norm(sub(p0(g), p0(&x.node))) > 1e-9 => {
+            Some((g.to_string(), x.node.clone()))
+        }
+        _ => None,
     }
 }
 
@@ -496,10 +522,23 @@ fn check_solution(task: &Task, alt: &Value, s: &Value, l_min: f64) -> Result<(),
     for x in &sliders {
         // A guide with one node of its own (the inverted slider-crank's sleeve, pinned to
         // the ground) turns with its block.
+        // A pivoted cylinder's barrel turns with its axis from the trunnion.
+        let axis = || {
+            let p0 = |n: &str| nodes[n][0];
+            let (g, x) = cylinder_axis(s, &sliders, x, &p0)?;
+            let (g, x) = (&nodes[g.as_str()], &nodes[x.as_str()]);
+            let d0 = sub(x[0], g[0]);
+            Some(
+                (0..npos)
+                    .map(|j| wrap(angle(sub(x[j], g[j])) - angle(d0)))
+                    .collect(),
+            )
+        };
         let Some(guide) = rotation_of
             .get(&x.guide)
             .or(rotation_of.get(&x.block))
             .cloned()
+            .or_else(axis)
         else {
             return Err(format!("slider {}: neither body turns observably", x.node));
         };

@@ -129,6 +129,14 @@ impl GuideFrame {
                     .find(|&&c| matches!((at0(a), at0(c)), (Some(p), Some(q)) if p != q))
                     .map(|&c| (a, c))
             })
+        });
+        // A pivoted cylinder (`crate::cylinder`): a barrel with its trunnion alone, a rod
+        // whose nodes all sit at the rod end. Its axis runs through the trunnion, so the
+        // barrel turns with the line from the trunnion to the slider's node.
+        let pair = pair.or_else(|| {
+            let s = index(&joint.node)?;
+            (own(guide).len() == 1 && matches!((at0(origin), at0(s)), (Some(p), Some(q)) if p != q))
+                .then_some((origin, s))
         })?;
         Some(GuideFrame { origin, pair })
     }

@@ -193,3 +193,98 @@ fn a_flap_pushed_by_a_pivoted_cylinder_is_recovered_and_driven() {
         assert_eq!(model.nodes[node].name, "E7");
     }
 }
+
+/// The error of parsing `text`, or of `check_sizable` when it parses.
+fn error_of(text: &str) -> linksyn_synthesis::problem::ProblemError {
+    match parse(text, "cylinder.toml") {
+        Err(e) => e,
+        Ok((p, _)) => check_sizable(&p, "cylinder.toml").expect_err("refused"),
+    }
+}
+
+/// The pivoted cylinder's fields: no `direction_deg` (the axis runs from the trunnion), no
+/// `strokes` (they follow the rod end), no rotations for barrel or rod, the rod end at the
+/// cylinder's location, the rod end apart from the trunnion; a prismatic input between
+/// moving bodies that is no pivoted cylinder refused by `check_sizable` with the reason, each
+/// naming the file's field; a rod end the synthesis adds leaves the occurrence not
+/// decomposable with the reason.
+#[test]
+fn the_pivoted_cylinder_fields_are_checked() {
+    use linksyn_synthesis::problem::ErrorKind;
+    let turns = TURNS[0];
+    let base = problem(turns, "");
+    let slider = "input = true\n";
+    let cases: Vec<(String, ErrorKind, &str, &str)> = vec![
+        (
+            base.replace(slider, "input = true\ndirection_deg = 30.0\n"),
+            ErrorKind::Contradiction,
+            "joints[2].direction_deg",
+            "its axis runs from the trunnion",
+        ),
+        (
+            base.replace(slider, "input = true\nstrokes = [0.0, 0.1, 0.2]\n"),
+            ErrorKind::Unsupported,
+            "joints[2].strokes",
+            "follow the rod end",
+        ),
+        (
+            problem(turns, "rotations_deg = [0.0, 10.0, 20.0]\n"),
+            ErrorKind::Contradiction,
+            "bodies[3].rotations_deg",
+            "the rod of the pivoted cylinder",
+        ),
+        (
+            base.replace(
+                "bodies = [3, 1]\nlocation = [1.95, -0.1]",
+                "bodies = [3, 1]\nlocation = [1.9, -0.1]",
+            ),
+            ErrorKind::Contradiction,
+            "joints[3].location",
+            "sits at the cylinder's location",
+        ),
+        (
+            base.replace(
+                "bodies = [0, 2]\nlocation = [2.7, -0.45]",
+                "bodies = [0, 2]\nlocation = [1.95, -0.1]",
+            ),
+            ErrorKind::Contradiction,
+            "joints[2].location",
+            "rod end is at its trunnion",
+        ),
+        (
+            // No trunnion: the barrel is pinned to the flap instead.
+            base.replace("bodies = [0, 2]\nlocation", "bodies = [1, 2]\nlocation"),
+            ErrorKind::Unsupported,
+            "joints[2].kind",
+            "neither of its bodies has a prescribed revolute joint to the ground",
+        ),
+        (
+            base.replace("role = \"part\"", "role = \"guided\"\nnode = \"B\"\nreference = [0.0, 0.0]\ndisplacements = [[0.0, 0.0], [0.1, 0.0], [0.2, 0.0]]\nd_min = 1"),
+            ErrorKind::Unsupported,
+            "joints[2].kind",
+            "neither of role \"actuator\" nor \"part\"",
+        ),
+    ];
+    for (text, kind, field, says) in cases {
+        assert_ne!(text, base, "{field}: the edit applies");
+        let e = error_of(&text);
+        assert_eq!((e.kind, e.field.as_str()), (kind, field), "{e}");
+        assert!(e.message.contains(says), "{field}: {e}");
+    }
+    // A rod end the synthesis adds (no prescribed pin on the rod): not decomposable.
+    let open = base.replace(
+        "[[joints]]\nid = 7\nkind = \"revolute\"\nbodies = [3, 1]\nlocation = [1.95, -0.1]\n",
+        "",
+    );
+    assert_ne!(open, base);
+    let p = parsed(&open);
+    check_sizable(&p, "cylinder.toml").expect("the problem is a pivoted cylinder");
+    let occurrences = search(&InitialGraph::new(&p), &SearchSettings::from_problem(&p))
+        .unwrap()
+        .occurrences;
+    assert!(!occurrences.is_empty());
+    for o in &occurrences {
+        let reason = decompose(&p, o).reason.expect("not decomposable");
+        assert!(reason.contains("the pivoted cylinder E6"), "{reason}");
+    }
+}

@@ -400,6 +400,36 @@ fn cylinder_bodies(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
     let Some(c) = p.pivoted_cylinder() else {
         return Ok(());
     };
+    let at = |joint: &Joint| p.joints.iter().position(|j| j.id == joint.id).unwrap_or(0);
+    let [s, g] = [c.joint.location, c.trunnion.location];
+    if (s[0] - g[0]).hypot(s[1] - g[1]) <= 1e-9 * (1.0 + s[0].hypot(s[1])) {
+        return Err(ctx.err_at(
+            &format!("joints[{}].location", at(c.joint)),
+            ErrorKind::Contradiction,
+            format!(
+                "the pivoted cylinder {:?}'s rod end is at its trunnion {:?}: the axis runs \
+                 from the trunnion to the rod end",
+                c.joint.name, c.trunnion.name
+            ),
+        ));
+    }
+    // The rod end's pin sits at the slider's node (its location).
+    if let Some(pin) = p
+        .joints
+        .iter()
+        .find(|j| j.id != c.joint.id && j.bodies.contains(&c.rod) && !j.bodies.contains(&c.barrel))
+        && (pin.location[0] - s[0]).hypot(pin.location[1] - s[1]) > 1e-9 * (1.0 + s[0].hypot(s[1]))
+    {
+        return Err(ctx.err_at(
+            &format!("joints[{}].location", at(pin)),
+            ErrorKind::Contradiction,
+            format!(
+                "joint {:?} is the rod end of the pivoted cylinder {:?}: it sits at the \
+                 cylinder's location {:?} (the rod end's pin at the reference)",
+                pin.name, c.joint.name, s
+            ),
+        ));
+    }
     for (i, b) in p.bodies.iter().enumerate() {
         if b.id != c.barrel && b.id != c.rod {
             continue;

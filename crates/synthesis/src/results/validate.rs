@@ -241,21 +241,20 @@ fn strokes(sol: &Solution, n: usize) -> Result<(), String> {
             j.node
         ));
     }
-    let on_ground = sol.ground().is_some_and(|g| Some(g.id) == j.guide);
-    let (true, Some(u), Some(node)) = (
-        on_ground,
-        j.direction,
-        sol.nodes.iter().find(|m| m.name == j.node),
-    ) else {
+    let (Some(u), Some(node)) = (j.direction, sol.nodes.iter().position(|m| m.name == j.node))
+    else {
         return Ok(());
     };
-    let p0 = node.positions[0];
-    let scale = node
-        .positions
+    // On a moving guide (a pivoted cylinder's barrel) the travel is in the guide's frame.
+    let Some(seen) = travel_in_guide(sol, j, node) else {
+        return Ok(());
+    };
+    let p0 = seen[0];
+    let scale = seen
         .iter()
         .map(|p| (p[0] - p0[0]).hypot(p[1] - p0[1]))
         .fold(1.0, f64::max);
-    for (k, (p, s)) in node.positions.iter().zip(&input.strokes).enumerate() {
+    for (k, (p, s)) in seen.iter().zip(&input.strokes).enumerate() {
         let travel = u[0] * (p[0] - p0[0]) + u[1] * (p[1] - p0[1]);
         if (travel - s).abs() > ON_GUIDE * scale {
             return Err(format!(
@@ -265,6 +264,24 @@ fn strokes(sol: &Solution, n: usize) -> Result<(), String> {
         }
     }
     Ok(())
+}
+
+/// The positions of node `k`, the prismatic joint `j`'s, in its guide's frame frozen at
+/// position 0: on the ground the positions themselves; on a moving guide seen through
+/// [`crate::build_data::GuideFrame`] (`None` when the file gives no frame or a position is
+/// missing, which [`on_moving_guide`] reports).
+fn travel_in_guide(sol: &Solution, j: &super::JointOut, k: usize) -> Option<Vec<[f64; 2]>> {
+    if sol.ground().is_some_and(|g| Some(g.id) == j.guide) {
+        return Some(sol.nodes[k].positions.clone());
+    }
+    let frame = crate::build_data::GuideFrame::of(sol, j)?;
+    let at0 = |x: usize| crate::build_data::position0_of(sol, x);
+    (0..sol.nodes[k].positions.len())
+        .map(|pos| {
+            let at = |x: usize| sol.nodes.get(x)?.positions.get(pos).copied();
+            Some(frame.motion(at0, at)?.back(at(k)?))
+        })
+        .collect()
 }
 
 /// A slider on a moving guide: its node, seen from the guide frozen at position 0
