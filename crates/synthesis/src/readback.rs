@@ -98,10 +98,16 @@ pub fn motion_input(
             .iter()
             .find(|j| j.node == input.joint)
             .ok_or_else(|| ReadbackError::UnknownInput(input.joint.clone()))?;
+        // A slider input drives its block along its guide (a pivoted cylinder's barrel
+        // need not be the first of its bodies).
+        let [a, b] = match (joint.guide, joint.block) {
+            (Some(guide), Some(block)) => [guide, block],
+            _ => joint.bodies,
+        };
         Ok(InputJoint {
             node: node(&input.joint)?,
-            body_a: body(joint.bodies[0])?,
-            body_b: body(joint.bodies[1])?,
+            body_a: body(a)?,
+            body_b: body(b)?,
         })
     };
     let input = driven(&sol.input)?;
