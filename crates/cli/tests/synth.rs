@@ -2095,10 +2095,12 @@ fn the_slider_crank_example_is_sized_drawn_and_checked_from_the_files() {
         let text = std::fs::read_to_string(&path).unwrap_or_default();
         if path.extension().is_some_and(|e| e == "toml")
             && path != problem
-            // The linear actuator's examples have their own test (below).
-            && !path
-                .file_name()
-                .is_some_and(|f| f.to_string_lossy().starts_with("slider-actuator"))
+            // The linear actuator's and the pivoted cylinder's examples have their own
+            // tests (below).
+            && !path.file_name().is_some_and(|f| {
+                let f = f.to_string_lossy();
+                f.starts_with("slider-actuator") || f == "flap-cylinder.toml"
+            })
             && (text.contains("RP\"") || text.contains("\"prismatic\""))
         {
             let out = scratch(&format!("example-{}", path.display()).replace('/', "_"));
@@ -2221,6 +2223,83 @@ fn the_linear_actuator_checks_from_the_files(name: &str) {
             at["input_stroke"].is_f64() && at["input_deg"] == 0.0,
             "{at}"
         );
+    }
+    assert!(analysed >= 1);
+}
+
+/// Issue 16: `examples/flap-cylinder.toml`, a flap pushed by a pivoted cylinder (barrel 2 on
+/// the trunnion E4, rod 3 sliding in it at E5, the rod end E6 on the flap). Every solution
+/// recomputes from the files ([`check_run`]: the barrel turning with its axis from the
+/// trunnion, the rod with it, the slider's node on the axis at every position and sample);
+/// the best alternative has zero violations, defect-free; and from the files alone, in every
+/// sized alternative the barrel guides the rod, the axis at the reference runs from the
+/// trunnion to the rod end, the strokes are `|C_j − G| − |C_0 − G|` at the positions and
+/// every sample, and the angle at the rod end is watched between the axis (the line to the
+/// trunnion) and the flap's force line, counted.
+#[test]
+fn the_pivoted_cylinder_example_is_sized_and_checks_from_the_files() {
+    let problem = example("flap-cylinder.toml");
+    let out = scratch("flap-cylinder");
+    synth(&problem, &out, &[]);
+    let (r, sliders) = check_run(&problem, &out);
+    let sized: Vec<&Value> = r["alternatives"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|a| a["status"] == "sized")
+        .collect();
+    assert!(!sized.is_empty());
+    assert!(sliders >= sized.len(), "every solution has the cylinder");
+    assert_met(&sized[0]["solutions"][0]);
+    let (g, c0) = ((2.05, 0.00), (1.85, -0.45));
+    let mut analysed = 0;
+    for a in &sized {
+        let s = &a["solutions"][0];
+        assert_eq!(s["input"]["joint"], "E5");
+        let x = sliders_of(s).into_iter().find(|x| x.node == "E5").unwrap();
+        assert_eq!((x.guide, x.block), (2, 3));
+        let axis = sub(c0, g);
+        let u = (axis.0 / norm(axis), axis.1 / norm(axis));
+        assert!(norm(sub(x.direction, u)) < 1e-9, "{:?}", x.direction);
+        let names = node_names(s);
+        let k = |n: &str| names.iter().position(|m| *m == n).unwrap();
+        let strokes = s["input"]["strokes"].as_array().unwrap();
+        for (j, p) in s["nodes"][k("E6")]["positions"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .enumerate()
+        {
+            let expected = norm(sub(pt(p), g)) - norm(axis);
+            assert!(
+                (strokes[j].as_f64().unwrap() - expected).abs() < 1e-9,
+                "{j}"
+            );
+        }
+        let watched = s["transmission_joints"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|w| w["joint"] == "E6")
+            .expect("the rod end is watched");
+        assert_eq!(watched["counted"], true);
+        assert!((0..2).any(|i| watched["through"][i] == "E4"), "{watched}");
+        assert!(watched.get("guide_normal").is_none());
+        let Some(samples) = s["trajectories"]["positions"][k("E6")].as_array() else {
+            continue;
+        };
+        analysed += 1;
+        let sampled = s["trajectories"]["input_strokes"].as_array().unwrap();
+        assert_eq!(sampled.len(), samples.len());
+        for (i, (p, stroke)) in samples.iter().zip(sampled).enumerate() {
+            let expected = norm(sub(pt(p), g)) - norm(axis);
+            assert!(
+                (stroke.as_f64().unwrap() - expected).abs() < 1e-8,
+                "sample {i}"
+            );
+            let sp = pt(&s["trajectories"]["positions"][k("E5")][i]);
+            assert!(norm(sub(sp, pt(p))) < 1e-8, "S off the rod end at {i}");
+        }
     }
     assert!(analysed >= 1);
 }

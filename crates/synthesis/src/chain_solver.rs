@@ -240,6 +240,13 @@ impl ChainSolver {
         let mut rot: Vec<bool> = self.initial_rotations.iter().map(Option::is_some).collect();
         let mut rot_known = rot.clone();
         let mut socs = Vec::with_capacity(self.decomposition.socs.len());
+        // A pivoted cylinder's node follows its rod end.
+        let follow = |node: &mut Vec<bool>| {
+            if let Some((c, _, _)) = &self.cylinder {
+                node[c.slider] = node[c.slider] || node[c.rod_end];
+            }
+        };
+        follow(&mut node);
         for (si, soc) in self.decomposition.socs.iter().enumerate() {
             let slots = &self.slots[si];
             let m = soc.links.len();
@@ -257,6 +264,7 @@ impl ChainSolver {
             for &x in &soc.nodes {
                 node[x] = node[x] || forced;
             }
+            follow(&mut node);
             for &v in verts {
                 if !rot_known[v] {
                     rot[v] = forced;
