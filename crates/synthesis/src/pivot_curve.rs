@@ -35,15 +35,18 @@ pub struct PivotReport {
 /// Every prescribed revolute ground joint of an actuator against every rigid-body-guided
 /// body, at four or five precision positions (empty otherwise: at three any pivot has a
 /// dyad). A linear actuator's prismatic joint is no pivot: its block slides, and its rod's
-/// pin is sized to reach the body (`catalogue::actuators`).
+/// pin is sized to reach the body (`catalogue::actuators`); nor is a pivoted cylinder's
+/// trunnion (its barrel follows the rod end, `crate::cylinder`: no dyad's centre).
 pub fn prescribed_pivot_reports(problem: &Problem) -> Vec<PivotReport> {
     let n = problem.precision_positions;
     if !(4..=5).contains(&n) {
         return Vec::new();
     }
     let ground = problem.ground().id;
+    let trunnion = problem.pivoted_cylinder().map(|c| c.trunnion.id);
     let pivots = problem.joints.iter().filter(|j| {
-        j.bodies.contains(&ground)
+        Some(j.id) != trunnion
+            && j.bodies.contains(&ground)
             && j.kind == JointType::Revolute
             && j.bodies.iter().any(|&b| {
                 matches!(
