@@ -304,7 +304,7 @@ fn guide_turn<'a>(
                     .map(|c| (a.to_string(), c.to_string()))
             })
         })
-        .or_else(|| cylinder_axis(s, sliders, x, &p0));
+        .or_else(|| cylinder_axis(s, sliders, x, &p0).filter(|_| !ground));
     move |at: &dyn Fn(&str) -> P| match &pair {
         None => 0.0,
         Some((a, c)) => wrap(angle(sub(at(c), at(a))) - angle(sub(p0(c), p0(a)))),
@@ -2235,7 +2235,7 @@ fn the_linear_actuator_checks_from_the_files(name: &str) {
 /// sized alternative the barrel guides the rod, the axis at the reference runs from the
 /// trunnion to the rod end, the strokes are `|C_j − G| − |C_0 − G|` at the positions and
 /// every sample, and the angle at the rod end is watched between the axis (the line to the
-/// trunnion) and the flap's force line, counted.
+/// trunnion) and the flap's force line, counted ([`check_run`] recomputes it).
 #[test]
 fn the_pivoted_cylinder_example_is_sized_and_checks_from_the_files() {
     let problem = example("flap-cylinder.toml");
@@ -2284,7 +2284,15 @@ fn the_pivoted_cylinder_example_is_sized_and_checks_from_the_files() {
             .expect("the rod end is watched");
         assert_eq!(watched["counted"], true);
         assert!((0..2).any(|i| watched["through"][i] == "E4"), "{watched}");
-        assert!(watched.get("guide_normal").is_none());
+        // The other line is the flap's (a guide normal where the flap is a block).
+        let flap = s["bodies"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|b| b["id"] == 1)
+            .map(|b| strs(&b["nodes"]))
+            .unwrap();
+        assert!((0..2).any(|i| flap.contains(&watched["through"][i].as_str().unwrap())));
         let Some(samples) = s["trajectories"]["positions"][k("E6")].as_array() else {
             continue;
         };

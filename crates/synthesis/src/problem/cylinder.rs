@@ -29,7 +29,7 @@ pub struct PivotedCylinder<'a> {
 impl Problem {
     /// The prismatic input joints joining two bodies neither of which is the ground (a
     /// cylinder's, pivoted or not): candidates for [`Problem::pivoted_cylinder`].
-    pub fn moving_prismatic_inputs(&self) -> impl Iterator<Item = &Joint> {
+    fn moving_prismatic_inputs(&self) -> impl Iterator<Item = &Joint> {
         let ground = self.ground().id;
         self.joints.iter().filter(move |j| {
             j.is_input && j.kind == JointType::Prismatic && !j.bodies.contains(&ground)
