@@ -120,18 +120,15 @@ fn a_flap_pushed_by_a_pivoted_cylinder_is_recovered_and_driven() {
         ];
         for (name, track) in &built {
             let k = model.index(name).unwrap();
-            for j in 0..n {
-                assert!(
-                    (m.positions[k][j] - track[j]).norm() < 1e-12,
-                    "{name} at {j}"
-                );
+            for (j, p) in track.iter().enumerate() {
+                assert!((m.positions[k][j] - p).norm() < 1e-12, "{name} at {j}");
             }
         }
         // Barrel and rod turn with the axis G → C.
         for body in [2, 3] {
             let v = occurrence.vertex(body).unwrap();
-            for j in 0..n {
-                let axis = ((c[j] - G) / (C0 - G)).arg();
+            for (j, cj) in c.iter().enumerate() {
+                let axis = ((cj - G) / (C0 - G)).arg();
                 assert!(
                     (m.rotations[v][j] - axis).abs() < 1e-12,
                     "body {body} at {j}"
@@ -146,8 +143,8 @@ fn a_flap_pushed_by_a_pivoted_cylinder_is_recovered_and_driven() {
         let f = alternative.drive(&m).expect("analysed");
         assert!(f.defects.is_empty(), "{:?}", f.defects);
         assert!(f.input_is_stroke);
-        for j in 0..n {
-            let stroke = (c[j] - G).norm() - (C0 - G).norm();
+        for (j, cj) in c.iter().enumerate() {
+            let stroke = (cj - G).norm() - (C0 - G).norm();
             assert!(
                 (f.input_angles[j] - stroke).abs() < 1e-9,
                 "stroke {} for {stroke} at {j}",
