@@ -342,14 +342,7 @@ impl GuideNormal {
         if s.guide == linkage.ground {
             return Some(g);
         }
-        let own = |b: usize| -> Vec<usize> {
-            linkage.bodies[b]
-                .nodes
-                .iter()
-                .copied()
-                .filter(|&x| x != s.node)
-                .collect()
-        };
+        let own = |b: usize| own_nodes(linkage, b, s.node);
         let (block, guide) = (own(s.block), own(s.guide));
         let pair = [&block, &guide].into_iter().find(|n| n.len() >= 2)?;
         g.turn = Some(GuideTurn {
@@ -359,6 +352,16 @@ impl GuideNormal {
         });
         Some(g)
     }
+}
+
+/// The nodes of body `b` other than the slider's node `slider`.
+fn own_nodes(linkage: &Linkage, b: usize, slider: usize) -> Vec<usize> {
+    linkage.bodies[b]
+        .nodes
+        .iter()
+        .copied()
+        .filter(|&x| x != slider)
+        .collect()
 }
 
 /// Whether `node` is a slider between two moving links (a guide on a moving link): no
@@ -594,14 +597,7 @@ impl Cylinder {
         if s.guide == linkage.ground {
             return None;
         }
-        let own = |b: usize| -> Vec<usize> {
-            linkage.bodies[b]
-                .nodes
-                .iter()
-                .copied()
-                .filter(|&x| x != s.node)
-                .collect()
-        };
+        let own = |b: usize| own_nodes(linkage, b, s.node);
         let (&[trunnion], 1) = (own(s.guide).as_slice(), own(s.block).len()) else {
             return None;
         };

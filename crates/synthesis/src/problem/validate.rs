@@ -373,12 +373,7 @@ fn actuator_body(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
         if b.id == ground || !joint.bodies.contains(&b.id) {
             continue;
         }
-        if let BodyRole::Actuator { rotations: Some(_) } = &b.role {
-            let field = if ctx.spans.contains(&format!("bodies[{i}].x_range")) {
-                "x_range"
-            } else {
-                "rotations_deg"
-            };
+        if let Some(field) = prescribed_rotations_field(ctx, i, b) {
             return Err(ctx.err_at(
                 &format!("bodies[{i}].{field}"),
                 ErrorKind::Contradiction,
@@ -392,6 +387,19 @@ fn actuator_body(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
         }
     }
     Ok(())
+}
+
+/// The field that prescribes actuator body `b`'s (the `i`-th) rotations, `x_range` or
+/// `rotations_deg`, when it has them.
+fn prescribed_rotations_field(ctx: &Ctx<'_>, i: usize, b: &Body) -> Option<&'static str> {
+    let BodyRole::Actuator { rotations: Some(_) } = &b.role else {
+        return None;
+    };
+    Some(if ctx.spans.contains(&format!("bodies[{i}].x_range")) {
+        "x_range"
+    } else {
+        "rotations_deg"
+    })
 }
 
 /// The barrel and rod of a pivoted cylinder turn with the rod end (`crate::cylinder`):
@@ -434,12 +442,7 @@ fn cylinder_bodies(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
         if b.id != c.barrel && b.id != c.rod {
             continue;
         }
-        if let BodyRole::Actuator { rotations: Some(_) } = &b.role {
-            let field = if ctx.spans.contains(&format!("bodies[{i}].x_range")) {
-                "x_range"
-            } else {
-                "rotations_deg"
-            };
+        if let Some(field) = prescribed_rotations_field(ctx, i, b) {
             let what = if b.id == c.barrel { "barrel" } else { "rod" };
             return Err(ctx.err_at(
                 &format!("bodies[{i}].{field}"),
