@@ -261,6 +261,18 @@ fn the_pivoted_cylinder_fields_are_checked() {
             "joints[2].kind",
             "neither of role \"actuator\" nor \"part\"",
         ),
+        (
+            // A prescribed track besides the cylinder.
+            base.replace(
+                "[atlas]",
+                "[[bodies]]\nid = 8\nname = \"carriage\"\nrole = \"part\"\n\n\
+                 [[joints]]\nid = 9\nkind = \"prismatic\"\nbodies = [0, 8]\nlocation = [1.0, -1.0]\n\n[atlas]",
+            )
+            .replace("max_links = 4", "max_links = 6"),
+            ErrorKind::Unsupported,
+            "joints[2].kind",
+            "the problem's one prescribed prismatic joint",
+        ),
     ];
     for (text, kind, field, says) in cases {
         assert_ne!(text, base, "{field}: the edit applies");
