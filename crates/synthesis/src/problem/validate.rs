@@ -282,6 +282,17 @@ fn guide_direction(ctx: &Ctx<'_>, p: &Problem, i: usize, j: &Joint) -> Result<()
             ),
         ));
     }
+    if p.pivoted_cylinder().is_some_and(|c| c.joint.id == j.id) {
+        return Err(ctx.err_at(
+            &at,
+            ErrorKind::Contradiction,
+            format!(
+                "joint {:?} is a pivoted cylinder: its axis runs from the trunnion to the rod \
+                 end's location and turns with the barrel, so it has no prescribed direction",
+                j.name
+            ),
+        ));
+    }
     if !j.bodies.contains(&p.ground().id) {
         return Err(ctx.err_at(
             &at,
@@ -304,6 +315,17 @@ fn prescribed_strokes(ctx: &Ctx<'_>, p: &Problem, i: usize, j: &Joint) -> Result
         return Ok(());
     };
     let at = format!("joints[{i}].strokes");
+    if p.pivoted_cylinder().is_some_and(|c| c.joint.id == j.id) {
+        return Err(ctx.err_at(
+            &at,
+            ErrorKind::Unsupported,
+            format!(
+                "joint {:?} is a pivoted cylinder: its strokes follow the rod end's motion \
+                 and are not prescribed (leave `strokes` out)",
+                j.name
+            ),
+        ));
+    }
     if p.linear_actuator().map(|a| a.id) != Some(j.id) {
         return Err(ctx.err_at(
             &at,
@@ -342,6 +364,7 @@ fn prescribed_strokes(ctx: &Ctx<'_>, p: &Problem, i: usize, j: &Joint) -> Result
 /// ground and does not turn: prescribed rotations (`rotations_deg`, or a function's
 /// `x_range`) contradict it.
 fn actuator_body(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
+    cylinder_bodies(ctx, p)?;
     let Some(joint) = p.linear_actuator() else {
         return Ok(());
     };
@@ -350,12 +373,7 @@ fn actuator_body(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
         if b.id == ground || !joint.bodies.contains(&b.id) {
             continue;
         }
-        if let BodyRole::Actuator { rotations: Some(_) } = &b.role {
-            let field = if ctx.spans.contains(&format!("bodies[{i}].x_range")) {
-                "x_range"
-            } else {
-                "rotations_deg"
-            };
+        if let Some(field) = prescribed_rotations_field(ctx, i, b) {
             return Err(ctx.err_at(
                 &format!("bodies[{i}].{field}"),
                 ErrorKind::Contradiction,
@@ -364,6 +382,76 @@ fn actuator_body(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
                      joint of the ground): it slides without turning, so it has no rotations; \
                      its strokes are sized",
                     b.name, joint.name
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The field that prescribes actuator body `b`'s (the `i`-th) rotations, `x_range` or
+/// `rotations_deg`, when it has them.
+fn prescribed_rotations_field(ctx: &Ctx<'_>, i: usize, b: &Body) -> Option<&'static str> {
+    let BodyRole::Actuator { rotations: Some(_) } = &b.role else {
+        return None;
+    };
+    Some(if ctx.spans.contains(&format!("bodies[{i}].x_range")) {
+        "x_range"
+    } else {
+        "rotations_deg"
+    })
+}
+
+/// The barrel and rod of a pivoted cylinder turn with the rod end (`crate::cylinder`):
+/// prescribed rotations (`rotations_deg`, or a function's `x_range`) contradict it.
+fn cylinder_bodies(ctx: &Ctx<'_>, p: &Problem) -> Result<(), ProblemError> {
+    let Some(c) = p.pivoted_cylinder() else {
+        return Ok(());
+    };
+    let at = |joint: &Joint| p.joints.iter().position(|j| j.id == joint.id).unwrap_or(0);
+    let [s, g] = [c.joint.location, c.trunnion.location];
+    if (s[0] - g[0]).hypot(s[1] - g[1]) <= 1e-9 * (1.0 + s[0].hypot(s[1])) {
+        return Err(ctx.err_at(
+            &format!("joints[{}].location", at(c.joint)),
+            ErrorKind::Contradiction,
+            format!(
+                "the pivoted cylinder {:?}'s rod end is at its trunnion {:?}: the axis runs \
+                 from the trunnion to the rod end",
+                c.joint.name, c.trunnion.name
+            ),
+        ));
+    }
+    // The rod end's pin sits at the slider's node (its location).
+    if let Some(pin) = p
+        .joints
+        .iter()
+        .find(|j| j.id != c.joint.id && j.bodies.contains(&c.rod) && !j.bodies.contains(&c.barrel))
+        && (pin.location[0] - s[0]).hypot(pin.location[1] - s[1]) > 1e-9 * (1.0 + s[0].hypot(s[1]))
+    {
+        return Err(ctx.err_at(
+            &format!("joints[{}].location", at(pin)),
+            ErrorKind::Contradiction,
+            format!(
+                "joint {:?} is the rod end of the pivoted cylinder {:?}: it sits at the \
+                 cylinder's location {:?} (the rod end's pin at the reference)",
+                pin.name, c.joint.name, s
+            ),
+        ));
+    }
+    for (i, b) in p.bodies.iter().enumerate() {
+        if b.id != c.barrel && b.id != c.rod {
+            continue;
+        }
+        if let Some(field) = prescribed_rotations_field(ctx, i, b) {
+            let what = if b.id == c.barrel { "barrel" } else { "rod" };
+            return Err(ctx.err_at(
+                &format!("bodies[{i}].{field}"),
+                ErrorKind::Contradiction,
+                format!(
+                    "body {:?} is the {what} of the pivoted cylinder {:?}: it turns with the \
+                     rod end about the trunnion, so it has no prescribed rotations; the \
+                     cylinder's input is its stroke",
+                    b.name, c.joint.name
                 ),
             ));
         }
