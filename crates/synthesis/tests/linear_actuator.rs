@@ -9,7 +9,7 @@
 use linksyn_kinematics::{Complex, cis};
 use linksyn_synthesis::alternative::Alternative;
 use linksyn_synthesis::chain_solver::SizedMechanism;
-use linksyn_synthesis::decomposition::{Module, VariableKind, decompose};
+use linksyn_synthesis::decomposition::{Decomposition, Module, VariableKind, decompose};
 use linksyn_synthesis::nodes::NodeModel;
 use linksyn_synthesis::number_synthesis::{Occurrence, SearchSettings, search};
 use linksyn_synthesis::{InitialGraph, Problem, parse};
@@ -447,6 +447,23 @@ fn pushed_rocker_ids(o: &Occurrence) -> Option<(u32, u32, u32)> {
     (on(crank, 0) && on(crank, 1)).then_some((crank, rocker, rod))
 }
 
+/// The pushed rocker's occurrence in `problem`'s atlas with its crank, rocker and rod ids,
+/// the mechanism built with those ids through `crank_deg`, its node model and its best
+/// decomposition.
+fn pushed_rocker_of(
+    problem: &Problem,
+    crank_deg: &[f64],
+) -> (Occurrence, (u32, u32, u32), Built, NodeModel, Decomposition) {
+    let (occurrence, (crank, rocker, rod)) = all_revolute_but_the_actuator(problem)
+        .into_iter()
+        .find_map(|o| Some((pushed_rocker_ids(&o)?, o)).map(|(ids, o)| (o, ids)))
+        .expect("the pushed rocker's topology");
+    let b = pushed_rocker(crank, rocker, rod, crank_deg);
+    let model = NodeModel::new(problem, &occurrence);
+    let d = decompose(problem, &occurrence).best.expect("decomposable");
+    (occurrence, (crank, rocker, rod), b, model, d)
+}
+
 /// The pushed rocker's crank angles at three, four and five positions (degrees).
 const ROCKER_CRANK_DEG: [&[f64]; 3] = [
     &[-100.0, -80.0, -60.0],
@@ -467,13 +484,7 @@ fn a_pushed_rocker_is_recovered(crank_deg: &[f64]) {
     // The task does not depend on the ids: build once to write it, again with the
     // occurrence's ids to compare.
     let problem = task(&pushed_rocker(4, 5, 6, crank_deg), true, "", 6);
-    let (occurrence, (crank, rocker, rod)) = all_revolute_but_the_actuator(&problem)
-        .into_iter()
-        .find_map(|o| Some((pushed_rocker_ids(&o)?, o)).map(|(ids, o)| (o, ids)))
-        .expect("the pushed rocker's topology");
-    let b = pushed_rocker(crank, rocker, rod, crank_deg);
-    let model = NodeModel::new(&problem, &occurrence);
-    let d = decompose(&problem, &occurrence).best.expect("decomposable");
+    let (occurrence, (crank, rocker, rod), b, model, d) = pushed_rocker_of(&problem, crank_deg);
     let actuator_soc = d.actuator_soc.expect("the actuator's SOC");
     let j = |a: u32, c: u32| format!("J{}_{}", a.min(c), a.max(c));
     let names = d.socs[actuator_soc].node_names.clone();
@@ -565,13 +576,7 @@ fn a_carriage_on_a_prescribed_track_is_recovered_exactly() {
         let problem = parse(&text, "track.toml").unwrap().0;
         assert!(problem.linear_actuator().is_none() && problem.prescribed_track().is_some());
         assert!(check_sizable(&problem, "track.toml").is_ok());
-        let (occurrence, (crank, rocker, rod)) = all_revolute_but_the_actuator(&problem)
-            .into_iter()
-            .find_map(|o| Some((pushed_rocker_ids(&o)?, o)).map(|(ids, o)| (o, ids)))
-            .expect("the pushed rocker's topology");
-        let b = pushed_rocker(crank, rocker, rod, crank_deg);
-        let model = NodeModel::new(&problem, &occurrence);
-        let d = decompose(&problem, &occurrence).best.expect("decomposable");
+        let (occurrence, (_, rocker, rod), b, model, d) = pushed_rocker_of(&problem, crank_deg);
         let soc = &d.socs[d.actuator_soc.expect("the track's SOC")];
         assert_eq!(soc.choice.module, Module::ActuatorRod);
         let j = |a: u32, c: u32| format!("J{}_{}", a.min(c), a.max(c));
