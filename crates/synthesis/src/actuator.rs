@@ -22,6 +22,39 @@ use crate::catalogue::Track;
 use crate::nodes::{NodeKind, NodeModel};
 use crate::problem::Problem;
 
+/// The one joint of `block` besides the slider's node `slider`, a revolute pin to a moving
+/// link (its rod end), or why the block has none: the shape a linear actuator's block, a
+/// prescribed track's carriage and a pivoted cylinder's rod (`crate::cylinder`) share.
+pub(crate) fn rod_end(
+    model: &NodeModel,
+    ground: u32,
+    block: u32,
+    slider: usize,
+) -> Result<usize, String> {
+    let others: Vec<usize> = model
+        .nodes_of(block)
+        .iter()
+        .copied()
+        .filter(|&x| x != slider)
+        .collect();
+    let &[pin] = others.as_slice() else {
+        return Err(format!(
+            "carries {} joints besides the slider",
+            others.len()
+        ));
+    };
+    let node = &model.nodes[pin];
+    match node.kind {
+        NodeKind::Joint { kind, .. } if kind != JointType::Revolute => Err(format!(
+            "is joined by the {} joint {}",
+            kind.name(),
+            node.name
+        )),
+        _ if node.is_on(ground) => Err(format!("is pinned to the ground at {}", node.name)),
+        _ => Ok(pin),
+    }
+}
+
 /// The linear actuator's nodes in one occurrence.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Actuator {
@@ -60,41 +93,21 @@ impl Actuator {
         let slider = model
             .index(&joint.name)
             .ok_or_else(|| format!("the {what} {} is not a joint of the occurrence", joint.name))?;
-        let others: Vec<usize> = model
-            .nodes_of(block)
-            .iter()
-            .copied()
-            .filter(|&x| x != slider)
-            .collect();
-        let unsupported = |why: String| {
-            Err(format!(
+        let pin = rod_end(model, ground, block, slider).map_err(|why| {
+            format!(
                 "the block {block} of the {what} {} {why}: a block on a prescribed guide of the ground is sized only pinned at its rod end to one moving link",
                 joint.name
-            ))
-        };
-        let &[pin] = others.as_slice() else {
-            return unsupported(format!("carries {} joints besides it", others.len()));
-        };
-        let node = &model.nodes[pin];
-        match node.kind {
-            NodeKind::Joint { kind, .. } if kind != JointType::Revolute => unsupported(format!(
-                "is joined by the {} joint {}",
-                kind.name(),
-                node.name
-            )),
-            _ if node.is_on(ground) => {
-                unsupported(format!("is pinned to the ground at {}", node.name))
-            }
-            _ => Ok(Some(Actuator {
-                slider,
-                pin,
-                block,
-                origin: Complex::new(joint.location[0], joint.location[1]),
-                direction: joint.direction,
-                strokes: joint.strokes.clone(),
-                driven: joint.is_input,
-            })),
-        }
+            )
+        })?;
+        Ok(Some(Actuator {
+            slider,
+            pin,
+            block,
+            origin: Complex::new(joint.location[0], joint.location[1]),
+            direction: joint.direction,
+            strokes: joint.strokes.clone(),
+            driven: joint.is_input,
+        }))
     }
 
     /// Whether the strokes are known before any SOC, design variables (or prescribed), for a

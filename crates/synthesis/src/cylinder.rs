@@ -17,8 +17,8 @@
 //! the occurrence not decomposable, with the reason.
 
 use linksyn_kinematics::Complex;
-use linksyn_topology::JointType;
 
+use crate::actuator::rod_end;
 use crate::nodes::{NodeKind, NodeModel};
 use crate::problem::Problem;
 
@@ -88,37 +88,30 @@ impl Cylinder {
                 model.nodes[trunnion].name
             ));
         }
-        let &[rod_end] = others(c.rod).as_slice() else {
-            return unsupported(format!(
-                "has its rod {} carrying {} joints besides the slider",
-                c.rod,
-                others(c.rod).len()
-            ));
+        let rod_end = match rod_end(model, problem.ground().id, c.rod, slider) {
+            Ok(pin) => pin,
+            Err(why) => return unsupported(format!("has its rod {} that {why}", c.rod)),
         };
         let node = &model.nodes[rod_end];
-        match node.kind {
-            NodeKind::Joint { kind, .. } if kind != JointType::Revolute => unsupported(format!(
-                "has its rod joined by the {} joint {}",
-                kind.name(),
-                node.name
-            )),
+        if matches!(
+            node.kind,
             NodeKind::Joint {
-                prescribed: false, ..
-            } => unsupported(format!(
+                prescribed: false,
+                ..
+            }
+        ) {
+            return unsupported(format!(
                 "has its rod end {} added by the synthesis (its location at the slider's is then not imposed)",
                 node.name
-            )),
-            _ if node.is_on(problem.ground().id) => {
-                unsupported(format!("has its rod pinned to the ground at {}", node.name))
-            }
-            _ => Ok(Some(Cylinder {
-                slider,
-                rod_end,
-                trunnion,
-                barrel: c.barrel,
-                rod: c.rod,
-            })),
+            ));
         }
+        Ok(Some(Cylinder {
+            slider,
+            rod_end,
+            trunnion,
+            barrel: c.barrel,
+            rod: c.rod,
+        }))
     }
 
     /// The cylinder following its rod end at `rod_end[j]` about the trunnion at `g`.
