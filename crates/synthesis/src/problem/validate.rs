@@ -331,7 +331,8 @@ fn prescribed_strokes(ctx: &Ctx<'_>, p: &Problem, i: usize, j: &Joint) -> Result
             &at,
             ErrorKind::Contradiction,
             format!(
-                "joint {:?} is no linear actuator: only a prismatic input joining the ground to                  a body of role \"actuator\" has strokes",
+                "joint {:?} is no linear actuator: only a prismatic input joining the ground to \
+                 a body of role \"actuator\" has strokes",
                 j.name
             ),
         ));
@@ -352,7 +353,8 @@ fn prescribed_strokes(ctx: &Ctx<'_>, p: &Problem, i: usize, j: &Joint) -> Result
             &format!("{at}[0]"),
             ErrorKind::Contradiction,
             format!(
-                "the first stroke is {}, not 0: strokes count from the reference position,                  where the block's pin is at the joint's location",
+                "the first stroke is {}, not 0: strokes count from the reference position, \
+                 where the block's pin is at the joint's location",
                 strokes[0]
             ),
         ));
@@ -733,7 +735,9 @@ fn warnings(ctx: &Ctx<'_>, p: &Problem) -> Vec<Warning> {
         w.push(warn(
             "joints",
             format!(
-                "{inputs} input joint(s) for {} DOF: the mechanisms cannot be driven through                  their positions, so the motion analysis will report every solution not                  analysed (make one input joint per degree of freedom)",
+                "{inputs} input joint(s) for {} DOF: the mechanisms cannot be driven through \
+                 their positions, so the motion analysis will report every solution not \
+                 analysed (make one input joint per degree of freedom)",
                 p.atlas.dof
             ),
         ));
