@@ -1952,6 +1952,16 @@ fn check_run(problem: &Path, out: &Path) -> (Value, usize) {
     (r, sliders)
 }
 
+/// The sized alternatives of a results.json, in its order.
+fn sized(r: &Value) -> Vec<&Value> {
+    r["alternatives"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|a| a["status"] == "sized")
+        .collect()
+}
+
 /// Issue 16: `examples/slider-crank.toml` (a coupler guided by forward kinematics of a
 /// slider-crank, RP atlas) is sized end to end: its slider-crank alternative has zero
 /// violations and a defect-free motion, every solution recomputes from the files, each
@@ -1965,17 +1975,14 @@ fn the_slider_crank_example_is_sized_drawn_and_checked_from_the_files() {
     synth(&problem, &out, &[]);
     let (r, sliders) = check_run(&problem, &out);
     assert!(sliders >= 1);
-    let alt = r["alternatives"]
-        .as_array()
-        .unwrap()
-        .iter()
+    let alt = sized(&r)
+        .into_iter()
         .find(|a| {
-            a["status"] == "sized"
-                && a["solutions"][0]["joints"]
-                    .as_array()
-                    .unwrap()
-                    .iter()
-                    .any(|j| j["kind"] == "prismatic")
+            a["solutions"][0]["joints"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .any(|j| j["kind"] == "prismatic")
         })
         .expect("the slider-crank is sized");
     let s = &alt["solutions"][0];
@@ -2043,17 +2050,14 @@ fn the_slider_crank_example_is_sized_drawn_and_checked_from_the_files() {
     // the coupler) is sized too, defect-free; its guide line is drawn turned with the guide:
     // between positions 0 and 2 it turns in the drawing as the coupler's rotation (the
     // picture's y axis points down).
-    let inverted = r["alternatives"]
-        .as_array()
-        .unwrap()
-        .iter()
+    let inverted = sized(&r)
+        .into_iter()
         .find(|a| {
-            a["status"] == "sized"
-                && a["socs"]
-                    .as_array()
-                    .unwrap()
-                    .iter()
-                    .any(|c| c["module"] == "guide-pivot-chosen-guide")
+            a["socs"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .any(|c| c["module"] == "guide-pivot-chosen-guide")
         })
         .expect("the inverted slider-crank is sized");
     let s6 = &inverted["solutions"][0];
@@ -2143,12 +2147,7 @@ fn the_linear_actuator_checks_from_the_files(name: &str) {
         e3["location"][1].as_float().unwrap(),
     );
     let gamma = e3["direction_deg"].as_float().unwrap().to_radians();
-    let sized: Vec<&Value> = r["alternatives"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .filter(|a| a["status"] == "sized")
-        .collect();
+    let sized = sized(&r);
     assert!(sliders >= sized.len(), "every solution has the actuator");
     // The best one (the first sized) meets every constraint, defect-free.
     assert_met(&sized[0]["solutions"][0]);
@@ -2242,12 +2241,7 @@ fn the_pivoted_cylinder_example_is_sized_and_checks_from_the_files() {
     let out = scratch("flap-cylinder");
     synth(&problem, &out, &[]);
     let (r, sliders) = check_run(&problem, &out);
-    let sized: Vec<&Value> = r["alternatives"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .filter(|a| a["status"] == "sized")
-        .collect();
+    let sized = sized(&r);
     assert!(!sized.is_empty());
     assert!(sliders >= sized.len(), "every solution has the cylinder");
     assert_met(&sized[0]["solutions"][0]);
