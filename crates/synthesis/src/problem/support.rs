@@ -4,12 +4,14 @@
 //! code 2). A prismatic joint the synthesis types is sized end to end in the shape the slider
 //! modules take (a block on a ground guide pinned to a link of known motion; any other slider
 //! leaves its occurrence not decomposable, with the reason: docs/prismatic.md). A joint the
-//! problem **prescribes** as prismatic is sized in one shape, a block on a ground guide
-//! pinned to one moving link (`crate::actuator`): the linear actuator (a prismatic input of
+//! problem **prescribes** as prismatic is sized in two shapes: a block on a ground guide
+//! pinned to one moving link (`crate::actuator`), the linear actuator (a prismatic input of
 //! the ground on an actuator body, the problem's one input) or a prescribed track (a
-//! prismatic joint that is no input, of the ground on a carriage of role "part"); any other
-//! (a second one, a slider between moving bodies, a linear actuator among several inputs) is
-//! refused by `decompose` and `synth` with the reason, and on
+//! prismatic joint that is no input, of the ground on a carriage of role "part"); and the
+//! pivoted cylinder (a prismatic input between a barrel pinned to the ground at a
+//! prescribed trunnion and a rod, `crate::cylinder`). Any other (a second one, another
+//! slider between moving bodies, a linear actuator among several inputs) is refused by
+//! `decompose` and `synth` with the reason, and on
 //! every other path into the library (`Alternative::decompose`) its occurrences are left
 //! unsized with [`unsized_joint`]. Flexible hinges and clamped joints are refused the same
 //! way. `atlas` and `topologies`, which only enumerate, accept them all.
